@@ -1,0 +1,31 @@
+# GESC composite foundation under cyclic loading: from config.yaml to the paper's results.
+#
+# Method (paper §2-5), one rule file per stage:
+#   rules/common.smk   the validated configuration of the chosen scale, written once per scale
+#   rules/theory.smk   the analytical settlement model (§3-4) on the paper's own inputs (Table 3)
+#
+# Pick a scale with `--config scale=smoke|quick|paper` (default: config.yaml's `scale`).
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+configfile: "config.yaml"
+
+# Types and ranges (schemas/config.schema.yaml), then the cross-field checks of gesc/config.py:
+# a bad value stops the workflow here, before any job starts. gesc.config reports every
+# problem as `key = value: what is allowed`; Snakemake's validate() then checks the same schema.
+sys.path.insert(0, workflow.basedir)
+from gesc.config import validate_config
+
+STUDY = validate_config(config)
+validate(config, "schemas/config.schema.yaml")
+SCALE = STUDY["scale"]
+
+include: "rules/common.smk"
+include: "rules/theory.smk"
+
+
+rule all:
+    input:
+        study_targets(),
+    default_target: True

@@ -1,0 +1,114 @@
+# GESC composite foundation under cyclic loading: every parameter of the study.
+# Units are those the paper uses (mm, N, MPa, deg, Hz); the unit is in each key's name.
+# The code converts to SI on reading (gesc/config.py). Validated against
+# schemas/config.schema.yaml plus cross-field checks, before any job starts.
+
+scale: quick                 # which entry of `scales` to run: smoke | quick | paper
+seeds: [1]                   # packing seeds; several seeds turn every number into mean ± sd
+
+model:                       # paper §2.1
+  width_mm: 600.0            # W, model width
+  height_mm: 330.0           # H, model height
+  cushion_thickness_mm: 30.0 # l1 (printed I_1), upper sand cushion, columns start below it
+  underlying_layer_thickness_mm: 80.0  # l2 (printed I_2), underlying layer at the bottom
+  # Plane model of a foundation whose theory is axisymmetric: a strip of width D and
+  # out-of-plane thickness t has the area of the paper's circular plate of diameter D when
+  # t = pi*D/4 = 227.8 mm, so the plate pressure of the DEM equals that of the theory.
+  out_of_plane_thickness_mm: 227.77
+  gravity_m_per_s2: 9.81     # self-weight is on in the DEM (the theory ignores it, assumption 2)
+
+plate:                       # the rigid loading plate ('clump' in PFC2D)
+  width_mm: 290.0            # D, loading plate width
+  thickness_mm: 10.0         # visual/contact thickness of the rigid plate
+  mass_kg: 5.0               # plate mass (per out-of-plane thickness t); small against 1500 N
+
+load:                        # paper §2.1
+  waveform: half_sine        # F(t) = F_peak * |sin(pi f t)|, one hump per cycle, never negative
+  peak_load_N: 1500.0        # peak plate force
+  frequency_Hz: 1.0          # loading frequency of the paper (physical time is not simulated: quasi-static cycles)
+  cycles: 1500               # number of load cycles in the paper
+
+packing:                     # the sand packing, built once per (scale, seed) and cached
+  particle_count: 22286      # number of sand particles (paper scale)
+  sand_radius_min_mm: 1.0    # gradation: radii uniform in [min, max] (paper: 'a certain gradation', radii enlarged)
+  sand_radius_max_mm: 2.0
+  aggregate_radius_min_mm: 1.0   # column aggregate gradation, set on its own so columns stay resolved
+  aggregate_radius_max_mm: 1.5
+  encasement_radius_mm: 0.75     # radius of the bonded chain particles of the encasement
+  min_area_fraction: 0.78    # the gradation and count must fill the box at least this densely ...
+  max_area_fraction: 0.86    # ... and no more than a random 2D disc packing can reach
+
+materials:
+  sand:                      # paper §2.2 (macro targets of the biaxial calibration)
+    youngs_modulus_MPa: 10.0 # E_s
+    poisson_ratio: 0.3       # mu_s
+    density_kg_m3: 2650.0    # grain density (not printed in the paper; quartz)
+    contact_normal_stiffness_N_per_m: 2.3e+6   # micro kn (start value, calibrated by issue 5)
+    contact_stiffness_ratio: 0.5              # micro ks/kn
+    contact_friction_deg: 26.6                # micro friction angle (tan = 0.5)
+  aggregate:
+    youngs_modulus_MPa: 30.0 # E_a
+    poisson_ratio: 0.25      # mu_a
+    friction_angle_deg: 35.0 # phi_a, macro internal friction angle (Brauns, Eq 2; A of Eq 48)
+    density_kg_m3: 2700.0
+    contact_normal_stiffness_N_per_m: 6.8e+6
+    contact_stiffness_ratio: 0.5
+    contact_friction_deg: 40.0                # raised friction: 'mechanical occlusal effect' of §2.1
+  encasement:                # bonded particle chain (parallel-bond-like)
+    printed_linear_modulus: 2.0e+7     # as printed ('2e7 MPa'); read as Pa, see tensile_stiffness
+    printed_stiffness_ratio: 1.0      # as printed, linear stiffness ratio kn/ks
+    printed_bond_modulus: 1.0e+12      # as printed, unit not stated; not used directly
+    # J = E* x (chain particle diameter) in PFC2D's linear model: 2e7 Pa x 1.5 mm = 30 kN/m
+    tensile_stiffness_kN_per_m: 30.0  # geotextile tensile stiffness J (mapped to bond kn)
+    tensile_strength_kN_per_m: 5.0    # ultimate tensile strength of the encasement (bond normal strength)
+    shear_strength_kN_per_m: 5.0      # bond shear strength
+    bending_stiffness_factor: 1.0     # alphaKr: bond moment stiffness relative to kn*R^2
+    contact_friction_deg: 30.0        # friction of the chain against sand and aggregate
+    density_kg_m3: 1000.0
+
+columns:                     # arrangement of the encased stone columns under the plate (Fig 1)
+  count_under_plate: 3       # a row of three columns under the plate: each unit cell is D/3 wide
+  spacing_mm: 96.67          # centre-to-centre spacing (D/3, cells tile the plate)
+
+dem:                         # numerical settings of the YADE model (choices, stated in the README)
+  local_damping: 0.7         # Cundall non-viscous damping in NewtonIntegrator
+  timestep_safety: 1.0       # GlobalStiffnessTimeStepper safety factor (1.2 still stable, 1.5 not)
+  encasement_mass_scale: 10.0  # chain particles' mass scaled up so they do not set dt (quasi-static)
+  steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
+  steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000]  # searched by the step calibration
+  settle_steps: 4000         # equilibration steps after building, before loading
+  zero_load_drift_limit_mm: 0.02  # allowed plate drift under zero load after equilibration
+  checkpoint_every_cycles: 50
+  threads: 1                 # OpenMP threads per case (cases run in parallel, one thread each)
+  fine_record_cycles: [1, 2]  # cycles recorded step by step (Fig 7 inset)
+  vtk: false                 # VTK snapshots for ParaView
+
+theory:                      # paper §3-4
+  beta_R: 0.65               # correction factor of soil settlement (Eqs 9, 12, 14)
+  xi_R: 0.65                 # correction factor of pile settlement (Eqs 18, 19)
+  lambda: 0.75               # correction coefficient of Eq 49
+  cyclic_ratio_m: from_control   # m of Eq 1: a number, 'from_control' (case A) or 'fit'
+  numeric_segments: 200      # segments of the numerical compatibility solution
+  load_model: plate_pressure # how plate force and n become P and P_s (theory/load_model.py)
+
+cases:                       # Table 1; adding a case is an entry here
+  A: {column_radius_mm: null, column_length_mm: null, remark: "control group, pure sand"}
+  B: {column_radius_mm: 7.5, column_length_mm: 250.0}
+  C: {column_radius_mm: 10.0, column_length_mm: 250.0}
+  D: {column_radius_mm: 12.5, column_length_mm: 250.0}
+  E: {column_radius_mm: 12.5, column_length_mm: 150.0}
+  F: {column_radius_mm: 12.5, column_length_mm: 200.0}
+
+scales:                      # each overrides only what it must
+  smoke:                     # CI: a few thousand particles, a few cycles, seconds per case
+    packing: {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0}
+    load: {cycles: 3}
+    dem: {steps_per_cycle: 500, settle_steps: 2000, checkpoint_every_cycles: 1, fine_record_cycles: [1]}
+  quick:                     # default: the whole study in about half an hour on 2 cores
+    packing: {particle_count: 6000, sand_radius_min_mm: 1.9, sand_radius_max_mm: 3.8}
+    load: {cycles: 40}
+    dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 10}
+  paper:                     # the paper's model: 22,286 particles, 1500 cycles
+    packing: {particle_count: 22286}
+    load: {cycles: 1500}
+    dem: {steps_per_cycle: 4000, checkpoint_every_cycles: 25}

@@ -1,0 +1,254 @@
+"""Loading and validating config.yaml: one loader for Snakemake, the analysis and YADE.
+
+Runs under Debian's Python (YADE side: PyYAML 6.0, jsonschema 4.10, numpy 1.24) and in the
+venv (numpy 2.x); it imports neither numpy nor anything else outside the standard library,
+PyYAML and jsonschema.
+
+The effective configuration of a run is the base config with the chosen scale's override
+merged in (``scales.<name>`` sets only the keys it must). Checks run in two layers:
+
+1. the JSON Schema ``schemas/config.schema.yaml`` (types and ranges), the same file that the
+   Snakefile hands to ``snakemake.utils.validate``;
+2. :func:`cross_field_errors`, which checks what a schema cannot express (a column must fit in
+   the model, the scale must exist, the particle count must fit the box at the gradation).
+
+Every error names the key, the value and what is allowed, and all errors are reported at once.
+"""
+import copy
+import math
+import os
+
+import yaml
+
+REPO_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_CONFIG = os.path.join(REPO_ROOT, "config.yaml")
+SCHEMA_PATH = os.path.join(REPO_ROOT, "schemas", "config.schema.yaml")
+
+# The densest random packing of polydisperse discs: a gradation whose discs would cover more
+# of the box than this cannot be placed without overlap.
+MAX_DISC_AREA_FRACTION = 0.9069
+
+
+class ConfigError(ValueError):
+    """A configuration value is out of its allowed range; the message lists every problem."""
+
+    def __init__(self, problems):
+        self.problems = list(problems)
+        lines = "\n".join("  - " + p for p in self.problems)
+        super().__init__("invalid configuration (%d problem%s):\n%s" % (
+            len(self.problems), "" if len(self.problems) == 1 else "s", lines))
+
+
+def read_yaml(path):
+    with open(path) as fh:
+        return yaml.safe_load(fh)
+
+
+def load_schema():
+    return read_yaml(SCHEMA_PATH)
+
+
+def deep_merge(base, override):
+    """Return a copy of ``base`` with ``override`` merged in, dictionaries recursively."""
+    out = copy.deepcopy(base)
+    for key, value in (override or {}).items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def _key(path):
+    return ".".join(str(p) for p in path) if path else "<top level>"
+
+
+def schema_errors(config):
+    """Schema violations of ``config`` as 'key = value: reason' strings."""
+    import jsonschema
+
+    validator_cls = jsonschema.validators.validator_for(load_schema())
+    validator = validator_cls(load_schema())
+    problems = []
+    for err in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
+        leaf = _best_leaf(err)
+        problems.append("config key `%s` = %r: %s" % (
+            _key(leaf.absolute_path), leaf.instance, leaf.message))
+    return problems
+
+
+def _best_leaf(err):
+    # allOf/oneOf wrap the useful message one level down
+    while err.context:
+        err = sorted(err.context, key=lambda e: len(e.absolute_path))[-1]
+    return err
+
+
+def scale_names(config):
+    return sorted((config.get("scales") or {}).keys())
+
+
+def effective_config(config, scale=None):
+    """The base config with the override of ``scale`` (default ``config['scale']``) merged in.
+
+    The result has no ``scales`` key; ``scale`` holds the name used. A scale's optional
+    ``cases`` list restricts the cases run at that scale.
+    """
+    scale = scale or config.get("scale")
+    scales = config.get("scales") or {}
+    if scale not in scales:
+        raise ConfigError(["config key `scale` = %r: must be one of %s" % (scale, scale_names(config))])
+    override = copy.deepcopy(scales[scale])
+    only = override.pop("cases", None)
+    eff = deep_merge({k: v for k, v in config.items() if k != "scales"}, override)
+    eff["scale"] = scale
+    if only is not None:
+        eff["cases"] = {name: eff["cases"][name] for name in only if name in eff["cases"]}
+    return eff
+
+
+def column_cases(config):
+    """Names of the cases that have a column (not the control)."""
+    return [name for name, c in config["cases"].items() if c.get("column_radius_mm") is not None]
+
+
+def mean_disc_area_mm2(r_min, r_max):
+    """Mean disc area for radii uniform in [r_min, r_max]: pi * E[r^2]."""
+    return math.pi * (r_min ** 2 + r_min * r_max + r_max ** 2) / 3.0
+
+
+def area_fraction(eff):
+    """Fraction of the model box covered by the sand discs of the gradation (-)."""
+    p, m = eff["packing"], eff["model"]
+    discs = p["particle_count"] * mean_disc_area_mm2(p["sand_radius_min_mm"], p["sand_radius_max_mm"])
+    return discs / (m["width_mm"] * m["height_mm"])
+
+
+def column_depth_available_mm(eff):
+    """Depth below the cushion in which a column can sit: H - l1 (mm)."""
+    return eff["model"]["height_mm"] - eff["model"]["cushion_thickness_mm"]
+
+
+def aggregate_particles_across(eff, radius_mm):
+    """How many mean-size aggregate particles fit across a column of radius ``radius_mm``."""
+    p = eff["packing"]
+    mean_d = p["aggregate_radius_min_mm"] + p["aggregate_radius_max_mm"]
+    return 2.0 * radius_mm / mean_d
+
+
+def unresolved_cases(eff, min_particles_across=4.0):
+    """Column cases narrower than ``min_particles_across`` aggregate particles at this scale."""
+    return [n for n in column_cases(eff)
+            if aggregate_particles_across(eff, eff["cases"][n]["column_radius_mm"]) < min_particles_across]
+
+
+def cross_field_errors(config, eff):
+    """Checks between keys that the schema cannot express; ``eff`` is the merged config."""
+    problems = []
+    m, pl, p, col = eff["model"], eff["plate"], eff["packing"], eff["columns"]
+
+    if m["cushion_thickness_mm"] + m["underlying_layer_thickness_mm"] >= m["height_mm"]:
+        problems.append("config keys `model.cushion_thickness_mm` + `model.underlying_layer_thickness_mm` = %g mm:"
+                        " must be less than `model.height_mm` = %g mm" % (
+                            m["cushion_thickness_mm"] + m["underlying_layer_thickness_mm"], m["height_mm"]))
+    if pl["width_mm"] >= m["width_mm"]:
+        problems.append("config key `plate.width_mm` = %g: must be less than `model.width_mm` = %g"
+                        % (pl["width_mm"], m["width_mm"]))
+    for mat in ("sand", "aggregate"):
+        lo, hi = p["%s_radius_min_mm" % mat], p["%s_radius_max_mm" % mat]
+        if lo > hi:
+            problems.append("config key `packing.%s_radius_min_mm` = %g: must not exceed `packing.%s_radius_max_mm` = %g"
+                            % (mat, lo, mat, hi))
+    if p["min_area_fraction"] > p["max_area_fraction"]:
+        problems.append("config key `packing.min_area_fraction` = %g: must not exceed `packing.max_area_fraction` = %g"
+                        % (p["min_area_fraction"], p["max_area_fraction"]))
+    if p["sand_radius_min_mm"] <= p["sand_radius_max_mm"]:
+        phi = area_fraction(eff)
+        if not p["min_area_fraction"] <= phi <= p["max_area_fraction"]:
+            problems.append(
+                "config key `packing.particle_count` = %d: with sand radii %g-%g mm the discs cover %.3f of the"
+                " %g x %g mm box; allowed is %.3f to %.3f (`packing.min_area_fraction`, `packing.max_area_fraction`)"
+                % (p["particle_count"], p["sand_radius_min_mm"], p["sand_radius_max_mm"], phi,
+                   m["width_mm"], m["height_mm"], p["min_area_fraction"], p["max_area_fraction"]))
+    if p["encasement_radius_mm"] > p["aggregate_radius_max_mm"]:
+        problems.append("config key `packing.encasement_radius_mm` = %g: must not exceed `packing.aggregate_radius_max_mm` = %g"
+                        % (p["encasement_radius_mm"], p["aggregate_radius_max_mm"]))
+
+    depth = column_depth_available_mm(eff)
+    for name, case in eff["cases"].items():
+        r, l = case.get("column_radius_mm"), case.get("column_length_mm")
+        if (r is None) != (l is None):
+            problems.append("config keys `cases.%s.column_radius_mm` = %r and `cases.%s.column_length_mm` = %r:"
+                            " both must be numbers (a column) or both null (the control)" % (name, r, name, l))
+            continue
+        if r is None:
+            continue
+        if l > depth:
+            problems.append("config key `cases.%s.column_length_mm` = %g: must be at most %g mm, the depth below the"
+                            " cushion (`model.height_mm` - `model.cushion_thickness_mm`)" % (name, l, depth))
+        if 2 * r >= pl["width_mm"]:
+            problems.append("config key `cases.%s.column_radius_mm` = %g: the column width 2r must be less than"
+                            " `plate.width_mm` = %g" % (name, r, pl["width_mm"]))
+        if col["count_under_plate"] > 1 and 2 * r >= col["spacing_mm"]:
+            problems.append("config key `cases.%s.column_radius_mm` = %g: the column width 2r = %g mm must be less than"
+                            " `columns.spacing_mm` = %g" % (name, r, 2 * r, col["spacing_mm"]))
+        row = (col["count_under_plate"] - 1) * col["spacing_mm"] + 2 * r
+        if row > pl["width_mm"]:
+            problems.append("config key `columns.spacing_mm` = %g: %d columns of radius %g mm (case %s) span %g mm,"
+                            " more than `plate.width_mm` = %g" % (col["spacing_mm"], col["count_under_plate"], r,
+                                                                   name, row, pl["width_mm"]))
+        if 2 * r <= 2 * p["aggregate_radius_max_mm"]:
+            problems.append("config key `cases.%s.column_radius_mm` = %g: the column must be wider than one aggregate"
+                            " particle (`packing.aggregate_radius_max_mm` = %g)" % (name, r, p["aggregate_radius_max_mm"]))
+
+    cycles = eff["load"]["cycles"]
+    for k in eff["dem"]["fine_record_cycles"]:
+        if k > cycles:
+            problems.append("config key `dem.fine_record_cycles` = %r: every entry must be at most `load.cycles` = %d"
+                            % (eff["dem"]["fine_record_cycles"], cycles))
+            break
+    cands = eff["dem"]["steps_per_cycle_candidates"]
+    if list(cands) != sorted(set(cands)):
+        problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
+    mode = eff["theory"]["cyclic_ratio_m"]
+    if mode == "from_control" and not any(c.get("column_radius_mm") is None for c in eff["cases"].values()):
+        problems.append("config key `theory.cyclic_ratio_m` = 'from_control': needs a control case"
+                        " (column_radius_mm: null) among `cases`")
+    if mode == "fit" and not column_cases(eff):
+        problems.append("config key `theory.cyclic_ratio_m` = 'fit': needs at least one column case")
+    for name, over in (config.get("scales") or {}).items():
+        for c in over.get("cases", []) or []:
+            if c not in config.get("cases", {}):
+                problems.append("config key `scales.%s.cases` names case %r: must be one of %s"
+                                % (name, c, sorted(config.get("cases", {}))))
+    return problems
+
+
+def validate_config(config, scale=None):
+    """Validate a raw config (schema, then cross-field checks); return the effective config.
+
+    Raises :class:`ConfigError` listing every problem before any job starts.
+    """
+    problems = schema_errors(config)
+    if problems:
+        raise ConfigError(problems)
+    scale = scale or config["scale"]
+    if scale not in config["scales"]:
+        raise ConfigError(["config key `scale` = %r: must be one of %s" % (scale, scale_names(config))])
+    eff = effective_config(config, scale)
+    problems = schema_errors(dict(eff, scales=config["scales"]))
+    problems += cross_field_errors(config, eff)
+    if problems:
+        raise ConfigError(problems)
+    return eff
+
+
+def load_config(path=None, scale=None, overrides=None):
+    """Read ``path`` (default: the repository's config.yaml), merge ``overrides``, validate.
+
+    Returns the effective config of ``scale`` (default: the config's own ``scale``).
+    """
+    raw = read_yaml(path or DEFAULT_CONFIG)
+    if overrides:
+        raw = deep_merge(raw, overrides)
+    return validate_config(raw, scale)

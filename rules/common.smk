@@ -1,0 +1,47 @@
+# The effective configuration of the run, written for the scripts to read.
+#
+# Each stage reads only the part of the configuration it depends on, written at parse time and
+# rewritten only when its content changes: a change to a theory parameter touches
+# results/<scale>/config/theory.yaml only, so no DEM job reruns.
+import json
+import os
+
+PYTHON = sys.executable
+RESULTS = f"results/{SCALE}"
+
+THEORY_SECTIONS = ("theory",)
+
+
+def write_if_changed(path, data):
+    """Write ``data`` as YAML-compatible JSON to ``path`` unless the file already holds it."""
+    text = json.dumps(data, indent=1, sort_keys=True) + "\n"
+    if os.path.exists(path):
+        with open(path) as fh:
+            if fh.read() == text:
+                return path
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+    return path
+
+
+def stage_config(sections=None, exclude=()):
+    """The effective config (as a loadable config file: one scale, no override) of a stage."""
+    data = {k: v for k, v in STUDY.items() if k not in exclude}
+    data["scales"] = {SCALE: {}}
+    return data
+
+
+# theory: everything; simulation: everything but the theory constants
+THEORY_CONFIG = write_if_changed(f"{RESULTS}/config/theory.json", stage_config())
+DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude=THEORY_SECTIONS))
+
+
+def study_targets():
+    """Every file the study produces at the chosen scale (extended stage by stage)."""
+    return [
+        "results/theory/paper_table3.csv",
+        "results/theory/paper_table3.json",
+    ]

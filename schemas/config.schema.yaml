@@ -1,0 +1,164 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: GESC cyclic-loading study configuration
+description: >
+  One schema for Snakemake's validate() at parse time and for gesc.config.load_config(),
+  which every script uses. Section definitions carry types and ranges; the top level adds
+  which keys are required. A scale override may set any subset of a section's keys.
+  Cross-field checks that JSON Schema cannot express live in gesc/config.py.
+type: object
+additionalProperties: false
+required: [scale, seeds, model, plate, load, packing, materials, columns, dem, theory, cases, scales]
+properties:
+  scale: {type: string, description: "name of an entry of `scales`"}
+  seeds:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: integer, minimum: 0, maximum: 2147483647}
+  model: {allOf: [{$ref: "#/$defs/model"}, {required: [width_mm, height_mm, cushion_thickness_mm, underlying_layer_thickness_mm, out_of_plane_thickness_mm, gravity_m_per_s2]}]}
+  plate: {allOf: [{$ref: "#/$defs/plate"}, {required: [width_mm, thickness_mm, mass_kg]}]}
+  load: {allOf: [{$ref: "#/$defs/load"}, {required: [waveform, peak_load_N, frequency_Hz, cycles]}]}
+  packing: {allOf: [{$ref: "#/$defs/packing"}, {required: [particle_count, sand_radius_min_mm, sand_radius_max_mm, aggregate_radius_min_mm, aggregate_radius_max_mm, encasement_radius_mm, min_area_fraction, max_area_fraction]}]}
+  materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}]}
+  columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm]}]}
+  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, steps_per_cycle, steps_per_cycle_candidates, settle_steps, zero_load_drift_limit_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]}]}
+  theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model]}]}
+  cases:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/case"}
+  scales:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/scale_override"}
+
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  model:
+    type: object
+    additionalProperties: false
+    properties:
+      width_mm: {type: number, exclusiveMinimum: 0, maximum: 10000}
+      height_mm: {type: number, exclusiveMinimum: 0, maximum: 10000}
+      cushion_thickness_mm: {type: number, minimum: 0, maximum: 10000}
+      underlying_layer_thickness_mm: {type: number, minimum: 0, maximum: 10000}
+      out_of_plane_thickness_mm: {type: number, exclusiveMinimum: 0, maximum: 10000}
+      gravity_m_per_s2: {type: number, minimum: 0, maximum: 100}
+  plate:
+    type: object
+    additionalProperties: false
+    properties:
+      width_mm: {type: number, exclusiveMinimum: 0}
+      thickness_mm: {type: number, exclusiveMinimum: 0}
+      mass_kg: {type: number, exclusiveMinimum: 0}
+  load:
+    type: object
+    additionalProperties: false
+    properties:
+      waveform: {enum: [half_sine]}
+      peak_load_N: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      frequency_Hz: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      cycles: {type: integer, minimum: 1, maximum: 100000}
+  packing:
+    type: object
+    additionalProperties: false
+    properties:
+      particle_count: {type: integer, minimum: 100, maximum: 2000000}
+      sand_radius_min_mm: {type: number, exclusiveMinimum: 0}
+      sand_radius_max_mm: {type: number, exclusiveMinimum: 0}
+      aggregate_radius_min_mm: {type: number, exclusiveMinimum: 0}
+      aggregate_radius_max_mm: {type: number, exclusiveMinimum: 0}
+      encasement_radius_mm: {type: number, exclusiveMinimum: 0}
+      min_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069}
+      max_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069}
+  granular_material:
+    type: object
+    additionalProperties: false
+    properties:
+      youngs_modulus_MPa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5}
+      friction_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+      density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000}
+      contact_normal_stiffness_N_per_m: {type: number, exclusiveMinimum: 0}
+      contact_stiffness_ratio: {type: number, exclusiveMinimum: 0, maximum: 10}
+      contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
+  encasement_material:
+    type: object
+    additionalProperties: false
+    properties:
+      printed_linear_modulus: {type: number}
+      printed_stiffness_ratio: {type: number}
+      printed_bond_modulus: {type: number}
+      tensile_stiffness_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
+      tensile_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
+      shear_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
+      bending_stiffness_factor: {type: number, minimum: 0, maximum: 100}
+      contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
+      density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000}
+  materials:
+    type: object
+    additionalProperties: false
+    properties:
+      sand: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg]}]}
+      aggregate: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, friction_angle_deg, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg]}]}
+      encasement: {allOf: [{$ref: "#/$defs/encasement_material"}, {required: [tensile_stiffness_kN_per_m, tensile_strength_kN_per_m, shear_strength_kN_per_m, bending_stiffness_factor, contact_friction_deg, density_kg_m3]}]}
+  columns:
+    type: object
+    additionalProperties: false
+    properties:
+      count_under_plate: {type: integer, minimum: 1, maximum: 50}
+      spacing_mm: {type: number, exclusiveMinimum: 0}
+  dem:
+    type: object
+    additionalProperties: false
+    properties:
+      local_damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+      timestep_safety: {type: number, exclusiveMinimum: 0, maximum: 1.2}
+      encasement_mass_scale: {type: number, minimum: 1, maximum: 1000}
+      steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000}
+      steps_per_cycle_candidates:
+        type: array
+        minItems: 2
+        items: {type: integer, minimum: 20, maximum: 1000000}
+      settle_steps: {type: integer, minimum: 0, maximum: 10000000}
+      zero_load_drift_limit_mm: {type: number, exclusiveMinimum: 0}
+      checkpoint_every_cycles: {type: integer, minimum: 1}
+      threads: {type: integer, minimum: 1, maximum: 256}
+      fine_record_cycles: {type: array, items: {type: integer, minimum: 1}}
+      vtk: {type: boolean}
+  theory:
+    type: object
+    additionalProperties: false
+    properties:
+      beta_R: {type: number, minimum: 0.5, maximum: 1.0, description: "paper: 0.5 to 1.0"}
+      xi_R: {type: number, minimum: 0.5, maximum: 1.0, description: "paper: 0.5 to 1.0"}
+      lambda: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+      cyclic_ratio_m:
+        oneOf:
+          - {type: number, exclusiveMinimum: 0, maximum: 1000}
+          - {enum: [from_control, fit]}
+      numeric_segments: {type: integer, minimum: 4, maximum: 5000}
+      load_model: {enum: [plate_pressure, plate_force]}
+  case:
+    type: object
+    additionalProperties: false
+    required: [column_radius_mm, column_length_mm]
+    properties:
+      column_radius_mm: {type: [number, "null"], exclusiveMinimum: 0}
+      column_length_mm: {type: [number, "null"], exclusiveMinimum: 0}
+      remark: {type: string}
+  scale_override:
+    type: object
+    additionalProperties: false
+    properties:
+      seeds: {$ref: "#/properties/seeds"}
+      model: {$ref: "#/$defs/model"}
+      plate: {$ref: "#/$defs/plate"}
+      load: {$ref: "#/$defs/load"}
+      packing: {$ref: "#/$defs/packing"}
+      columns: {$ref: "#/$defs/columns"}
+      dem: {$ref: "#/$defs/dem"}
+      theory: {$ref: "#/$defs/theory"}
+      cases: {type: array, items: {type: string}, description: "subset of cases to run at this scale"}

@@ -1,0 +1,121 @@
+"""config.yaml and its validation: the shipped config is valid; bad values are refused early."""
+import copy
+import os
+
+import pytest
+import yaml
+
+from gesc.config import ConfigError, effective_config, load_config, read_yaml, unresolved_cases, validate_config
+from tests.conftest import REPO, copy_workflow, run, snakemake_exe
+
+BASE = read_yaml(os.path.join(REPO, "config.yaml"))
+
+
+def test_shipped_config_is_valid_at_every_scale():
+    for scale in BASE["scales"]:
+        eff = load_config(scale=scale)
+        assert eff["scale"] == scale
+        assert set(eff["cases"]) >= {"A", "B", "C", "D", "E", "F"}
+
+
+def test_paper_values_are_in_the_config():
+    eff = load_config(scale="paper")
+    assert eff["model"]["width_mm"] == 600 and eff["model"]["height_mm"] == 330
+    assert eff["model"]["cushion_thickness_mm"] == 30 and eff["model"]["underlying_layer_thickness_mm"] == 80
+    assert eff["plate"]["width_mm"] == 290
+    assert eff["packing"]["particle_count"] == 22286
+    assert eff["load"] == {"waveform": "half_sine", "peak_load_N": 1500.0, "frequency_Hz": 1.0, "cycles": 1500}
+    s, a = eff["materials"]["sand"], eff["materials"]["aggregate"]
+    assert (s["youngs_modulus_MPa"], s["poisson_ratio"]) == (10.0, 0.3)
+    assert (a["youngs_modulus_MPa"], a["poisson_ratio"], a["friction_angle_deg"]) == (30.0, 0.25, 35.0)
+    assert (eff["theory"]["beta_R"], eff["theory"]["xi_R"], eff["theory"]["lambda"]) == (0.65, 0.65, 0.75)
+    geo = {k: (c["column_radius_mm"], c["column_length_mm"]) for k, c in eff["cases"].items()}
+    assert geo == {"A": (None, None), "B": (7.5, 250), "C": (10, 250), "D": (12.5, 250),
+                   "E": (12.5, 150), "F": (12.5, 200)}
+
+
+def test_scale_overrides_only_what_it_sets():
+    smoke = effective_config(BASE, "smoke")
+    assert smoke["packing"]["particle_count"] == BASE["scales"]["smoke"]["packing"]["particle_count"]
+    assert smoke["packing"]["aggregate_radius_max_mm"] == BASE["packing"]["aggregate_radius_max_mm"]
+    assert smoke["materials"] == BASE["materials"]
+
+
+def test_every_scale_resolves_the_narrowest_column():
+    for scale in BASE["scales"]:
+        assert unresolved_cases(load_config(scale=scale)) == []
+
+
+def test_a_case_G_is_a_config_edit():
+    cfg = copy.deepcopy(BASE)
+    cfg["cases"]["G"] = {"column_radius_mm": 11.0, "column_length_mm": 220.0}
+    assert "G" in validate_config(cfg)["cases"]
+
+
+def _set(cfg, dotted, value):
+    keys = dotted.split(".")
+    node = cfg
+    for k in keys[:-1]:
+        node = node[k]
+    if value is DELETE:
+        del node[keys[-1]]
+    else:
+        node[keys[-1]] = value
+
+
+DELETE = object()
+
+# (what is wrong, dotted key set, value, text the message must contain)
+BAD = [
+    ("wrong type", "load.peak_load_N", "1500 N", "load.peak_load_N"),
+    ("out of range", "materials.sand.poisson_ratio", 0.5, "materials.sand.poisson_ratio"),
+    ("negative size", "model.width_mm", -600.0, "model.width_mm"),
+    ("theory constant out of the paper's range", "theory.beta_R", 1.5, "theory.beta_R"),
+    ("unknown key (typo)", "plate.widht_mm", 290.0, "widht_mm"),
+    ("missing key", "load.cycles", DELETE, "cycles"),
+    ("bad enum", "theory.cyclic_ratio_m", "guess", "theory.cyclic_ratio_m"),
+    ("scale that does not exist", "scale", "huge", "scale"),
+    ("column longer than the depth below the cushion", "cases.B.column_length_mm", 320.0, "cases.B.column_length_mm"),
+    ("column wider than the plate", "cases.D.column_radius_mm", 150.0, "cases.D.column_radius_mm"),
+    ("column wider than the spacing", "columns.spacing_mm", 20.0, "columns.spacing_mm"),
+    ("row of columns wider than the plate", "columns.count_under_plate", 5, "columns.spacing_mm"),
+    ("particle count does not fit the box", "packing.particle_count", 40000, "packing.particle_count"),
+    ("particle count too small to fill the box", "packing.particle_count", 9000, "packing.particle_count"),
+    ("gradation min above max", "packing.sand_radius_min_mm", 2.5, "packing.sand_radius_min_mm"),
+    ("half a column", "cases.C.column_length_mm", None, "cases.C.column_radius_mm"),
+    ("record cycle beyond the last", "dem.fine_record_cycles", [2000], "dem.fine_record_cycles"),
+    ("seed of the wrong type", "seeds", ["one"], "seeds"),
+]
+
+
+def _bad_config(dotted, value):
+    cfg = copy.deepcopy(BASE)
+    cfg["scale"] = "paper"     # the scale whose keys the top level sets (no override hides them)
+    cfg["scales"]["paper"] = {}
+    _set(cfg, dotted, value)
+    return cfg
+
+
+@pytest.mark.parametrize("what,key,value,named", BAD, ids=[b[0] for b in BAD])
+def test_loader_refuses_bad_config_naming_the_key(what, key, value, named):
+    with pytest.raises(ConfigError) as err:
+        validate_config(_bad_config(key, value))
+    assert named in str(err.value), "expected %r in: %s" % (named, err.value)
+
+
+@pytest.mark.parametrize("what,key,value,named", BAD, ids=[b[0] for b in BAD])
+def test_snakemake_refuses_bad_config_before_any_job(tmp_path, what, key, value, named):
+    work = copy_workflow(str(tmp_path))
+    with open(os.path.join(work, "config.yaml"), "w") as fh:
+        yaml.safe_dump(_bad_config(key, value), fh)
+    res = run([snakemake_exe(), "-n", "--cores", "1"], cwd=work, timeout=120)
+    out = res.stdout + res.stderr
+    assert res.returncode != 0, "snakemake accepted a bad config (%s):\n%s" % (what, out[-2000:])
+    assert named in out, "expected %r in snakemake's message:\n%s" % (named, out[-3000:])
+    assert not os.path.exists(os.path.join(work, "results", "theory")), "a job ran before the config was refused"
+
+
+def test_dry_run_of_the_shipped_workflow(tmp_path):
+    work = copy_workflow(str(tmp_path))
+    res = run([snakemake_exe(), "-n", "--cores", "1"], cwd=work, timeout=120)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]

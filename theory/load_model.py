@@ -1,0 +1,60 @@
+"""From the plate force to the column head load P and the soil load P_s (Eq 51).
+
+The DEM is plane: a strip plate of width D and out-of-plane thickness t on a row of columns
+(walls of width 2r at spacing s). The theory is axisymmetric: one column of radius r in its
+unit cell. The two are tied together by stresses, not forces:
+
+- plate pressure q = F / (D t) (with the default t = pi D / 4 this is also the pressure of a
+  circular plate of diameter D carrying F);
+- replacement ratio of the plane model a = 2 r / s (the area ratio of a row of walls); the
+  axisymmetric unit cell is given the same a;
+- Eq 51 prints n = P / P_s with loads; read as the stress ratio n = sigma_c / sigma_s (what
+  Table 2 reports and the DEM measures). Vertical equilibrium of the cell,
+  q = a sigma_c + (1 - a) sigma_s, then gives sigma_s = q / (1 + a (n - 1)), sigma_c = n sigma_s;
+- load model 'plate_pressure' (default): P = pi r^2 sigma_c and P_s = sigma_s (a pressure,
+  as Eq 14 needs).
+- load model 'plate_force': the plane model's force on one column, F a n / (1 + a(n-1)) / N_c,
+  is taken as P directly (no 2D-to-axisymmetric mapping); P_s = sigma_s as above. It puts
+  the force of a 2D wall of thickness t on a 3D column and so overloads it by t/(pi r / 2)
+  against 'plate_pressure'; it is there to show how much the mapping matters.
+"""
+import math
+
+
+def plate_pressure(plate_force, plate_width, out_of_plane_thickness):
+    """q = F / (D t) (Pa): mean pressure under the plane model's plate."""
+    if plate_width <= 0 or out_of_plane_thickness <= 0:
+        raise ValueError("plate_width and out_of_plane_thickness must be > 0 m")
+    return plate_force / (plate_width * out_of_plane_thickness)
+
+
+def replacement_ratio(column_radius, column_spacing):
+    """a = 2 r / s (-): area replacement ratio of a row of columns of width 2r at spacing s."""
+    if not 0 < 2 * column_radius < column_spacing:
+        raise ValueError("need 0 < 2 r < s; got r = %r m, s = %r m" % (column_radius, column_spacing))
+    return 2.0 * column_radius / column_spacing
+
+
+def stress_split(pressure, replacement, stress_ratio):
+    """(sigma_c, sigma_s) in Pa from q, a and n = sigma_c / sigma_s (Eq 51 as a stress ratio)."""
+    if stress_ratio <= 0:
+        raise ValueError("stress_ratio n must be > 0, got %r" % stress_ratio)
+    if not 0 <= replacement < 1:
+        raise ValueError("replacement ratio a must be in [0, 1), got %r" % replacement)
+    sigma_s = pressure / (1.0 + replacement * (stress_ratio - 1.0))
+    return stress_ratio * sigma_s, sigma_s
+
+
+def column_and_soil_load(plate_force, stress_ratio, column_radius, column_spacing, columns_under_plate,
+                         plate_width, out_of_plane_thickness, model="plate_pressure"):
+    """(P in N, P_s in Pa, q in Pa, a) for one column of the row under the plate."""
+    q = plate_pressure(plate_force, plate_width, out_of_plane_thickness)
+    a = replacement_ratio(column_radius, column_spacing)
+    sigma_c, sigma_s = stress_split(q, a, stress_ratio)
+    if model == "plate_pressure":
+        head = math.pi * column_radius ** 2 * sigma_c
+    elif model == "plate_force":
+        head = plate_force * a * stress_ratio / (1.0 + a * (stress_ratio - 1.0)) / columns_under_plate
+    else:
+        raise ValueError("load model must be 'plate_pressure' or 'plate_force', got %r" % model)
+    return head, sigma_s, q, a

@@ -1,0 +1,92 @@
+"""Total settlement of the GESC composite foundation (Eqs 1, 49, 50) and the cyclic ratio m."""
+import math
+
+import numpy as np
+
+from .closed_form import closed_form_profile, head_stress_mismatch
+from .numeric import solve_compatibility
+from .profile import column_settlement, gauss_nodes, soil_settlement
+
+
+def column_settlement_w1(column_head_settlement, correction_lambda):
+    """w1 = lambda w11 = lambda w12 (m), Eq 49; lambda = 0.75 in the paper."""
+    return correction_lambda * column_head_settlement
+
+
+def cushion_compression_w2(plate_pressure, cushion_thickness, soil_modulus):
+    """w2 (m), Eq 50 read as q l1 / E_s.
+
+    Print: w2 = P l2 / E_s with l2 'the thickness of the sand cushion'. P is a force there, so
+    no length comes out; read as the plate pressure q. The cushion is l1 (the Appendix's l2 is
+    the underlying layer). One-dimensional compression, no lateral spreading.
+    """
+    return plate_pressure * cushion_thickness / soil_modulus
+
+
+def boussinesq_axis_stress(pressure, radius, depth):
+    """Vertical stress (Pa) on the axis of a uniformly loaded disc at depth z (Boussinesq)."""
+    z = np.asarray(depth, float)
+    return pressure * (1.0 - (1.0 + (radius / np.maximum(z, 1e-300)) ** 2) ** -1.5)
+
+
+def underlying_layer_w3(plate_pressure, plate_half_width, layer_top_depth, layer_bottom_depth, soil_modulus,
+                        nodes=64):
+    """w3 (m): compression of the soil between the column tip and the model base.
+
+    The paper leaves w3 to the Chinese code (GB 50007 layer-wise summation). Here: the
+    Boussinesq axis stress of the plate (disc of radius D/2, pressure q) integrated over the
+    layer and divided by E_s, the code's summation in the limit of thin sublayers with E_s as
+    the compression modulus. Depths from the ground surface (m). The layer under a column of
+    length l is H - l1 - l thick (H = 330 mm != l1 + l + 80 mm: the printed 80 mm underlying
+    layer does not fit under a 250 mm column, so the geometry of the model decides).
+    """
+    if layer_bottom_depth <= layer_top_depth:
+        return 0.0
+    z, w = gauss_nodes(layer_top_depth, layer_bottom_depth, nodes)
+    return float(np.sum(boussinesq_axis_stress(plate_pressure, plate_half_width, z) * w)) / soil_modulus
+
+
+def total_settlement(m, w1, w2, w3):
+    """w = m w1 + w2 + w3 (m), Eq 1."""
+    return m * w1 + w2 + w3
+
+
+def cyclic_ratio_from_control(settlement_after_last_cycle, settlement_at_first_peak):
+    """m from the control case A (-): settlement after the last cycle over that at the first peak.
+
+    The paper calls m 'the ratio of cyclic displacement' and never gives a number; the
+    first-peak settlement is the static response to the peak load, the last one the cyclic.
+    """
+    if settlement_at_first_peak <= 0:
+        raise ValueError("settlement at the first load peak must be > 0, got %r" % settlement_at_first_peak)
+    return settlement_after_last_cycle / settlement_at_first_peak
+
+
+def cyclic_ratio_fit(w1, w_rest, w_target):
+    """Least-squares m of Eq 1 over several cases: minimise sum (m w1 + w2 + w3 - w_target)^2.
+
+    w1, w_rest (= w2 + w3) and w_target are arrays over the cases (m); returns m (-). This is a
+    fit, to be reported as one.
+    """
+    w1, w_rest, w_target = (np.asarray(v, float) for v in (w1, w_rest, w_target))
+    denom = float(np.sum(w1 ** 2))
+    if denom <= 0:
+        raise ValueError("cannot fit m: every w1 is zero")
+    return float(np.sum(w1 * (w_target - w_rest)) / denom)
+
+
+def column_head_settlements(unit, segments=200):
+    """Both routes for one pile-soil unit: dict of w12 at the head (m) and diagnostics."""
+    num = solve_compatibility(unit, segments)
+    prof, p1 = closed_form_profile(unit)
+    return {
+        "w12_numeric_m": num.head_settlement,
+        "w11_numeric_m": num.soil_head_settlement,
+        "base_force_numeric_N": num.base_force,
+        "min_friction_numeric_Pa": float(np.min(num.friction)),
+        "w12_closed_m": column_settlement(unit, prof, 0.0),
+        "w11_closed_m": soil_settlement(unit, prof, 0.0),
+        "base_force_closed_N": prof.base_force,
+        "bulging_zone_base_force_closed_N": p1,
+        "head_stress_mismatch_closed": head_stress_mismatch(unit),
+    }
