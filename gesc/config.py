@@ -63,12 +63,19 @@ def _key(path):
     return ".".join(str(p) for p in path) if path else "<top level>"
 
 
-def schema_errors(config):
+# A stage's config file may leave out the sections the stage does not depend on (the DEM's
+# leaves out `theory`, so that a theory change does not touch the DEM's input).
+OPTIONAL_FOR_STAGES = ("theory",)
+
+
+def schema_errors(config, stage_optional=()):
     """Schema violations of ``config`` as 'key = value: reason' strings."""
     import jsonschema
 
-    validator_cls = jsonschema.validators.validator_for(load_schema())
-    validator = validator_cls(load_schema())
+    schema = load_schema()
+    if stage_optional:
+        schema = dict(schema, required=[k for k in schema["required"] if k not in stage_optional])
+    validator = jsonschema.validators.validator_for(schema)(schema)
     problems = []
     for err in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
         leaf = _best_leaf(err)
@@ -210,7 +217,7 @@ def cross_field_errors(config, eff):
     cands = eff["dem"]["steps_per_cycle_candidates"]
     if list(cands) != sorted(set(cands)):
         problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
-    mode = eff["theory"]["cyclic_ratio_m"]
+    mode = eff.get("theory", {}).get("cyclic_ratio_m")
     if mode == "from_control" and not any(c.get("column_radius_mm") is None for c in eff["cases"].values()):
         problems.append("config key `theory.cyclic_ratio_m` = 'from_control': needs a control case"
                         " (column_radius_mm: null) among `cases`")
@@ -227,16 +234,19 @@ def cross_field_errors(config, eff):
 def validate_config(config, scale=None):
     """Validate a raw config (schema, then cross-field checks); return the effective config.
 
+    A config without a `theory` section is a stage config (the DEM's) and is accepted as such.
+
     Raises :class:`ConfigError` listing every problem before any job starts.
     """
-    problems = schema_errors(config)
+    optional = tuple(k for k in OPTIONAL_FOR_STAGES if k not in config)
+    problems = schema_errors(config, optional)
     if problems:
         raise ConfigError(problems)
     scale = scale or config["scale"]
     if scale not in config["scales"]:
         raise ConfigError(["config key `scale` = %r: must be one of %s" % (scale, scale_names(config))])
     eff = effective_config(config, scale)
-    problems = schema_errors(dict(eff, scales=config["scales"]))
+    problems = schema_errors(dict(eff, scales=config["scales"]), optional)
     problems += cross_field_errors(config, eff)
     if problems:
         raise ConfigError(problems)

@@ -1,0 +1,204 @@
+"""An encased stone column in the sand packing: sand removed, encasement chain, aggregate grown in.
+
+Paper §2.1: 'the soil particles at the position of the encased stone columns are deleted, and
+the wrapping material and aggregate particles are generated at the same position'. Deleting
+grains and dropping aggregate in leaves voids that collapse slowly and fake settlement, so the
+aggregate is placed as a loose cloud at 60 % of its radii and grown back to full size while
+the sand and the chain are held still; the whole model is then released and equilibrated.
+
+Encasement (plane model of a geotextile tube): a chain of equal discs on each side of the
+column, bonded only to its neighbours in the chain (``CohFrictPhys``: normal and shear bond
+strength, moment stiffness). Mapping to the geotextile: a bond of normal stiffness k_n between
+chain particles at spacing s = 2 r_g, in a model of out-of-plane thickness t, stretches like a
+sheet of tensile stiffness J = k_n s / t, so k_n = J t / (2 r_g); ``Ip2_CohFrictMat_CohFrictMat_
+CohFrictPhys`` gives k_n = E r_g for equal discs, hence E = J t / (2 r_g^2). The bond strength is
+the sheet's T_ult over the thickness: normal adhesion T_ult t (N), shear adhesion S t.
+YADE 2023.02a's cohesive law has a moment stiffness (alphaKr) but no moment capacity: the bonds
+resist bending elastically and never fail in bending, unlike PFC's parallel bond.
+"""
+import math
+
+from yade import *  # noqa: F401,F403
+from yade import pack, utils
+
+import dem2d
+
+SHRINK = 0.6
+GROWTH_STAGES = 15
+STEPS_PER_STAGE = 200
+AGGREGATE_AREA_FRACTION = 0.82   # grown frictionless to a jammed state inside the bag
+RELAX_STEPS = 1500
+
+
+def column_centres(cfg):
+    """x of every column centre (m): a row centred under the plate at the configured spacing."""
+    mm = 1e-3
+    n = cfg["columns"]["count_under_plate"]
+    s = cfg["columns"]["spacing_mm"] * mm
+    xm = 0.5 * cfg["model"]["width_mm"] * mm
+    return [xm + (k - 0.5 * (n - 1)) * s for k in range(n)]
+
+
+def column_extent(cfg, case):
+    """(y_bottom, y_top) of the column (m): from the cushion's base down by its length."""
+    mm = 1e-3
+    top = (cfg["model"]["height_mm"] - cfg["model"]["cushion_thickness_mm"]) * mm
+    return top - case["column_length_mm"] * mm, top
+
+
+def encasement_material(cfg):
+    mm = 1e-3
+    enc, p, t = cfg["materials"]["encasement"], cfg["packing"], cfg["model"]["out_of_plane_thickness_mm"] * mm
+    rg = p["encasement_radius_mm"] * mm
+    kn = enc["tensile_stiffness_kN_per_m"] * 1e3 * t / (2 * rg)
+    mat = CohFrictMat(label="encasement", density=enc["density_kg_m3"], young=kn / rg,
+                      poisson=1.0 / enc["printed_stiffness_ratio"] if enc.get("printed_stiffness_ratio") else 1.0,
+                      frictionAngle=math.radians(enc["contact_friction_deg"]), isCohesive=True,
+                      momentRotationLaw=True, alphaKr=enc["bending_stiffness_factor"], alphaKtw=0.0,
+                      normalCohesion=1e30, shearCohesion=1e30, fragile=True)
+    return O.materials.append(mat), kn
+
+
+def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius):
+    """Make room for a column: the sand inside the rectangle goes, the sand across its edge shrinks.
+
+    A disc whose centre lies inside is erased. A disc that only reaches across the edge is
+    shrunk until it touches the edge, and erased if that leaves it smaller than ``min_radius``:
+    erasing every disc that touches the rectangle would leave voids of up to a grain's
+    diameter around the column, into which the aggregate leaks. Returns the erased ids.
+    """
+    gone = []
+    for i in list(sand_ids):
+        b = O.bodies[i]
+        if b is None:
+            continue
+        x, y, r = b.state.pos[0], b.state.pos[1], b.shape.radius
+        if not (x + r > x_lo and x - r < x_hi and y + r > y_lo and y - r < y_hi):
+            continue
+        inside = x_lo <= x <= x_hi and y_lo <= y <= y_hi
+        # distance from the centre to the rectangle
+        dx = max(x_lo - x, 0.0, x - x_hi)
+        dy = max(y_lo - y, 0.0, y - y_hi)
+        dist = math.hypot(dx, dy)
+        if inside or dist < min_radius:
+            O.bodies.erase(i)
+            gone.append(i)
+        else:
+            b.shape.radius = dist
+    return gone
+
+
+def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness, mass_scale):
+    """A closed loop of touching chain discs around the column, walked counter-clockwise.
+
+    Returns [(side, [ids])] for the sides 'left', 'bottom', 'right', 'top', in loop order
+    (the corner discs belong to the side that reaches them first). Closing the bag at the
+    bottom and the top is a deviation from a tube open at both ends: at the reduced scales the
+    sand is coarser than the aggregate, whose grains would otherwise percolate into the sand's
+    pores instead of forming a column.
+    """
+    x0, x1 = xc - r - rg, xc + r + rg          # centre lines of the side chains
+    y0, y1 = y_lo - rg, y_hi + rg              # centre lines of the bottom and top rows
+    def run(a, b, n):
+        return [(a[0] + (b[0] - a[0]) * k / n, a[1] + (b[1] - a[1]) * k / n) for k in range(n)]
+    nx = max(1, int(round((x1 - x0) / (2 * rg))))
+    ny = max(1, int(round((y1 - y0) / (2 * rg))))
+    edges = [("left", (x0, y1), (x0, y0), ny), ("bottom", (x0, y0), (x1, y0), nx),
+             ("right", (x1, y0), (x1, y1), ny), ("top", (x1, y1), (x0, y1), nx)]
+    chains = []
+    for side, a, b, n in edges:
+        ids = []
+        for x, y in run(a, b, n):
+            body = utils.sphere((x, y, 0), rg, material=mat_id)
+            body.state.blockedDOFs = dem2d.BLOCKED_2D
+            ids.append(O.bodies.append(body))
+            dem2d.set_disc_mass(O.bodies[ids[-1]], density * mass_scale, thickness)
+        chains.append((side, ids))
+    return chains
+
+
+def fill_aggregate(xc, r, y_lo, y_hi, cfg, mat_id, seed):
+    """A loose seeded cloud of aggregate discs at 60 % of their radii inside the column."""
+    mm = 1e-3
+    p = cfg["packing"]
+    amin, amax = p["aggregate_radius_min_mm"] * mm, p["aggregate_radius_max_mm"] * mm
+    mean_area = math.pi * (amin ** 2 + amin * amax + amax ** 2) / 3.0
+    n = int(AGGREGATE_AREA_FRACTION * 2 * r * (y_hi - y_lo) / mean_area)
+    sp = pack.SpherePack()
+    sp.makeCloud((xc - r, y_lo, 0), (xc + r, y_hi, 0), rMean=SHRINK * 0.5 * (amin + amax),
+                 rRelFuzz=(amax - amin) / (amax + amin), num=n, seed=seed)
+    ids = sp.toSimulation(material=mat_id)
+    for i in ids:
+        O.bodies[i].state.blockedDOFs = dem2d.BLOCKED_2D
+    return ids
+
+
+def grow_aggregate(aggregate_ids, density, thickness):
+    """Grow the aggregate back to full size under gravity with everything else held still, frictionless.
+
+    The rest is held by blocking all its degrees of freedom, not by making it non-dynamic: the
+    collider does not enlarge the bounds of non-dynamic bodies, and contacts with them would be
+    missed once they move again.
+    """
+    agg = set(aggregate_ids)
+    held = [b for b in O.bodies if b.dynamic and b.id not in agg]
+    for b in held:
+        b.state.blockedDOFs = "xyzXYZ"
+        b.state.vel = (0, 0, 0)
+    grow = (1.0 / SHRINK) ** (1.0 / GROWTH_STAGES)
+    for _ in range(GROWTH_STAGES):
+        for i in agg:
+            b = O.bodies[i]
+            b.shape.radius *= grow
+            dem2d.set_disc_mass(b, density, thickness)
+        dem2d.refresh_contacts()
+        O.run(STEPS_PER_STAGE, True)
+    O.run(RELAX_STEPS, True)      # let the grown aggregate come to rest before the rest is released
+    # take back the overlap the growth pressed in, so that the release does not blow the bag up
+    overlap = _mean_overlap_ratio(agg)
+    for i in agg:
+        b = O.bodies[i]
+        b.shape.radius *= 1.0 - overlap
+        dem2d.set_disc_mass(b, density, thickness)
+    dem2d.refresh_contacts()
+    O.run(STEPS_PER_STAGE, True)
+    for b in held:
+        b.state.blockedDOFs = dem2d.BLOCKED_2D
+        b.state.vel = (0, 0, 0)
+
+
+def _mean_overlap_ratio(ids):
+    """Mean penetration depth / radius over the contacts that involve the given discs."""
+    total, n = 0.0, 0
+    for i in O.interactions:
+        if i.isReal and (i.id1 in ids or i.id2 in ids) and hasattr(i.geom, "penetrationDepth"):
+            total += i.geom.penetrationDepth / min(O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius)
+            n += 1
+    return total / n if n else 0.0
+
+
+def bond_chain(loops, cfg):
+    """Bond each chain disc to its two neighbours in its closed loop only; returns the bonded pairs.
+
+    ``loops`` is a list of id lists, each one closed loop in order.
+    """
+    mm = 1e-3
+    enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * mm
+    pairs = []
+    for ids in loops:
+        for a, b in zip(ids, ids[1:] + ids[:1]):
+            # touching neighbours may already be in contact (a frictional CohFrictPhys)
+            if not (O.interactions.has(a, b) and O.interactions[a, b].isReal):
+                if O.interactions.has(a, b):
+                    O.interactions.erase(a, b)
+                utils.createInteraction(a, b)
+            O.interactions[a, b].phys.initCohesion = True
+            pairs.append((a, b))
+    O.run(1, True)   # the cohesive law initialises the bonds at their current geometry
+    normal = enc["tensile_strength_kN_per_m"] * 1e3 * t
+    shear = enc["shear_strength_kN_per_m"] * 1e3 * t
+    for a, b in pairs:
+        ph = O.interactions[a, b].phys
+        ph.normalAdhesion = normal
+        ph.shearAdhesion = shear
+    return pairs

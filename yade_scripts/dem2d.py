@@ -1,0 +1,118 @@
+"""Plane (2D-constrained) DEM building blocks for Debian's YADE 2023.02a.
+
+Spheres with centres at z = 0 and ``blockedDOFs='zXY'`` move in x, y and spin about z. YADE's
+masses are 3D: for a plane model of out-of-plane thickness t every disc gets
+m = rho pi r^2 t and the inertia of a disc, 1/2 m r^2 (about z), so that self-weight, plate
+load and time step are in proportion.
+
+Contacts: sand and aggregate use the linear law (``Law2_ScGeom_FrictPhys_CundallStrack``) with
+radius-independent normal and shear stiffnesses (PFC's linear model), set per pair of
+materials with ``MatchMaker``. The encasement chain uses ``CohFrictMat``; pairs of a chain
+particle with sand or aggregate fall to the linear law (CohFrictMat derives from FrictMat).
+"""
+import math
+import sys
+
+from yade import *  # noqa: F401,F403  (O, engines, materials, utils)
+from yade import utils
+from yade.minieigenHP import Vector3
+
+BLOCKED_2D = "zXY"
+
+
+def set_disc_mass(body, density, thickness):
+    """Mass and inertia of a disc of the body's radius and out-of-plane ``thickness`` (SI)."""
+    r = body.shape.radius
+    m = density * math.pi * r * r * thickness
+    body.state.mass = m
+    inertia = 0.5 * m * r * r
+    body.state.inertia = Vector3(inertia, inertia, inertia)
+
+
+def make_frict_material(label, density, friction_deg, young=1.0e7, poisson=0.5):
+    """A FrictMat; young/poisson only matter where no MatchMaker value is set."""
+    mat = FrictMat(label=label, density=density, frictionAngle=math.radians(friction_deg),
+                   young=young, poisson=poisson)
+    return O.materials.append(mat)
+
+
+def make_box(center, half_size, mat_id, fixed=True):
+    return O.bodies.append(utils.box(center=center, extents=half_size, fixed=fixed, material=mat_id, wire=True))
+
+
+def stiffness_matchmakers(pairs, default_kn, default_ks):
+    """MatchMaker kn and ks keyed by material ids: pairs is [(id1, id2, kn, ks), ...]."""
+    kn = MatchMaker(matches=[(a, b, k) for a, b, k, _ in pairs], algo="val", val=default_kn)
+    ks = MatchMaker(matches=[(a, b, s) for a, b, _, s in pairs], algo="val", val=default_ks)
+    return kn, ks
+
+
+def engines(kn, ks, damping, gravity, timestep_safety, extra_before_newton=(), verlet=-0.5, target_interval=100):
+    """The engine list of every run: collider, contact loop, time stepper, integrator.
+
+    ``InsertionSortCollider(targetInterv=0)`` with a small negative verletDist (a fraction of the
+    smallest radius) keeps the collider from rerunning every few steps; ScGeom6D without
+    rotation updates is enough for the incremental cohesive law with no twist.
+    """
+    return [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()], verletDist=verlet, targetInterv=target_interval,
+                              label="collider"),
+        InteractionLoop(
+            [Ig2_Sphere_Sphere_ScGeom6D(updateRotations=False), Ig2_Box_Sphere_ScGeom6D()],
+            [Ip2_FrictMat_FrictMat_FrictPhys(kn=kn, ks=ks, label="ip2frict"),
+             Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=False, setCohesionOnNewContacts=False,
+                                                      label="ip2coh")],
+            [Law2_ScGeom_FrictPhys_CundallStrack(),
+             Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True, always_use_moment_law=False,
+                                                       label="law2coh")],
+            label="interactionLoop"),
+        GlobalStiffnessTimeStepper(active=True, timeStepUpdateInterval=1, timestepSafetyCoefficient=timestep_safety,
+                                   defaultDt=1e-6, label="timestepper"),
+    ] + list(extra_before_newton) + [
+        NewtonIntegrator(damping=damping, gravity=(0, -gravity, 0), label="newton"),
+    ]
+
+
+def refresh_contacts():
+    """Make the collider recompute every bound at the next step.
+
+    The collider reruns when a body has moved past its bound's sweep margin; a radius
+    changed in place (particle growth) is not motion, so its new contacts would be missed
+    without a forced run.
+    """
+    O.engines[[e.label for e in O.engines].index("collider")].doSort = True
+
+
+def freeze_timestep(steps=60):
+    """Let the time stepper adapt for ``steps`` steps (it raises dt by ~5 % per update), then freeze."""
+    O.engines[[e.label for e in O.engines].index("timestepper")].active = True
+    O.run(steps, True)
+    O.engines[[e.label for e in O.engines].index("timestepper")].active = False
+    return O.dt
+
+
+def log(msg):
+    """Progress goes to stderr (stdout carries YADE's banner); Snakemake's log collects both."""
+    sys.stderr.write(msg.rstrip() + "\n")
+    sys.stderr.flush()
+
+
+def packing_state():
+    """(mean coordination of the discs, largest overlap / radius, largest disc speed m/s)."""
+    n_disc = 0
+    vmax = 0.0
+    for b in O.bodies:
+        if b.shape.__class__.__name__ == "Sphere":
+            n_disc += 1
+            vmax = max(vmax, b.state.vel.norm())
+    contacts, worst = 0, 0.0
+    for i in O.interactions:
+        if not i.isReal:
+            continue
+        b1, b2 = O.bodies[i.id1], O.bodies[i.id2]
+        if b1.shape.__class__.__name__ != "Sphere" or b2.shape.__class__.__name__ != "Sphere":
+            continue
+        contacts += 1
+        worst = max(worst, i.geom.penetrationDepth / min(b1.shape.radius, b2.shape.radius))
+    return 2.0 * contacts / max(1, n_disc), worst, vmax

@@ -1,0 +1,488 @@
+"""One case of the study: the plane GESC foundation under a half-sine cyclic plate load (paper §2).
+
+    yade -n -x -j1 yade_scripts/foundation.py --case D --scale quick --out results/quick/dem/D/seed1 \
+        [--config FILE] [--seed 1] [--packing FILE] [--steps-per-cycle N | --steps-file FILE] \
+        [--cycles N] [--resume] [--bare]
+    yade-batch yade_scripts/cases.table yade_scripts/foundation.py      (one job per table row)
+
+Stages: load the cached sand packing -> insert the columns (sand removed, encasement chain,
+aggregate grown in) -> equilibrate under gravity -> place the rigid plate -> check that the
+plate does not drift under zero load -> freeze the time step -> apply the half-sine force in
+C++ (``InterpolatingDirectedForceEngine``) cycle by cycle, recording at the load peak and at
+the end of each cycle, with checkpoints every ``dem.checkpoint_every_cycles``.
+
+The paper's 1 Hz is not simulated in physical time (1500 s at a time step of microseconds):
+each cycle is applied quasi-statically in ``steps_per_cycle`` steps, a number found by the
+step calibration (``--calibrate-steps``), not guessed.
+"""
+import json
+import math
+import os
+import sys
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
+for p in (REPO, os.path.join(REPO, "yade_scripts")):
+    if p not in sys.path:
+        sys.path.insert(0, p)
+
+import yade  # noqa: E402
+from yade import *  # noqa: E402,F401,F403
+from yade import pack, utils  # noqa: E402
+
+import column as col  # noqa: E402
+import dem2d  # noqa: E402
+import recorders as rec  # noqa: E402
+from gesc.config import ConfigError, load_config  # noqa: E402
+
+MM = 1e-3
+FORCE_TABLE_POINTS = 64
+FINE_CHUNKS = 32
+CALIBRATION_CYCLES = 3
+CALIBRATION_TOLERANCE = 0.05
+
+
+# ----------------------------------------------------------------------------- arguments
+def parse(argv):
+    import argparse
+    ap = argparse.ArgumentParser(prog="foundation.py", description=__doc__.split("\n")[0])
+    ap.add_argument("--config", default=None, help="config file (default: the repository's config.yaml)")
+    ap.add_argument("--scale", default=None)
+    ap.add_argument("--case", default=None)
+    ap.add_argument("--seed", type=int, default=None)
+    ap.add_argument("--packing", default=None, help="packing file (default: results/<scale>/packing/seed<k>.txt)")
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--steps-per-cycle", type=int, default=None)
+    ap.add_argument("--steps-file", default=None, help="JSON with steps_per_cycle (the step calibration)")
+    ap.add_argument("--cycles", type=int, default=None, help="override load.cycles")
+    ap.add_argument("--resume", action="store_true", help="continue from the last checkpoint in --out")
+    ap.add_argument("--bare", action="store_true", help="no recorders (benchmark baseline)")
+    ap.add_argument("--calibrate-steps", action="store_true",
+                    help="find the smallest steps per cycle within 5 %% of twice as many; write --out/steps.json")
+    ap.add_argument("--stop-after-cycle", type=int, default=None, help="exit after this cycle (tests of resume)")
+    args = ap.parse_args(argv)
+    if os.environ.get("PARAM_TABLE"):        # run by yade-batch: the table row sets the parameters
+        from yade import params
+        utils.readParamsFromTable(case="D", scale="smoke", seed=1, out="", noTableOk=True)
+        t = params.table
+        args.case, args.scale, args.seed = t.case, t.scale, int(t.seed)
+        args.out = t.out or os.path.join(REPO, "results", t.scale, "batch", "%s_seed%d" % (t.case, int(t.seed)))
+    if not args.case or not args.out:
+        ap.error("--case and --out are required")
+    return args
+
+
+def steps_per_cycle(cfg, args):
+    if args.steps_per_cycle:
+        return args.steps_per_cycle
+    if args.steps_file:
+        with open(args.steps_file) as fh:
+            return int(json.load(fh)["steps_per_cycle"])
+    return int(cfg["dem"]["steps_per_cycle"])
+
+
+def check_inputs(cfg, args, steps):
+    """Refuse bad run parameters before building anything, naming the parameter."""
+    problems = []
+    if args.case not in cfg["cases"]:
+        problems.append("--case %r: must be one of %s" % (args.case, sorted(cfg["cases"])))
+    if args.seed is not None and args.seed < 0:
+        problems.append("--seed %r: must be >= 0" % args.seed)
+    if steps < 20 or steps % 2:
+        problems.append("steps per cycle %r: must be an even number >= 20" % steps)
+    if args.cycles is not None and args.cycles < 1:
+        problems.append("--cycles %r: must be >= 1" % args.cycles)
+    if problems:
+        raise ConfigError(problems)
+
+
+# ----------------------------------------------------------------------------- scene
+class Scene:
+    """Ids and geometry that live in Python; saved into O.tags for resumes."""
+
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+    def to_json(self):
+        return json.dumps(self.__dict__)
+
+    @classmethod
+    def from_json(cls, text):
+        return cls(**json.loads(text))
+
+
+def materials(cfg):
+    m = cfg["materials"]
+    ids = {
+        "sand": dem2d.make_frict_material("sand", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
+        # the aggregate starts frictionless while it is grown into the column
+        "aggregate": dem2d.make_frict_material("aggregate", m["aggregate"]["density_kg_m3"], 0.0),
+        "wall": dem2d.make_frict_material("wall", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
+        "plate": dem2d.make_frict_material("plate", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
+    }
+    ids["encasement"], bond_kn = col.encasement_material(cfg)
+    kn_s = m["sand"]["contact_normal_stiffness_N_per_m"]
+    kn_a = m["aggregate"]["contact_normal_stiffness_N_per_m"]
+    ks_s, ks_a = kn_s * m["sand"]["contact_stiffness_ratio"], kn_a * m["aggregate"]["contact_stiffness_ratio"]
+    series = lambda a, b: 2 * a * b / (a + b)
+    pairs = [
+        (ids["aggregate"], ids["aggregate"], kn_a, ks_a),
+        (ids["sand"], ids["aggregate"], series(kn_s, kn_a), series(ks_s, ks_a)),
+        (ids["encasement"], ids["aggregate"], kn_a, ks_a),
+        (ids["wall"], ids["aggregate"], kn_a, ks_a),
+        (ids["plate"], ids["aggregate"], kn_a, ks_a),
+    ]
+    return ids, dem2d.stiffness_matchmakers(pairs, kn_s, ks_s), bond_kn
+
+
+def build(cfg, case_name, packing_file, seed):
+    """Build and equilibrate the scene of one case; returns a :class:`Scene`."""
+    t_start = time.time()
+    m, d, p = cfg["model"], cfg["dem"], cfg["packing"]
+    mats = cfg["materials"]
+    W, H, t = m["width_mm"] * MM, m["height_mm"] * MM, m["out_of_plane_thickness_mm"] * MM
+    D, tp = cfg["plate"]["width_mm"] * MM, cfg["plate"]["thickness_mm"] * MM
+    O.reset()
+    mat, (kn, ks), bond_kn = materials(cfg)
+    O.engines = dem2d.engines(kn, ks, d["local_damping"], m["gravity_m_per_s2"], d["timestep_safety"])
+    O.dt = 1e-7
+    sp = pack.SpherePack()
+    sp.load(packing_file)
+    sand = list(sp.toSimulation(material=mat["sand"]))
+    for i in sand:
+        O.bodies[i].state.blockedDOFs = dem2d.BLOCKED_2D
+        dem2d.set_disc_mass(O.bodies[i], mats["sand"]["density_kg_m3"], t)
+    rmax = max(r for _, r in sp)
+    thick, half_z = 10 * rmax, 2 * rmax
+    dem2d.make_box((W / 2, -thick / 2, 0), (W / 2 + thick, thick / 2, half_z), mat["wall"])
+    dem2d.make_box((-thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["wall"])
+    dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["wall"])
+
+    case = cfg["cases"][case_name]
+    chains, pairs, aggregate, xs, radius = [], [], [], [], None
+    if case["column_radius_mm"] is not None:
+        radius = case["column_radius_mm"] * MM
+        rg = p["encasement_radius_mm"] * MM
+        y_lo, y_hi = col.column_extent(cfg, case)
+        xs = col.column_centres(cfg)
+        for k, xc in enumerate(xs):
+            col.clear_sand(xc - radius - 2 * rg, xc + radius + 2 * rg, y_lo - 2 * rg, y_hi + 2 * rg, sand,
+                           0.5 * p["sand_radius_min_mm"] * MM)
+            loop = col.build_chain(xc, radius, y_lo, y_hi, rg, mat["encasement"], mats["encasement"]["density_kg_m3"],
+                                   t, d["encasement_mass_scale"])
+            chains += [(k, side, ids) for side, ids in loop]
+            aggregate += list(col.fill_aggregate(xc, radius, y_lo, y_hi, cfg, mat["aggregate"], seed * 1000 + k))
+        col.grow_aggregate(aggregate, mats["aggregate"]["density_kg_m3"], t)
+        _stage("aggregate grown")
+        phi = math.radians(mats["aggregate"]["contact_friction_deg"])
+        O.materials[mat["aggregate"]].frictionAngle = phi
+        agg = set(aggregate)
+        for inter in O.interactions:
+            if inter.id1 in agg or inter.id2 in agg:
+                other = inter.id2 if inter.id1 in agg else inter.id1
+                phi_o = O.bodies[other].material.frictionAngle
+                inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
+        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
+        pairs = col.bond_chain(loops, cfg)
+        _stage("chain bonded")
+    sand = [i for i in sand if O.bodies[i] is not None]
+    settle(d["settle_steps"])
+    _stage("settled")
+
+    # the rigid plate on the surface, free only vertically
+    xm = W / 2
+    top = max(O.bodies[i].state.pos[1] + O.bodies[i].shape.radius for i in sand
+              if abs(O.bodies[i].state.pos[0] - xm) < D / 2)
+    plate = O.bodies.append(utils.box(center=(xm, top + tp / 2, 0), extents=(D / 2, tp / 2, half_z), fixed=False,
+                                      material=mat["plate"], wire=True))
+    pb = O.bodies[plate]
+    pb.state.blockedDOFs = "xzXYZ"
+    pb.state.mass = cfg["plate"]["mass_kg"]
+    settle(max(200, d["settle_steps"] // 2))
+    _stage("plate placed")
+
+    # zero-load drift: a column built with voids keeps sinking under the plate's weight alone
+    window = max(500, d["settle_steps"] // 4)
+    limit = d["zero_load_drift_limit_mm"] * MM
+    drift = None
+    for attempt in range(6):
+        y0 = pb.state.pos[1]
+        O.run(window, True)
+        drift = y0 - pb.state.pos[1]
+        if abs(drift) < limit:
+            break
+    dt = dem2d.freeze_timestep()
+    return Scene(case=case_name, seed=seed, plate=plate, sand=sand, aggregate=aggregate, chains=chains, pairs=pairs,
+                 column_x=xs, column_radius=radius, plate_x=xm, y_ref=pb.state.pos[1], dt=dt,
+                 zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
+                 build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
+                 load_start_iter=None, load_start_time=None, loading_wall_s=0.0, resumed_from=[])
+
+
+def settle(min_steps, limit=0.01, chunk=500, max_factor=20):
+    """Run at least ``min_steps`` and until the unbalanced force falls below ``limit``."""
+    O.run(min_steps, True)
+    done = min_steps
+    while utils.unbalancedForce() > limit and done < max_factor * min_steps:
+        O.run(chunk, True)
+        done += chunk
+    return done
+
+
+def _stage(what):
+    z, worst, vmax = dem2d.packing_state()
+    dem2d.log("build: %-16s step %7d  coordination %.2f  max overlap/r %.3f  max speed %.3g m/s  dt %.3g s"
+              % (what, O.iter, z, worst, vmax, O.dt))
+
+
+def reference_radius(cfg):
+    """Footprint radius for the control case's stresses: the largest column of the study."""
+    radii = [c["column_radius_mm"] for c in cfg["cases"].values() if c["column_radius_mm"] is not None]
+    return max(radii) * MM if radii else 0.0
+
+
+# ----------------------------------------------------------------------------- loading
+def install_load(cfg, scene, steps):
+    """Half-sine plate force, one hump per cycle, in C++: F = F_peak sin(pi * phase)."""
+    period = steps * O.dt
+    t0 = O.time
+    times = [t0 + period * k / FORCE_TABLE_POINTS for k in range(FORCE_TABLE_POINTS + 1)]
+    mags = [cfg["load"]["peak_load_N"] * math.sin(math.pi * k / FORCE_TABLE_POINTS)
+            for k in range(FORCE_TABLE_POINTS + 1)]
+    eng = InterpolatingDirectedForceEngine(ids=[scene.plate], times=times, magnitudes=mags, direction=(0, -1, 0),
+                                           wrap=True, label="plateLoad")
+    O.engines = O.engines[:-1] + [eng] + [O.engines[-1]]
+    scene.load_start_iter, scene.load_start_time = O.iter, t0
+
+
+def settlement_mm(scene):
+    return (scene.y_ref - O.bodies[scene.plate].state.pos[1]) / MM
+
+
+def applied_force():
+    for e in O.engines:
+        if e.label == "plateLoad":
+            return abs(e.force[1])
+    return 0.0
+
+
+def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
+    """Apply cycles scene.cycle+1 .. n_cycles, recording and checkpointing."""
+    d, m = cfg["dem"], cfg["model"]
+    t = m["out_of_plane_thickness_mm"] * MM
+    D = cfg["plate"]["width_mm"] * MM
+    y_h = (m["height_mm"] - m["cushion_thickness_mm"]) * MM
+    radius = scene.column_radius or reference_radius(cfg)
+    xs = scene.column_x or ([scene.plate_x] if radius else [])
+    fine = set(d["fine_record_cycles"])
+    half = steps // 2
+    if not bare:
+        history = rec.CsvLog(os.path.join(out, "history.csv"), rec.HISTORY_COLUMNS)
+        fine_log = rec.CsvLog(os.path.join(out, "fine.csv"), rec.FINE_COLUMNS)
+        enc_log = rec.CsvLog(os.path.join(out, "encasement.csv"), rec.ENCASEMENT_COLUMNS)
+        for log_ in (history, fine_log, enc_log):
+            log_.truncate_after_cycle(scene.cycle)
+        if scene.cycle == 0:
+            enc_log.append(rec.encasement_rows(0, scene.chains))
+    t_wall = time.time()
+    first = scene.cycle + 1
+    it0 = O.iter
+    for k in range(first, n_cycles + 1):
+        if bare:
+            O.run(steps, True)
+            scene.cycle = k
+            continue
+        if k in fine:
+            rows, done_steps = [], 0
+            marks = sorted(set([int(round(steps * j / FINE_CHUNKS)) for j in range(1, FINE_CHUNKS + 1)] + [half]))
+            for mark in marks:
+                O.run(mark - done_steps, True)
+                done_steps = mark
+                rows.append({"cycle": k, "step_in_cycle": mark, "phase": mark / steps,
+                             "plate_force_N": applied_force(), "settlement_mm": settlement_mm(scene)})
+                if mark == half:
+                    peak = _peak(scene, y_h, xs, radius, D, t)
+            fine_log.append(rows)
+        else:
+            O.run(half, True)
+            peak = _peak(scene, y_h, xs, radius, D, t)
+            O.run(steps - half, True)
+        broken, _ = rec.bond_state(scene.pairs)
+        scene.cycle = k
+        elapsed = scene.loading_wall_s + time.time() - t_wall
+        history.append([dict(peak, cycle=k, settlement_residual_mm=settlement_mm(scene), broken_bonds=broken,
+                             elapsed_s=elapsed)])
+        done = k - first + 1
+        rate = (O.iter - it0) / max(1e-9, time.time() - t_wall)
+        eta = (n_cycles - k) * steps / max(rate, 1e-9)
+        dem2d.log("cycle %d of %d  settlement %.3f mm  n %.2f  elapsed %.0f s  ETA %.0f s  %.0f steps/s" % (
+            k, n_cycles, peak["settlement_peak_mm"], peak["stress_ratio"], elapsed, eta, rate))
+        if k % d["checkpoint_every_cycles"] == 0 or k == n_cycles:
+            enc_log.append(rec.encasement_rows(k, scene.chains))
+            if d.get("vtk"):
+                _vtk(out, k)
+        if k % d["checkpoint_every_cycles"] == 0 and k < n_cycles:
+            scene.loading_wall_s = elapsed
+            checkpoint(scene, out)
+        if stop_after is not None and k >= stop_after:
+            scene.loading_wall_s = elapsed
+            checkpoint(scene, out)
+            dem2d.log("stopping after cycle %d as asked (--stop-after-cycle)" % k)
+            return False
+    scene.loading_wall_s += time.time() - t_wall
+    return True
+
+
+def _peak(scene, y_h, xs, radius, D, t):
+    sc, ss = rec.horizon_stresses(y_h, xs, radius, scene.plate_x, D, t) if radius else (float("nan"), float("nan"))
+    return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
+            "pile_stress_kPa": sc / 1e3, "soil_stress_kPa": ss / 1e3,
+            "stress_ratio": sc / ss if ss and ss > 0 else float("nan")}
+
+
+def _vtk(out, k):
+    from yade import export
+    os.makedirs(os.path.join(out, "vtk"), exist_ok=True)
+    export.VTKExporter(os.path.join(out, "vtk", "cycle%05d" % k)).exportSpheres(what=dict(dispY="b.state.displ()[1]"))
+
+
+# ----------------------------------------------------------------------------- checkpoints
+def checkpoint(scene, out):
+    O.tags["gesc_scene"] = scene.to_json()
+    path = os.path.join(out, "checkpoint.yade.gz")
+    tmp = os.path.join(out, "checkpoint.tmp.yade.gz")
+    O.save(tmp)
+    os.replace(tmp, path)
+
+
+def resume(out):
+    path = os.path.join(out, "checkpoint.yade.gz")
+    if not os.path.exists(path):
+        return None
+    O.load(path)
+    scene = Scene.from_json(O.tags["gesc_scene"])
+    scene.resumed_from = list(scene.resumed_from) + [scene.cycle]
+    dem2d.log("resumed from the checkpoint after cycle %d" % scene.cycle)
+    return scene
+
+
+# ----------------------------------------------------------------------------- step calibration
+def calibrate_steps(cfg, scene, out):
+    """Smallest steps per cycle whose settlement after a few cycles is within 5 % of twice as many."""
+    cands = list(cfg["dem"]["steps_per_cycle_candidates"])
+    O.saveTmp("built")
+    results = {}
+    for steps in cands:
+        O.loadTmp("built")
+        s = Scene.from_json(scene.to_json())
+        install_load(cfg, s, steps)
+        peaks = []
+        for k in range(CALIBRATION_CYCLES):
+            O.run(steps // 2, True)
+            peaks.append(settlement_mm(s))
+            O.run(steps - steps // 2, True)
+        results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s)}
+        dem2d.log("step calibration: %d steps/cycle -> peak %.4f mm, residual %.4f mm" % (
+            steps, results[steps]["peak_mm"], results[steps]["residual_mm"]))
+    chosen = None
+    for a, b in zip(cands[:-1], cands[1:]):
+        if b != 2 * a:
+            continue
+        ref = results[b]["peak_mm"]
+        if ref > 0 and abs(results[a]["peak_mm"] - ref) / ref <= CALIBRATION_TOLERANCE:
+            chosen = a
+            break
+    converged = chosen is not None
+    if chosen is None:
+        chosen = cands[-1]
+    return {"steps_per_cycle": chosen, "converged": converged, "criterion": "peak settlement after %d cycles within"
+            " %g %% of the count twice as large" % (CALIBRATION_CYCLES, 100 * CALIBRATION_TOLERANCE),
+            "cycles": CALIBRATION_CYCLES, "case": scene.case, "results": {str(k): v for k, v in results.items()},
+            "dt_s": O.dt}
+
+
+# ----------------------------------------------------------------------------- main
+def write_json(path, data):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        json.dump(data, fh, indent=1, sort_keys=True)
+    os.replace(tmp, path)
+
+
+def main(argv):
+    args = parse(argv)
+    cfg = load_config(args.config, args.scale)
+    steps = steps_per_cycle(cfg, args)
+    check_inputs(cfg, args, steps)
+    seed = args.seed if args.seed is not None else cfg["seeds"][0]
+    n_cycles = args.cycles or cfg["load"]["cycles"]
+    packing_file = args.packing or os.path.join(REPO, "results", cfg["scale"], "packing", "seed%d.txt" % seed)
+    if not os.path.exists(packing_file):
+        raise SystemExit("packing file %s does not exist: build it with yade_scripts/packing.py" % packing_file)
+    out = args.out
+    os.makedirs(out, exist_ok=True)
+    if not args.resume:
+        for f in ("history.csv", "fine.csv", "encasement.csv", "run.json", "checkpoint.yade.gz"):
+            if os.path.exists(os.path.join(out, f)):
+                os.remove(os.path.join(out, f))
+    scene = resume(out) if args.resume else None
+    if scene is None:
+        scene = build(cfg, args.case, packing_file, seed)
+        dem2d.log("built case %s: %d sand, %d aggregate, %d chain discs, %d bonds, dt %.3g s, zero-load drift"
+                  " %.4f mm, %.1f s" % (scene.case, len(scene.sand), len(scene.aggregate),
+                                        sum(len(c[2]) for c in scene.chains), len(scene.pairs), scene.dt,
+                                        scene.zero_load_drift_mm, scene.build_wall_s))
+        if args.calibrate_steps:
+            write_json(os.path.join(out, "steps.json"), calibrate_steps(cfg, scene, out))
+            return
+        install_load(cfg, scene, steps)
+    finished = run_cycles(cfg, scene, steps, n_cycles, out, bare=args.bare, stop_after=args.stop_after_cycle)
+    if not finished:
+        return
+    broken, tension = rec.bond_state(scene.pairs)
+    loading_steps = O.iter - scene.load_start_iter
+    enc = cfg["materials"]["encasement"]
+    t = cfg["model"]["out_of_plane_thickness_mm"] * MM
+    chain_count = sum(len(c[2]) for c in scene.chains)
+    report = {
+        "complete": True, "case": scene.case, "scale": cfg["scale"], "seed": seed, "cycles": n_cycles,
+        "particles": {"sand": len(scene.sand), "aggregate": len(scene.aggregate), "encasement": chain_count,
+                      "total": len(scene.sand) + len(scene.aggregate) + chain_count},
+        "bonds": len(scene.pairs), "broken_bonds": broken, "max_bond_tension_N": tension,
+        "bond_strength_N": enc["tensile_strength_kN_per_m"] * 1e3 * t, "bond_kn_N_per_m": scene.bond_kn,
+        "interactions": len([i for i in O.interactions if i.isReal]),
+        "dt_s": O.dt, "steps_per_cycle": steps, "steps": O.iter, "loading_steps": loading_steps,
+        "build_wall_s": scene.build_wall_s, "loading_wall_s": scene.loading_wall_s,
+        "steps_per_s": loading_steps / max(scene.loading_wall_s, 1e-9),
+        "seconds_per_cycle": scene.loading_wall_s / max(1, n_cycles),
+        "zero_load_drift_mm": scene.zero_load_drift_mm, "zero_load_drift_ok": scene.drift_ok,
+        "threads": O.numThreads, "yade_version": yade.config.version, "bare": args.bare,
+        "resumed_from_cycles": scene.resumed_from, "final_settlement_mm": settlement_mm(scene),
+        "plate_y_mm": O.bodies[scene.plate].state.pos[1] / MM,
+        "max_particle_excursion_mm": _max_excursion(cfg),
+    }
+    write_json(os.path.join(out, "run.json"), report)
+    ck = os.path.join(out, "checkpoint.yade.gz")
+    if os.path.exists(ck):
+        os.remove(ck)
+    dem2d.log("case %s done: settlement %.3f mm after %d cycles, %.0f steps/s" % (
+        scene.case, report["final_settlement_mm"], n_cycles, report["steps_per_s"]))
+
+
+def _max_excursion(cfg):
+    """How far (mm) any disc lies outside the model box (0 when every disc is inside)."""
+    W = cfg["model"]["width_mm"] * MM
+    worst = 0.0
+    for b in O.bodies:
+        if b.shape.__class__.__name__ != "Sphere":
+            continue
+        x, y = b.state.pos[0], b.state.pos[1]
+        worst = max(worst, -x, x - W, -y)
+    return worst / MM
+
+
+try:
+    main(sys.argv[1:])
+except ConfigError as err:
+    sys.stderr.write(str(err) + "\n")
+    raise SystemExit(2)

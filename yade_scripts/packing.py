@@ -1,0 +1,136 @@
+"""Build the sand packing of one (scale, seed), once, for every case to start from.
+
+    yade -n -x -j1 yade_scripts/packing.py --config CFG --seed 1 --out results/quick/packing/seed1.txt
+
+Method (found by experiment to reach a dense packing fast; gravity deposition from a tall
+cloud is far slower):
+1. a random cloud of the gradation at 60 % of its radii in the closed model box (seeded:
+   ``makeCloud(seed=...)``; one thread makes every later step bit-identical too);
+2. the radii grown back to full size in stages, frictionless and without gravity;
+3. the lid removed, friction and gravity switched on, settled until the unbalanced force is small;
+4. grains standing above the model height removed.
+The file holds x, y, r of every disc (``SpherePack.save``); ``<out>.json`` the statistics.
+"""
+import json
+import math
+import os
+import sys
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
+for p in (REPO, os.path.join(REPO, "yade_scripts")):
+    if p not in sys.path:
+        sys.path.insert(0, p)
+
+from yade import *  # noqa: E402,F401,F403
+from yade import pack, utils  # noqa: E402
+
+import dem2d  # noqa: E402
+from gesc.config import load_config  # noqa: E402
+
+SHRINK = 0.6          # cloud radii relative to the gradation
+GROWTH_STAGES = 20
+STEPS_PER_STAGE = 300
+SETTLE_CHUNK = 1000
+SETTLE_MAX_CHUNKS = 40
+UNBALANCED_LIMIT = 0.02
+
+
+def parse(argv):
+    import argparse
+    ap = argparse.ArgumentParser(prog="packing.py")
+    ap.add_argument("--config", default=None)
+    ap.add_argument("--scale", default=None)
+    ap.add_argument("--seed", type=int, required=True)
+    ap.add_argument("--out", required=True)
+    return ap.parse_args(argv)
+
+
+def build_packing(cfg, seed):
+    mm = 1e-3
+    m, p, sand = cfg["model"], cfg["packing"], cfg["materials"]["sand"]
+    W, H, t = m["width_mm"] * mm, m["height_mm"] * mm, m["out_of_plane_thickness_mm"] * mm
+    rmin, rmax = p["sand_radius_min_mm"] * mm, p["sand_radius_max_mm"] * mm
+    n = p["particle_count"]
+    O.reset()
+    sand_id = dem2d.make_frict_material("sand", sand["density_kg_m3"], 0.0)
+    wall_id = dem2d.make_frict_material("wall", sand["density_kg_m3"], 0.0)
+    sp = pack.SpherePack()
+    placed = sp.makeCloud((0, 0, 0), (W, H, 0), rMean=SHRINK * 0.5 * (rmin + rmax),
+                          rRelFuzz=(rmax - rmin) / (rmax + rmin), num=n, seed=seed)
+    if placed != n:
+        raise SystemExit("packing: makeCloud placed %d of %d discs; reduce packing.particle_count" % (placed, n))
+    ids = sp.toSimulation(material=sand_id)
+    for i in ids:
+        b = O.bodies[i]
+        b.state.blockedDOFs = dem2d.BLOCKED_2D
+        dem2d.set_disc_mass(b, sand["density_kg_m3"], t)
+    thick = 10 * rmax
+    half_z = 2 * rmax
+    walls = {
+        "bottom": dem2d.make_box((W / 2, -thick / 2, 0), (W / 2 + thick, thick / 2, half_z), wall_id),
+        "left": dem2d.make_box((-thick / 2, H, 0), (thick / 2, H + thick, half_z), wall_id),
+        "right": dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), wall_id),
+        "top": dem2d.make_box((W / 2, H + thick / 2, 0), (W / 2 + thick, thick / 2, half_z), wall_id),
+    }
+    kn = sand["contact_normal_stiffness_N_per_m"]
+    ks = kn * sand["contact_stiffness_ratio"]
+    kn_mm, ks_mm = dem2d.stiffness_matchmakers([], kn, ks)
+    O.engines = dem2d.engines(kn_mm, ks_mm, damping=0.7, gravity=0.0, timestep_safety=0.8)
+    O.dt = 1e-7
+    grow = (1.0 / SHRINK) ** (1.0 / GROWTH_STAGES)
+    t0 = time.time()
+    for stage in range(GROWTH_STAGES):
+        utils.growParticles(grow, updateMass=False, dynamicOnly=True)
+        for i in ids:
+            dem2d.set_disc_mass(O.bodies[i], sand["density_kg_m3"], t)
+        O.run(STEPS_PER_STAGE, True)
+    dem2d.log("packing: grown to full size in %.1f s" % (time.time() - t0))
+    O.bodies.erase(walls["top"])
+    O.materials[sand_id].frictionAngle = math.radians(sand["contact_friction_deg"])
+    for inter in O.interactions:
+        inter.phys.tangensOfFrictionAngle = math.tan(math.radians(sand["contact_friction_deg"]))
+    newton = O.engines[-1]
+    newton.gravity = (0, -m["gravity_m_per_s2"], 0)
+    unbalanced = None
+    for chunk in range(SETTLE_MAX_CHUNKS):
+        O.run(SETTLE_CHUNK, True)
+        unbalanced = utils.unbalancedForce()
+        if unbalanced < UNBALANCED_LIMIT and chunk >= 2:
+            break
+    dem2d.log("packing: settled, unbalanced force %.4f after %d steps" % (unbalanced, O.iter))
+    # grains standing above the model height are not part of the model
+    for i in ids:
+        b = O.bodies[i]
+        if b.state.pos[1] + b.shape.radius > H:
+            O.bodies.erase(i)
+    out = pack.SpherePack()
+    out.fromSimulation()
+    area = sum(math.pi * r * r for _, r in out)
+    stats = {
+        "seed": seed, "scale": cfg["scale"], "particles_requested": n, "particles": len(out),
+        "area_fraction": area / (W * H), "unbalanced_force": unbalanced, "steps": O.iter,
+        "wall_time_s": time.time() - t0, "threads": O.numThreads,
+        "mean_coordination": 2.0 * sum(1 for i in O.interactions if i.isReal and O.bodies[i.id1].shape.__class__.__name__ == "Sphere" and O.bodies[i.id2].shape.__class__.__name__ == "Sphere") / max(1, len(out)),
+    }
+    return out, stats
+
+
+def main(argv):
+    args = parse(argv)
+    cfg = load_config(args.config, args.scale)
+    if O.numThreads != 1:
+        dem2d.log("packing: running on %d threads; only one thread gives bit-identical packings" % O.numThreads)
+    sp, stats = build_packing(cfg, args.seed)
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    tmp = args.out + ".tmp"
+    sp.save(tmp)
+    with open(args.out + ".json.tmp", "w") as fh:
+        json.dump(stats, fh, indent=1, sort_keys=True)
+    os.replace(args.out + ".json.tmp", args.out + ".json")
+    os.replace(tmp, args.out)
+    dem2d.log("packing: %d discs, area fraction %.3f, %.1f s" % (stats["particles"], stats["area_fraction"],
+                                                                  stats["wall_time_s"]))
+
+
+main(sys.argv[1:])
