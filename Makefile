@@ -39,6 +39,9 @@ venv: system-deps $(VENV)/.installed
 
 study: venv
 	$(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) $(SCALE_ARG) $(SNAKEMAKE_ARGS)
+	$(VENV)/bin/snakemake --profile profiles/default --cores 1 $(SCALE_ARG) \
+	  --report results/$$($(VPY) -c 'import sys; sys.path.insert(0, "."); from gesc.config import load_config; \
+	  print(load_config(scale="$(SCALE)" or None)["scale"])')/report.html
 
 dry-run: venv
 	$(VENV)/bin/snakemake --profile profiles/default -n $(SCALE_ARG)

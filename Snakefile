@@ -2,7 +2,10 @@
 #
 # Method (paper §2-5), one rule file per stage:
 #   rules/common.smk   the validated configuration of the chosen scale, written once per scale
+#   rules/simulate.smk the DEM (§2): sand packing per seed, steps-per-cycle calibration, each case
+#   rules/analyse.smk  bulge profile, l0 and r_e, stress ratio, settlement per case and seed (§5)
 #   rules/theory.smk   the analytical settlement model (§3-4) on the paper's own inputs (Table 3)
+#   rules/report.smk   Table 2, Table 3 (DEM against theory), Figs 6-8, the HTML report
 #
 # Pick a scale with `--config scale=smoke|quick|paper` (default: config.yaml's `scale`).
 from snakemake.utils import min_version, validate
@@ -21,8 +24,13 @@ STUDY = validate_config(config)
 validate(config, "schemas/config.schema.yaml")
 SCALE = STUDY["scale"]
 
+report: "report/workflow.rst"
+
 include: "rules/common.smk"
+include: "rules/simulate.smk"
+include: "rules/analyse.smk"
 include: "rules/theory.smk"
+include: "rules/report.smk"
 
 
 rule all:

@@ -73,11 +73,14 @@ columns:                     # arrangement of the encased stone columns under th
 dem:                         # numerical settings of the YADE model (choices, stated in the README)
   local_damping: 0.7         # Cundall non-viscous damping in NewtonIntegrator
   timestep_safety: 1.0       # GlobalStiffnessTimeStepper safety factor (1.2 still stable, 1.5 not)
-  encasement_mass_scale: 10.0  # chain particles' mass scaled up so they do not set dt (quasi-static)
+  encasement_mass_scale: 10.0  # chain particles' inertia scaled up so they do not set dt (weight kept)
+  aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000]  # searched by the step calibration
-  settle_steps: 4000         # equilibration steps after building, before loading
-  zero_load_drift_limit_mm: 0.02  # allowed plate drift under zero load after equilibration
+  settle_steps: 4000         # minimum equilibration steps after building, before loading
+  settle_unbalanced_force: 0.02  # ... and until YADE's unbalanced force ratio is below this
+  zero_load_drift_limit_mm: 0.02  # allowed plate drift under zero load per check window after equilibration
+  zero_load_drift_max_windows: 20 # check windows (settle_steps/2 each) before loading starts anyway (flagged)
   checkpoint_every_cycles: 50
   threads: 1                 # OpenMP threads per case (cases run in parallel, one thread each)
   fine_record_cycles: [1, 2]  # cycles recorded step by step (Fig 7 inset)
@@ -101,9 +104,11 @@ cases:                       # Table 1; adding a case is an entry here
 
 scales:                      # each overrides only what it must
   smoke:                     # CI: a few thousand particles, a few cycles, seconds per case
-    packing: {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0}
+    packing: {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0,
+              aggregate_radius_min_mm: 1.5, aggregate_radius_max_mm: 2.1, encasement_radius_mm: 1.0}
     load: {cycles: 3}
-    dem: {steps_per_cycle: 500, settle_steps: 2000, checkpoint_every_cycles: 1, fine_record_cycles: [1]}
+    dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, checkpoint_every_cycles: 2,
+          fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2}
   quick:                     # default: the whole study in about half an hour on 2 cores
     packing: {particle_count: 6000, sand_radius_min_mm: 1.9, sand_radius_max_mm: 3.8}
     load: {cycles: 40}

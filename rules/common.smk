@@ -9,6 +9,10 @@ import os
 PYTHON = sys.executable
 RESULTS = f"results/{SCALE}"
 
+wildcard_constraints:
+    case="[A-Za-z][A-Za-z0-9_]*",
+    seed=r"\d+",
+
 THEORY_SECTIONS = ("theory",)
 
 
@@ -44,4 +48,10 @@ def study_targets():
     return [
         "results/theory/paper_table3.csv",
         "results/theory/paper_table3.json",
+        f"{RESULTS}/table2.csv",
+        f"{RESULTS}/table3.csv",
+        f"{RESULTS}/figures/fig6_bulge.png",
+        f"{RESULTS}/figures/fig7_settlement.png",
+        f"{RESULTS}/figures/fig8_settlement_vs_geometry.png",
+        f"{RESULTS}/figures/stress_ratio.png",
     ]

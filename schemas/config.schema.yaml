@@ -21,7 +21,7 @@ properties:
   packing: {allOf: [{$ref: "#/$defs/packing"}, {required: [particle_count, sand_radius_min_mm, sand_radius_max_mm, aggregate_radius_min_mm, aggregate_radius_max_mm, encasement_radius_mm, min_area_fraction, max_area_fraction]}]}
   materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}]}
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm]}]}
-  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, steps_per_cycle, steps_per_cycle_candidates, settle_steps, zero_load_drift_limit_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]}]}
+  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_candidates, settle_steps, settle_unbalanced_force, zero_load_drift_limit_mm, zero_load_drift_max_windows, checkpoint_every_cycles, threads, fine_record_cycles, vtk]}]}
   theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model]}]}
   cases:
     type: object
@@ -117,13 +117,16 @@ $defs:
       local_damping: {type: number, minimum: 0, exclusiveMaximum: 1}
       timestep_safety: {type: number, exclusiveMinimum: 0, maximum: 1.2}
       encasement_mass_scale: {type: number, minimum: 1, maximum: 1000}
+      aggregate_mass_scale: {type: number, minimum: 1, maximum: 1000}
       steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000}
       steps_per_cycle_candidates:
         type: array
         minItems: 2
         items: {type: integer, minimum: 20, maximum: 1000000}
       settle_steps: {type: integer, minimum: 0, maximum: 10000000}
+      settle_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1}
       zero_load_drift_limit_mm: {type: number, exclusiveMinimum: 0}
+      zero_load_drift_max_windows: {type: integer, minimum: 1, maximum: 1000}
       checkpoint_every_cycles: {type: integer, minimum: 1}
       threads: {type: integer, minimum: 1, maximum: 256}
       fine_record_cycles: {type: array, items: {type: integer, minimum: 1}}

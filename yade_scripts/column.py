@@ -26,7 +26,9 @@ import dem2d
 SHRINK = 0.6
 GROWTH_STAGES = 15
 STEPS_PER_STAGE = 200
-AGGREGATE_AREA_FRACTION = 0.82   # grown frictionless to a jammed state inside the bag
+AGGREGATE_AREA_FRACTION = 0.84   # placed for more than fits: growth stops when jammed
+JAM_OVERLAP = 0.003
+JAM_COORDINATION = 3.0
 RELAX_STEPS = 1500
 
 
@@ -80,6 +82,8 @@ def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius):
         dx = max(x_lo - x, 0.0, x - x_hi)
         dy = max(y_lo - y, 0.0, y - y_hi)
         dist = math.hypot(dx, dy)
+        if not inside and dist >= r:
+            continue                  # only its bounding box reached the rectangle
         if inside or dist < min_radius:
             O.bodies.erase(i)
             gone.append(i)
@@ -88,7 +92,7 @@ def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius):
     return gone
 
 
-def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness, mass_scale):
+def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness):
     """A closed loop of touching chain discs around the column, walked counter-clockwise.
 
     Returns [(side, [ids])] for the sides 'left', 'bottom', 'right', 'top', in loop order
@@ -112,7 +116,7 @@ def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness, mass_scale):
             body = utils.sphere((x, y, 0), rg, material=mat_id)
             body.state.blockedDOFs = dem2d.BLOCKED_2D
             ids.append(O.bodies.append(body))
-            dem2d.set_disc_mass(O.bodies[ids[-1]], density * mass_scale, thickness)
+            dem2d.set_disc_mass(O.bodies[ids[-1]], density, thickness)
         chains.append((side, ids))
     return chains
 
@@ -134,25 +138,36 @@ def fill_aggregate(xc, r, y_lo, y_hi, cfg, mat_id, seed):
 
 
 def grow_aggregate(aggregate_ids, density, thickness):
-    """Grow the aggregate back to full size under gravity with everything else held still, frictionless.
+    """Grow the aggregate towards full size under gravity with everything else held still, frictionless.
 
-    The rest is held by blocking all its degrees of freedom, not by making it non-dynamic: the
-    collider does not enlarge the bounds of non-dynamic bodies, and contacts with them would be
-    missed once they move again.
+    Growth stops early once the aggregate is jammed (mean overlap above ``JAM_OVERLAP`` of the
+    radius): a narrow column between bumpy chains holds less than an open packing, and growing
+    on would press the grains into each other and blow the bag up on release. The rest is held
+    by blocking all its degrees of freedom, not by making it non-dynamic (the collider does not
+    enlarge the bounds of non-dynamic bodies, and contacts with them would be missed once they
+    move again). Returns the radius factor reached against the gradation.
     """
     agg = set(aggregate_ids)
     held = [b for b in O.bodies if b.dynamic and b.id not in agg]
     for b in held:
         b.state.blockedDOFs = "xyzXYZ"
         b.state.vel = (0, 0, 0)
+    newton = O.engines[-1]
+    gravity = tuple(newton.gravity)   # a copy: the attribute is returned by reference
+    newton.gravity = (0, 0, 0)    # no free fall inside the bag while it fills
     grow = (1.0 / SHRINK) ** (1.0 / GROWTH_STAGES)
+    factor = SHRINK
     for _ in range(GROWTH_STAGES):
+        step = min(grow, 1.0 / factor)
         for i in agg:
             b = O.bodies[i]
-            b.shape.radius *= grow
+            b.shape.radius *= step
             dem2d.set_disc_mass(b, density, thickness)
+        factor *= step
         dem2d.refresh_contacts()
         O.run(STEPS_PER_STAGE, True)
+        if _mean_overlap_ratio(agg) > JAM_OVERLAP and _coordination(agg) > JAM_COORDINATION:
+            break
     O.run(RELAX_STEPS, True)      # let the grown aggregate come to rest before the rest is released
     # take back the overlap the growth pressed in, so that the release does not blow the bag up
     overlap = _mean_overlap_ratio(agg)
@@ -160,11 +175,16 @@ def grow_aggregate(aggregate_ids, density, thickness):
         b = O.bodies[i]
         b.shape.radius *= 1.0 - overlap
         dem2d.set_disc_mass(b, density, thickness)
+    factor *= 1.0 - overlap
     dem2d.refresh_contacts()
     O.run(STEPS_PER_STAGE, True)
     for b in held:
         b.state.blockedDOFs = dem2d.BLOCKED_2D
         b.state.vel = (0, 0, 0)
+    for i in agg:
+        O.bodies[i].state.vel = (0, 0, 0)
+    newton.gravity = gravity
+    return factor
 
 
 def _mean_overlap_ratio(ids):
@@ -175,6 +195,12 @@ def _mean_overlap_ratio(ids):
             total += i.geom.penetrationDepth / min(O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius)
             n += 1
     return total / n if n else 0.0
+
+
+def _coordination(ids):
+    """Contacts per disc among the given discs and their neighbours."""
+    n = sum(1 for i in O.interactions if i.isReal and (i.id1 in ids or i.id2 in ids))
+    return 2.0 * n / max(1, len(ids))
 
 
 def bond_chain(loops, cfg):

@@ -29,6 +29,21 @@ def set_disc_mass(body, density, thickness):
     body.state.inertia = Vector3(inertia, inertia, inertia)
 
 
+def scale_inertia(body, factor, gravity):
+    """Scale a disc's mass and inertia by ``factor`` but keep its weight.
+
+    Quasi-static runs may slow the small, stiff particles that set the time step: their inertia
+    is multiplied, and a permanent upward force (factor - 1) m g takes back the extra weight, so
+    that self-weight stays physical. Must be applied again after a checkpoint is loaded.
+    """
+    if factor == 1.0:
+        return
+    m0 = body.state.mass
+    body.state.mass = m0 * factor
+    body.state.inertia = body.state.inertia * factor
+    O.forces.setPermF(body.id, Vector3(0, (factor - 1.0) * m0 * gravity, 0))
+
+
 def make_frict_material(label, density, friction_deg, young=1.0e7, poisson=0.5):
     """A FrictMat; young/poisson only matter where no MatchMaker value is set."""
     mat = FrictMat(label=label, density=density, frictionAngle=math.radians(friction_deg),
@@ -50,9 +65,9 @@ def stiffness_matchmakers(pairs, default_kn, default_ks):
 def engines(kn, ks, damping, gravity, timestep_safety, extra_before_newton=(), verlet=-0.5, target_interval=100):
     """The engine list of every run: collider, contact loop, time stepper, integrator.
 
-    ``InsertionSortCollider(targetInterv=0)`` with a small negative verletDist (a fraction of the
-    smallest radius) keeps the collider from rerunning every few steps; ScGeom6D without
-    rotation updates is enough for the incremental cohesive law with no twist.
+    The collider starts with YADE's defaults for the build (grains move a lot);
+    :func:`tune_collider_for_loading` switches it for the cycles. ScGeom6D without rotation
+    updates is enough for the incremental cohesive law with no twist.
     """
     return [
         ForceResetter(),
@@ -72,6 +87,19 @@ def engines(kn, ks, damping, gravity, timestep_safety, extra_before_newton=(), v
     ] + list(extra_before_newton) + [
         NewtonIntegrator(damping=damping, gravity=(0, -gravity, 0), label="newton"),
     ]
+
+
+def tune_collider_for_loading(verlet=-0.1):
+    """Collider settings for the cyclic phase, once the scene is built and dense.
+
+    With the default ``targetInterv=100`` a few creeping grains trigger a full collider run
+    every few steps; ``targetInterv=0`` with a small sweep margin (a fraction of the smallest
+    radius) runs it far less often (see the benchmark in the README).
+    """
+    c = O.engines[[e.label for e in O.engines].index("collider")]
+    c.targetInterv = 0
+    c.verletDist = verlet
+    c.doSort = True
 
 
 def refresh_contacts():

@@ -40,6 +40,7 @@ FORCE_TABLE_POINTS = 64
 FINE_CHUNKS = 32
 CALIBRATION_CYCLES = 3
 CALIBRATION_TOLERANCE = 0.05
+BUILD_DAMPING = 0.9
 
 
 # ----------------------------------------------------------------------------- arguments
@@ -144,7 +145,9 @@ def build(cfg, case_name, packing_file, seed):
     D, tp = cfg["plate"]["width_mm"] * MM, cfg["plate"]["thickness_mm"] * MM
     O.reset()
     mat, (kn, ks), bond_kn = materials(cfg)
-    O.engines = dem2d.engines(kn, ks, d["local_damping"], m["gravity_m_per_s2"], d["timestep_safety"])
+    # equilibration is not part of the experiment: it runs with strong damping, the cycles with
+    # the configured one
+    O.engines = dem2d.engines(kn, ks, BUILD_DAMPING, m["gravity_m_per_s2"], d["timestep_safety"])
     O.dt = 1e-7
     sp = pack.SpherePack()
     sp.load(packing_file)
@@ -169,11 +172,12 @@ def build(cfg, case_name, packing_file, seed):
             col.clear_sand(xc - radius - 2 * rg, xc + radius + 2 * rg, y_lo - 2 * rg, y_hi + 2 * rg, sand,
                            0.5 * p["sand_radius_min_mm"] * MM)
             loop = col.build_chain(xc, radius, y_lo, y_hi, rg, mat["encasement"], mats["encasement"]["density_kg_m3"],
-                                   t, d["encasement_mass_scale"])
+                                   t)
             chains += [(k, side, ids) for side, ids in loop]
             aggregate += list(col.fill_aggregate(xc, radius, y_lo, y_hi, cfg, mat["aggregate"], seed * 1000 + k))
-        col.grow_aggregate(aggregate, mats["aggregate"]["density_kg_m3"], t)
+        growth = col.grow_aggregate(aggregate, mats["aggregate"]["density_kg_m3"], t)
         _stage("aggregate grown")
+        dem2d.log("build: aggregate radii at %.3f of the gradation (growth stops when jammed)" % growth)
         phi = math.radians(mats["aggregate"]["contact_friction_deg"])
         O.materials[mat["aggregate"]].frictionAngle = phi
         agg = set(aggregate)
@@ -184,9 +188,10 @@ def build(cfg, case_name, packing_file, seed):
                 inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs = col.bond_chain(loops, cfg)
+        apply_mass_scaling(cfg, [i for _, _, ids in chains for i in ids], aggregate)
         _stage("chain bonded")
     sand = [i for i in sand if O.bodies[i] is not None]
-    settle(d["settle_steps"])
+    settle(d["settle_steps"], d["settle_unbalanced_force"])
     _stage("settled")
 
     # the rigid plate on the surface, free only vertically
@@ -198,20 +203,24 @@ def build(cfg, case_name, packing_file, seed):
     pb = O.bodies[plate]
     pb.state.blockedDOFs = "xzXYZ"
     pb.state.mass = cfg["plate"]["mass_kg"]
-    settle(max(200, d["settle_steps"] // 2))
+    settle(max(200, d["settle_steps"] // 2), d["settle_unbalanced_force"])
     _stage("plate placed")
 
     # zero-load drift: a column built with voids keeps sinking under the plate's weight alone
-    window = max(500, d["settle_steps"] // 4)
+    window = max(1000, d["settle_steps"] // 2)
     limit = d["zero_load_drift_limit_mm"] * MM
     drift = None
-    for attempt in range(6):
+    for attempt in range(d["zero_load_drift_max_windows"]):
         y0 = pb.state.pos[1]
         O.run(window, True)
         drift = y0 - pb.state.pos[1]
         if abs(drift) < limit:
             break
+    dem2d.log("build: zero-load drift %.4f mm over the last %d steps (limit %.4f mm) after %d windows"
+              % (drift / MM, window, limit / MM, attempt + 1))
+    O.engines[-1].damping = d["local_damping"]
     dt = dem2d.freeze_timestep()
+    dem2d.tune_collider_for_loading()
     return Scene(case=case_name, seed=seed, plate=plate, sand=sand, aggregate=aggregate, chains=chains, pairs=pairs,
                  column_x=xs, column_radius=radius, plate_x=xm, y_ref=pb.state.pos[1], dt=dt,
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
@@ -219,7 +228,27 @@ def build(cfg, case_name, packing_file, seed):
                  load_start_iter=None, load_start_time=None, loading_wall_s=0.0, resumed_from=[])
 
 
-def settle(min_steps, limit=0.01, chunk=500, max_factor=20):
+def apply_mass_scaling(cfg, chain_ids, aggregate_ids):
+    """Scale the inertia of the chain and the aggregate (``dem.*_mass_scale``), weight kept."""
+    g = cfg["model"]["gravity_m_per_s2"]
+    for ids, factor in ((chain_ids, cfg["dem"]["encasement_mass_scale"]), (aggregate_ids, cfg["dem"]["aggregate_mass_scale"])):
+        for i in ids:
+            dem2d.scale_inertia(O.bodies[i], factor, g)
+
+
+def restore_weight_compensation(cfg, scene):
+    """Permanent forces are not part of a checkpoint: set them again after loading one."""
+    g = cfg["model"]["gravity_m_per_s2"]
+    chain = [i for _, _, ids in scene.chains for i in ids]
+    for ids, factor in ((chain, cfg["dem"]["encasement_mass_scale"]), (scene.aggregate, cfg["dem"]["aggregate_mass_scale"])):
+        if factor == 1.0:
+            continue
+        for i in ids:
+            m0 = O.bodies[i].state.mass / factor
+            O.forces.setPermF(i, (0, (factor - 1.0) * m0 * g, 0))
+
+
+def settle(min_steps, limit=0.02, chunk=500, max_factor=8):
     """Run at least ``min_steps`` and until the unbalanced force falls below ``limit``."""
     O.run(min_steps, True)
     done = min_steps
@@ -355,13 +384,14 @@ def checkpoint(scene, out):
     os.replace(tmp, path)
 
 
-def resume(out):
+def resume(out, cfg):
     path = os.path.join(out, "checkpoint.yade.gz")
     if not os.path.exists(path):
         return None
     O.load(path)
     scene = Scene.from_json(O.tags["gesc_scene"])
     scene.resumed_from = list(scene.resumed_from) + [scene.cycle]
+    restore_weight_compensation(cfg, scene)
     dem2d.log("resumed from the checkpoint after cycle %d" % scene.cycle)
     return scene
 
@@ -421,12 +451,12 @@ def main(argv):
         raise SystemExit("packing file %s does not exist: build it with yade_scripts/packing.py" % packing_file)
     out = args.out
     os.makedirs(out, exist_ok=True)
-    if not args.resume:
+    scene = resume(out, cfg) if args.resume else None
+    if scene is None:
+        # a fresh start: files of an earlier run must not be appended to
         for f in ("history.csv", "fine.csv", "encasement.csv", "run.json", "checkpoint.yade.gz"):
             if os.path.exists(os.path.join(out, f)):
                 os.remove(os.path.join(out, f))
-    scene = resume(out) if args.resume else None
-    if scene is None:
         scene = build(cfg, args.case, packing_file, seed)
         dem2d.log("built case %s: %d sand, %d aggregate, %d chain discs, %d bonds, dt %.3g s, zero-load drift"
                   " %.4f mm, %.1f s" % (scene.case, len(scene.sand), len(scene.aggregate),

@@ -1,0 +1,74 @@
+"""One DEM run -> its engineering quantities: bulge profile, l0 and r_e, n, settlements.
+
+    python -m analysis.case_summary --config CFG --case D --run results/quick/dem/D/seed1 \
+        --bulge OUT.csv --summary OUT.json
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+from analysis import bulge, settlement, stress_ratio
+from analysis.dem_io import read_encasement, read_history, read_run
+from gesc.config import load_config
+
+BULGE_BIN_MM = 10.0
+
+
+def summarise(cfg, case_name, run_dir):
+    case = cfg["cases"][case_name]
+    run = read_run(run_dir)
+    hist = read_history(run_dir)
+    n, n_sd, n_cycles = stress_ratio.limit_stress_ratio(hist)
+    out = {
+        "case": case_name, "seed": run["seed"], "scale": cfg["scale"], "cycles": run["cycles"],
+        "r_mm": case["column_radius_mm"], "l_mm": case["column_length_mm"],
+        "w_dem_mm": settlement.final_settlement(hist),
+        "w_residual_mm": float(hist["settlement_residual_mm"].iloc[-1]),
+        "w_first_peak_mm": settlement.first_peak_settlement(hist),
+        "n_limit": n, "n_limit_sd_over_cycles": n_sd, "n_limit_cycles": n_cycles,
+        "broken_bonds": run["broken_bonds"], "bonds": run["bonds"], "steps_per_cycle": run["steps_per_cycle"],
+        "wall_s": run["build_wall_s"] + run["loading_wall_s"], "zero_load_drift_mm": run["zero_load_drift_mm"],
+    }
+    try:
+        w1, b, cov = settlement.power_law_fit(hist)
+        w, lo, hi = settlement.extrapolate(w1, b, cov, cfg["load"].get("paper_cycles", 1500))
+        out.update({"power_law_w1_mm": w1, "power_law_b": b, "w_1500_mm": w, "w_1500_lo_mm": lo, "w_1500_hi_mm": hi})
+    except ValueError:
+        pass
+    profile = None
+    if case["column_radius_mm"] is not None:
+        top = cfg["model"]["height_mm"] - cfg["model"]["cushion_thickness_mm"]
+        profile = bulge.bulge_profile(read_encasement(run_dir), top, BULGE_BIN_MM)
+        l0, re = bulge.fitted_equivalent_radius(profile, case["column_radius_mm"],
+                                                cfg["materials"]["aggregate"]["friction_angle_deg"],
+                                                case["column_length_mm"])
+        mb, mb_depth = bulge.maximum_bulge(profile)
+        out.update({"l0_mm": l0, "re_mm": re, "max_bulge_mm": mb, "max_bulge_depth_mm": mb_depth})
+    return out, profile
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.case_summary")
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--case", required=True)
+    ap.add_argument("--run", required=True)
+    ap.add_argument("--bulge", required=True)
+    ap.add_argument("--summary", required=True)
+    a = ap.parse_args(argv)
+    cfg = load_config(a.config)
+    out, profile = summarise(cfg, a.case, a.run)
+    os.makedirs(os.path.dirname(a.summary), exist_ok=True)
+    if profile is None:
+        with open(a.bulge, "w") as fh:
+            fh.write("depth_mm,left_mm,right_mm,widening_mm,n,cycle\n")   # a control case has no encasement
+    else:
+        profile.to_csv(a.bulge, index=False)
+    with open(a.summary, "w") as fh:
+        json.dump(out, fh, indent=1, sort_keys=True, default=lambda v: None if isinstance(v, float) and math.isnan(v) else v)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,45 @@
+"""Reading a DEM run's files; an incomplete run is refused, never mistaken for a good one."""
+import json
+import os
+
+import pandas as pd
+
+HISTORY_COLUMNS = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
+                   "soil_stress_kPa", "stress_ratio"]
+ENCASEMENT_COLUMNS = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
+
+
+class IncompleteRun(RuntimeError):
+    pass
+
+
+def read_run(run_dir):
+    """run.json of a finished run (raises :class:`IncompleteRun` otherwise)."""
+    path = os.path.join(run_dir, "run.json")
+    if not os.path.exists(path):
+        raise IncompleteRun("%s has no run.json: the run did not finish" % run_dir)
+    with open(path) as fh:
+        run = json.load(fh)
+    if not run.get("complete"):
+        raise IncompleteRun("%s: run.json does not say complete" % run_dir)
+    return run
+
+
+def read_history(run_dir):
+    run = read_run(run_dir)
+    df = pd.read_csv(os.path.join(run_dir, "history.csv"))
+    missing = [c for c in HISTORY_COLUMNS if c not in df.columns]
+    if missing:
+        raise IncompleteRun("%s/history.csv lacks columns %s" % (run_dir, missing))
+    if len(df) != run["cycles"] or list(df["cycle"]) != list(range(1, run["cycles"] + 1)):
+        raise IncompleteRun("%s/history.csv has %d rows for %d cycles" % (run_dir, len(df), run["cycles"]))
+    return df
+
+
+def read_encasement(run_dir):
+    read_run(run_dir)
+    df = pd.read_csv(os.path.join(run_dir, "encasement.csv"))
+    missing = [c for c in ENCASEMENT_COLUMNS if c not in df.columns]
+    if missing:
+        raise IncompleteRun("%s/encasement.csv lacks columns %s" % (run_dir, missing))
+    return df

@@ -1,0 +1,45 @@
+"""Settlement of the plate against cycles (Fig 7), the final value and the reduction against case A."""
+import numpy as np
+
+
+def final_settlement(history):
+    """Plate settlement at the peak of the last cycle (mm): the settlement under the load."""
+    return float(history["settlement_peak_mm"].iloc[-1])
+
+
+def first_peak_settlement(history):
+    """Settlement at the first load peak (mm): the static response to the peak load."""
+    return float(history["settlement_peak_mm"].iloc[0])
+
+
+def reduction_vs_control(w_case, w_control):
+    """Settlement reduction against the pure-sand control, in % (positive = less settlement)."""
+    return 100.0 * (w_control - w_case) / w_control
+
+
+def power_law_fit(history, first_cycle=2):
+    """Fit w(N) = w1 * N^b to the peak settlements from ``first_cycle`` on (least squares in log).
+
+    A power law in N is the usual form of permanent settlement under many load cycles.
+    Returns (w1 in mm, b, covariance of (ln w1, b)).
+    """
+    h = history[history["cycle"] >= first_cycle]
+    w = h["settlement_peak_mm"].to_numpy(float)
+    n = h["cycle"].to_numpy(float)
+    ok = w > 0
+    if ok.sum() < 3:
+        raise ValueError("need at least 3 cycles with positive settlement to fit a power law")
+    X = np.column_stack([np.ones(ok.sum()), np.log(n[ok])])
+    coef, res, _, _ = np.linalg.lstsq(X, np.log(w[ok]), rcond=None)
+    dof = max(1, ok.sum() - 2)
+    resid = np.log(w[ok]) - X @ coef
+    cov = np.linalg.inv(X.T @ X) * float(resid @ resid) / dof
+    return float(np.exp(coef[0])), float(coef[1]), cov
+
+
+def extrapolate(w1, b, cov, cycles):
+    """Settlement (mm) at ``cycles`` from the power law and its 1-sigma range (mm)."""
+    g = np.array([1.0, np.log(cycles)])
+    ln_w = np.log(w1) + b * np.log(cycles)
+    sd = float(np.sqrt(g @ cov @ g))
+    return float(np.exp(ln_w)), float(np.exp(ln_w - sd)), float(np.exp(ln_w + sd))

@@ -1,0 +1,19 @@
+"""Stress concentration ratio n = sigma_column / sigma_soil at the column head, per cycle (Table 2)."""
+import numpy as np
+
+PLATEAU_FRACTION = 0.2
+
+
+def limit_stress_ratio(history, fraction=PLATEAU_FRACTION):
+    """The limit value the paper describes (n rises quickly, then tends to a limit).
+
+    Taken as the mean of n over the last ``fraction`` of the cycles (at least one cycle), with
+    the standard deviation over those cycles as its scatter. Returns (n, sd, cycles used).
+    """
+    n = history["stress_ratio"].to_numpy(dtype=float)
+    k = max(1, int(round(fraction * len(n))))
+    tail = n[-k:]
+    tail = tail[np.isfinite(tail)]
+    if tail.size == 0:
+        return float("nan"), float("nan"), k
+    return float(np.mean(tail)), float(np.std(tail, ddof=1)) if tail.size > 1 else 0.0, k

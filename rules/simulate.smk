@@ -1,0 +1,83 @@
+# §2: the DEM model. The sand packing of each seed is built once and every case starts from it;
+# the steps per quasi-static load cycle are calibrated once per scale; then each case runs.
+# YADE runs under Debian's Python through the `yade` launcher, one thread per case (two cases
+# side by side at one thread each beat one case on two threads).
+
+YADE = "yade -n -x"
+
+
+def calibration_case():
+    """The case whose steps per cycle are calibrated: the widest, longest column."""
+    cols = [(c["column_radius_mm"], c["column_length_mm"], n) for n, c in STUDY["cases"].items()
+            if c["column_radius_mm"] is not None]
+    return max(cols)[2] if cols else sorted(STUDY["cases"])[0]
+
+
+rule packing:
+    input:
+        config=DEM_CONFIG,
+    output:
+        packing=f"{RESULTS}/packing/seed{{seed}}.txt",
+        stats=f"{RESULTS}/packing/seed{{seed}}.txt.json",
+    log:
+        f"{RESULTS}/logs/packing_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/packing_seed{{seed}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    shell:
+        # one thread: a seed gives the same particles every time
+        "{YADE} -j1 yade_scripts/packing.py --config {input.config} --seed {wildcards.seed}"
+        " --out {output.packing} > {log} 2>&1"
+
+
+rule calibrate_steps_per_cycle:
+    input:
+        config=DEM_CONFIG,
+        packing=f"{RESULTS}/packing/seed{STUDY['seeds'][0]}.txt",
+    output:
+        steps=f"{RESULTS}/calibration/steps.json",
+    params:
+        case=calibration_case(),
+        out=f"{RESULTS}/calibration/steps_run",
+    log:
+        f"{RESULTS}/logs/calibrate_steps.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/calibrate_steps.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=240,
+    shell:
+        "{YADE} -j1 yade_scripts/foundation.py --config {input.config} --case {params.case}"
+        " --seed {STUDY[seeds][0]} --packing {input.packing} --out {params.out} --calibrate-steps > {log} 2>&1"
+        " && mv {params.out}/steps.json {output.steps}"
+
+
+rule simulate_case:
+    input:
+        config=DEM_CONFIG,
+        packing=f"{RESULTS}/packing/seed{{seed}}.txt",
+        steps=f"{RESULTS}/calibration/steps.json",
+    output:
+        history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
+        fine=f"{RESULTS}/dem/{{case}}/seed{{seed}}/fine.csv",
+        encasement=f"{RESULTS}/dem/{{case}}/seed{{seed}}/encasement.csv",
+        run=f"{RESULTS}/dem/{{case}}/seed{{seed}}/run.json",
+    params:
+        out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
+    log:
+        f"{RESULTS}/logs/simulate_{{case}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/simulate_{{case}}_seed{{seed}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=3000,
+        runtime=24 * 60,
+    shell:
+        # --resume continues from the last checkpoint if an earlier attempt was interrupted
+        "{YADE} -j{threads} yade_scripts/foundation.py --config {input.config} --case {wildcards.case}"
+        " --seed {wildcards.seed} --packing {input.packing} --steps-file {input.steps} --out {params.out}"
+        " --resume > {log} 2>&1"

@@ -1,0 +1,98 @@
+"""analysis/: pure functions on synthetic input with known answers."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis import bulge, settlement, stress_ratio
+from analysis.ensemble import ensemble
+from analysis.tables import TABLE2_COLUMNS, TABLE3_COLUMNS, table2, table3
+from gesc.config import load_config
+
+
+def synthetic_encasement(r_mm=12.5, l_mm=250.0, top_mm=300.0, outward=lambda d: 0.0, spacing=1.5):
+    rows = []
+    depths = np.arange(spacing / 2, l_mm, spacing)
+    k = 0
+    for column, xc in enumerate((200.0, 300.0)):
+        for side, sign in (("left", -1), ("right", 1)):
+            for j, d in enumerate(depths):
+                x0 = xc + sign * (r_mm + 0.75)
+                y = top_mm - d
+                rows.append({"cycle": 0, "id": k, "column": column, "side": side, "index": j, "x_mm": x0, "y_mm": y})
+                rows.append({"cycle": 5, "id": k, "column": column, "side": side, "index": j,
+                             "x_mm": x0 + sign * outward(d), "y_mm": y - 0.3})
+                k += 1
+    return pd.DataFrame(rows)
+
+
+def test_zero_bulge_gives_r():
+    prof = bulge.bulge_profile(synthetic_encasement(), 300.0, 10.0)
+    assert np.allclose(prof["widening_mm"], 0.0)
+    l0, re = bulge.fitted_equivalent_radius(prof, 12.5, 35.0, 250.0)
+    assert l0 == pytest.approx(48.0245, rel=1e-4)
+    assert re == pytest.approx(12.5, abs=1e-12)
+
+
+def test_uniform_bulge_raises_the_radius_by_the_displacement():
+    prof = bulge.bulge_profile(synthetic_encasement(outward=lambda d: 0.4), 300.0, 10.0)
+    assert np.allclose(prof["left_mm"], 0.4) and np.allclose(prof["right_mm"], 0.4)
+    _, re = bulge.fitted_equivalent_radius(prof, 12.5, 35.0, 250.0)
+    # widening 0.8 mm over 0..l0, taken as 0 at the head: just under r + 0.4
+    assert 12.5 + 0.35 < re <= 12.9
+
+
+def test_maximum_bulge_depth_is_found():
+    prof = bulge.bulge_profile(synthetic_encasement(outward=lambda d: np.exp(-((d - 40.0) / 15.0) ** 2)), 300.0, 10.0)
+    mb, depth = bulge.maximum_bulge(prof)
+    assert depth == pytest.approx(45.0) or depth == pytest.approx(35.0)
+    assert mb == pytest.approx(2 * np.exp(-((depth - 40.0) / 15.0) ** 2), rel=0.05)
+
+
+def test_control_case_has_no_profile():
+    df = synthetic_encasement()
+    with pytest.raises(ValueError, match="no left/right"):
+        bulge.bulge_profile(df[df["side"] == "top"], 300.0, 10.0)
+
+
+def history(n=50, w1=0.5, b=0.3, ratio=lambda k: 5 - 4 * np.exp(-k / 5.0)):
+    k = np.arange(1, n + 1)
+    return pd.DataFrame({"cycle": k, "settlement_peak_mm": w1 * k ** b, "settlement_residual_mm": 0.9 * w1 * k ** b,
+                         "stress_ratio": ratio(k)})
+
+
+def test_limit_stress_ratio_is_the_plateau():
+    n, sd, used = stress_ratio.limit_stress_ratio(history())
+    assert used == 10
+    assert n == pytest.approx(5.0, abs=0.01) and sd < 0.01
+
+
+def test_power_law_fit_and_extrapolation():
+    w1, b, cov = settlement.power_law_fit(history())
+    assert w1 == pytest.approx(0.5, rel=1e-9) and b == pytest.approx(0.3, rel=1e-9)
+    w, lo, hi = settlement.extrapolate(w1, b, cov, 1500)
+    assert w == pytest.approx(0.5 * 1500 ** 0.3, rel=1e-9) and lo <= w <= hi
+
+
+def test_reduction_and_ensemble():
+    assert settlement.reduction_vs_control(7.0, 10.0) == pytest.approx(30.0)
+    ens = ensemble([{"case": "B", "seed": 1, "w_dem_mm": 1.0}, {"case": "B", "seed": 2, "w_dem_mm": 3.0}])
+    assert ens.loc[0, "w_dem_mm"] == 2.0 and ens.loc[0, "w_dem_mm_sd"] == pytest.approx(np.sqrt(2))
+
+
+def _summary(case, r, l, w, w_first, n, re=None):
+    return {"case": case, "seed": 1, "r_mm": r, "l_mm": l, "w_dem_mm": w, "w_first_peak_mm": w_first,
+            "n_limit": n, "n_limit_sd_over_cycles": 0.1, "re_mm": re if re is not None else float("nan")}
+
+
+def test_tables_have_the_columns_and_m_from_control():
+    cfg = load_config(scale="smoke")
+    ens = ensemble([_summary("A", None, None, 4.0, 0.5, float("nan")),
+                    _summary("D", 12.5, 250.0, 3.0, 0.4, 6.0, re=13.5)])
+    t2 = table2(cfg, ens)
+    assert list(t2.columns) == TABLE2_COLUMNS
+    t3, meta = table3(cfg, ens)
+    assert list(t3.columns) == TABLE3_COLUMNS
+    assert meta["m_method"] == "from_control" and meta["m"] == pytest.approx(8.0)
+    d = t3[t3["case"] == "D"].iloc[0]
+    assert d["reduction_vs_A_pct"] == pytest.approx(25.0)
+    assert d["w_theory_mm"] > 0 and d["w_priebe_mm"] == pytest.approx(4.0 / d["priebe_n0"])

@@ -1,0 +1,110 @@
+"""The DEM model at the smoke scale through the real `yade` (a missing yade is a failure)."""
+import csv
+import json
+import os
+import shutil
+
+import pytest
+
+from tests.conftest import REPO, run
+
+SCRIPT = os.path.join(REPO, "yade_scripts", "foundation.py")
+HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
+           "soil_stress_kPa", "stress_ratio", "broken_bonds", "elapsed_s"]
+ENCASEMENT = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
+
+
+def yade(*args, timeout=600):
+    exe = shutil.which("yade")
+    assert exe, "yade is not installed (make test installs it with apt-get)"
+    res = run([exe, "-n", "-x", "-j1"] + list(args), cwd=REPO, timeout=timeout)
+    return res
+
+
+@pytest.fixture(scope="module")
+def smoke_packing(tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("packing") / "seed1.txt")
+    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke", "--seed", "1", "--out", out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return out
+
+
+def read_csv(path):
+    with open(path) as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_packing_is_reproducible_from_its_seed(smoke_packing, tmp_path):
+    again = str(tmp_path / "again.txt")
+    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke", "--seed", "1", "--out", again)
+    assert res.returncode == 0, res.stderr[-3000:]
+    with open(smoke_packing) as a, open(again) as b:
+        assert a.read() == b.read(), "the same seed gave different particles"
+    stats = json.load(open(smoke_packing + ".json"))
+    assert 0.75 < stats["area_fraction"] < 0.9069
+
+
+@pytest.fixture(scope="module")
+def full_run(smoke_packing, tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("runD"))
+    res = yade(SCRIPT, "--scale", "smoke", "--case", "D", "--packing", smoke_packing, "--out", out, "--cycles", "3")
+    assert res.returncode == 0, res.stderr[-4000:]
+    return out
+
+
+def test_outputs_exist_with_their_columns(full_run):
+    hist = read_csv(os.path.join(full_run, "history.csv"))
+    assert list(hist[0].keys()) == HISTORY and [int(r["cycle"]) for r in hist] == [1, 2, 3]
+    enc = read_csv(os.path.join(full_run, "encasement.csv"))
+    assert list(enc[0].keys()) == ENCASEMENT
+    assert {"0", "3"} <= {r["cycle"] for r in enc}
+    assert {r["side"] for r in enc} == {"left", "right", "bottom", "top"}
+    fine = read_csv(os.path.join(full_run, "fine.csv"))
+    assert fine and {r["cycle"] for r in fine} == {"1"}
+    run_ = json.load(open(os.path.join(full_run, "run.json")))
+    for key in ("particles", "bonds", "broken_bonds", "dt_s", "steps_per_cycle", "steps", "loading_wall_s",
+                "steps_per_s", "seed", "threads", "yade_version", "scale"):
+        assert key in run_, key
+    assert run_["complete"] is True and run_["threads"] == 1 and run_["scale"] == "smoke"
+
+
+def test_physics_sanity(full_run):
+    run_ = json.load(open(os.path.join(full_run, "run.json")))
+    hist = read_csv(os.path.join(full_run, "history.csv"))
+    assert run_["max_particle_excursion_mm"] == 0.0, "a particle left the box"
+    peaks = [float(r["settlement_peak_mm"]) for r in hist]
+    assert peaks[0] > 0 and peaks[-1] > peaks[0], "the plate did not move down under load: %s" % peaks
+    assert abs(float(hist[0]["plate_force_N"]) - 1500.0) < 5.0, "the peak force is not the configured 1500 N"
+    assert run_["broken_bonds"] == 0 and run_["max_bond_tension_N"] < run_["bond_strength_N"]
+    assert run_["bonds"] > 0 and run_["particles"]["encasement"] == run_["bonds"], "each loop: as many bonds as discs"
+
+
+def test_kill_and_resume_matches(full_run, smoke_packing, tmp_path):
+    out = str(tmp_path)
+    res = yade(SCRIPT, "--scale", "smoke", "--case", "D", "--packing", smoke_packing, "--out", out, "--cycles", "3",
+               "--stop-after-cycle", "2")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert not os.path.exists(os.path.join(out, "run.json")), "an interrupted run must not look finished"
+    assert os.path.exists(os.path.join(out, "checkpoint.yade.gz"))
+    res = yade(SCRIPT, "--scale", "smoke", "--case", "D", "--packing", smoke_packing, "--out", out, "--cycles", "3",
+               "--resume")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "resumed from the checkpoint after cycle 2" in res.stderr
+    a = read_csv(os.path.join(full_run, "history.csv"))
+    b = read_csv(os.path.join(out, "history.csv"))
+    assert [r["cycle"] for r in b] == ["1", "2", "3"]
+    # one thread: the cycles before the checkpoint repeat exactly
+    for ra, rb in zip(a[:2], b[:2]):
+        assert ra["settlement_peak_mm"] == rb["settlement_peak_mm"]
+    # after it, a resume is not bit-identical in YADE (contact order is rebuilt on load)
+    wa, wb = float(a[2]["settlement_peak_mm"]), float(b[2]["settlement_peak_mm"])
+    incr = wa - float(a[1]["settlement_peak_mm"])
+    assert abs(wb - wa) <= 0.1 * abs(incr) + 1e-3, "resumed %.4f vs uninterrupted %.4f mm (increment %.4f)" % (
+        wb, wa, incr)
+    assert json.load(open(os.path.join(out, "run.json")))["resumed_from_cycles"] == [2]
+
+
+def test_bad_case_is_refused_before_building(smoke_packing, tmp_path):
+    res = yade(SCRIPT, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing, "--out", str(tmp_path))
+    assert res.returncode == 2
+    assert "--case 'Z'" in res.stderr and not os.listdir(tmp_path)
