@@ -49,5 +49,13 @@ dry-run: venv
 test: venv
 	$(VPY) -m pytest tests
 
+# DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles
+bench-dem: venv
+	yade -n -x -j1 yade_scripts/bench_dem.py --scale $(or $(SCALE),paper) --out results/bench_dem_$(or $(SCALE),paper).json
+
+# wall time of each stage of the study (Snakemake's benchmark files)
+bench: venv
+	$(VPY) -m analysis.bench_report results/$(or $(SCALE),quick)
+
 clean-results:
 	rm -rf results .snakemake

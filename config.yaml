@@ -11,10 +11,11 @@ model:                       # paper §2.1
   height_mm: 330.0           # H, model height
   cushion_thickness_mm: 30.0 # l1 (printed I_1), upper sand cushion, columns start below it
   underlying_layer_thickness_mm: 80.0  # l2 (printed I_2), underlying layer at the bottom
-  # Plane model of a foundation whose theory is axisymmetric: a strip of width D and
-  # out-of-plane thickness t has the area of the paper's circular plate of diameter D when
-  # t = pi*D/4 = 227.8 mm, so the plate pressure of the DEM equals that of the theory.
-  out_of_plane_thickness_mm: 227.77
+  # Out-of-plane thickness t of the plane model: PFC2D's discs have unit thickness, so the
+  # paper's 1500 N act on a 290 mm x 1 m strip (5.2 kPa). (t = pi*D/4 = 227.8 mm, the thickness
+  # at which the strip has the area of a circular plate of diameter D, gives 22.7 kPa: more
+  # than the bearing capacity of the plane sand, which then fails under the plate.)
+  out_of_plane_thickness_mm: 1000.0
   gravity_m_per_s2: 9.81     # self-weight is on in the DEM (the theory ignores it, assumption 2)
 
 plate:                       # the rigid loading plate ('clump' in PFC2D)
@@ -43,7 +44,7 @@ materials:
     youngs_modulus_MPa: 10.0 # E_s
     poisson_ratio: 0.3       # mu_s
     density_kg_m3: 2650.0    # grain density (not printed in the paper; quartz)
-    contact_normal_stiffness_N_per_m: 2.3e+6   # micro kn (start value, calibrated by issue 5)
+    contact_normal_stiffness_N_per_m: 1.0e+7   # micro kn ~ E_s t (start value until the biaxial calibration)
     contact_stiffness_ratio: 0.5              # micro ks/kn
     contact_friction_deg: 26.6                # micro friction angle (tan = 0.5)
   aggregate:
@@ -51,7 +52,7 @@ materials:
     poisson_ratio: 0.25      # mu_a
     friction_angle_deg: 35.0 # phi_a, macro internal friction angle (Brauns, Eq 2; A of Eq 48)
     density_kg_m3: 2700.0
-    contact_normal_stiffness_N_per_m: 6.8e+6
+    contact_normal_stiffness_N_per_m: 3.0e+7   # ~ E_a t
     contact_stiffness_ratio: 0.5
     contact_friction_deg: 40.0                # raised friction: 'mechanical occlusal effect' of §2.1
   encasement:                # bonded particle chain (parallel-bond-like)
@@ -78,9 +79,9 @@ dem:                         # numerical settings of the YADE model (choices, st
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000]  # searched by the step calibration
   settle_steps: 4000         # minimum equilibration steps after building, before loading
-  settle_unbalanced_force: 0.02  # ... and until YADE's unbalanced force ratio is below this
+  settle_unbalanced_force: 0.01  # ... and until YADE's unbalanced force ratio is below this
   zero_load_drift_limit_mm: 0.02  # allowed plate drift under zero load per check window after equilibration
-  zero_load_drift_max_windows: 20 # check windows (settle_steps/2 each) before loading starts anyway (flagged)
+  zero_load_drift_max_windows: 30 # check windows (settle_steps/2 each) before loading starts anyway (flagged)
   checkpoint_every_cycles: 50
   threads: 1                 # OpenMP threads per case (cases run in parallel, one thread each)
   fine_record_cycles: [1, 2]  # cycles recorded step by step (Fig 7 inset)
@@ -110,9 +111,11 @@ scales:                      # each overrides only what it must
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2}
   quick:                     # default: the whole study in about half an hour on 2 cores
-    packing: {particle_count: 6000, sand_radius_min_mm: 1.9, sand_radius_max_mm: 3.8}
-    load: {cycles: 40}
-    dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 10}
+    packing: {particle_count: 6000, sand_radius_min_mm: 1.9, sand_radius_max_mm: 3.8,
+              aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
+    load: {cycles: 30}
+    dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 10, settle_steps: 2000,
+          steps_per_cycle_candidates: [250, 500, 1000, 2000]}
   paper:                     # the paper's model: 22,286 particles, 1500 cycles
     packing: {particle_count: 22286}
     load: {cycles: 1500}

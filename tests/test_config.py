@@ -37,7 +37,8 @@ def test_paper_values_are_in_the_config():
 def test_scale_overrides_only_what_it_sets():
     smoke = effective_config(BASE, "smoke")
     assert smoke["packing"]["particle_count"] == BASE["scales"]["smoke"]["packing"]["particle_count"]
-    assert smoke["packing"]["aggregate_radius_max_mm"] == BASE["packing"]["aggregate_radius_max_mm"]
+    assert smoke["packing"]["min_area_fraction"] == BASE["packing"]["min_area_fraction"]
+    assert smoke["packing"]["aggregate_radius_max_mm"] == BASE["scales"]["smoke"]["packing"]["aggregate_radius_max_mm"]
     assert smoke["materials"] == BASE["materials"]
 
 

@@ -58,7 +58,7 @@ def test_outputs_exist_with_their_columns(full_run):
     enc = read_csv(os.path.join(full_run, "encasement.csv"))
     assert list(enc[0].keys()) == ENCASEMENT
     assert {"0", "3"} <= {r["cycle"] for r in enc}
-    assert {r["side"] for r in enc} == {"left", "right", "bottom", "top"}
+    assert {r["side"] for r in enc} == {"left", "right", "bottom"}
     fine = read_csv(os.path.join(full_run, "fine.csv"))
     assert fine and {r["cycle"] for r in fine} == {"1"}
     run_ = json.load(open(os.path.join(full_run, "run.json")))
@@ -76,7 +76,9 @@ def test_physics_sanity(full_run):
     assert peaks[0] > 0 and peaks[-1] > peaks[0], "the plate did not move down under load: %s" % peaks
     assert abs(float(hist[0]["plate_force_N"]) - 1500.0) < 5.0, "the peak force is not the configured 1500 N"
     assert run_["broken_bonds"] == 0 and run_["max_bond_tension_N"] < run_["bond_strength_N"]
-    assert run_["bonds"] > 0 and run_["particles"]["encasement"] == run_["bonds"], "each loop: as many bonds as discs"
+    # each column's chain is open at the head: one bond fewer than discs; and only those are bonded
+    assert run_["columns"] == 3 and run_["bonds"] == run_["particles"]["encasement"] - run_["columns"]
+    assert run_["cohesive_interactions"] == run_["bonds"] - run_["broken_bonds"]
 
 
 def test_kill_and_resume_matches(full_run, smoke_packing, tmp_path):

@@ -4,8 +4,8 @@ The DEM is plane: a strip plate of width D and out-of-plane thickness t on a row
 (walls of width 2r at spacing s). The theory is axisymmetric: one column of radius r in its
 unit cell. The two are tied together by stresses, not forces:
 
-- plate pressure q = F / (D t) (with the default t = pi D / 4 this is also the pressure of a
-  circular plate of diameter D carrying F);
+- plate pressure q = F / (D t), t the DEM's out-of-plane thickness (default 1 m, PFC2D's unit
+  thickness; t = pi D / 4 would give the pressure of a circular plate of diameter D);
 - replacement ratio of the plane model a = 2 r / s (the area ratio of a row of walls); the
   axisymmetric unit cell is given the same a;
 - Eq 51 prints n = P / P_s with loads; read as the stress ratio n = sigma_c / sigma_s (what

@@ -93,22 +93,26 @@ def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius):
 
 
 def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness):
-    """A closed loop of touching chain discs around the column, walked counter-clockwise.
+    """A U-shaped chain of touching discs around the column: down the left, along the bottom, up the right.
 
-    Returns [(side, [ids])] for the sides 'left', 'bottom', 'right', 'top', in loop order
-    (the corner discs belong to the side that reaches them first). Closing the bag at the
-    bottom and the top is a deviation from a tube open at both ends: at the reduced scales the
-    sand is coarser than the aggregate, whose grains would otherwise percolate into the sand's
-    pores instead of forming a column.
+    Returns [(side, [ids])] for the sides 'left', 'bottom', 'right' in chain order (a corner
+    disc belongs to the side that reaches it first). Closing the bottom is a deviation from a
+    tube open at both ends: at the reduced scales the sand is coarser than the aggregate, whose
+    grains would otherwise percolate into the sand's pores below the column. The head stays
+    open, so that the cushion follows the aggregate as it compacts (a closed top left a void
+    under it, into which the plate sank).
     """
     x0, x1 = xc - r - rg, xc + r + rg          # centre lines of the side chains
-    y0, y1 = y_lo - rg, y_hi + rg              # centre lines of the bottom and top rows
+    y0 = y_lo - rg                             # centre line of the bottom row
+    y1 = y0 + 2 * rg * int(round((y_hi - rg - y0) / (2 * rg)))   # the top disc ends at the column head
     def run(a, b, n):
-        return [(a[0] + (b[0] - a[0]) * k / n, a[1] + (b[1] - a[1]) * k / n) for k in range(n)]
+        # n points from a towards b at the spacing (b - a)/m, m the number of gaps on that side
+        m = max(1, int(round(math.hypot(b[0] - a[0], b[1] - a[1]) / (2 * rg))))
+        return [(a[0] + (b[0] - a[0]) * k / m, a[1] + (b[1] - a[1]) * k / m) for k in range(n)]
     nx = max(1, int(round((x1 - x0) / (2 * rg))))
     ny = max(1, int(round((y1 - y0) / (2 * rg))))
     edges = [("left", (x0, y1), (x0, y0), ny), ("bottom", (x0, y0), (x1, y0), nx),
-             ("right", (x1, y0), (x1, y1), ny), ("top", (x1, y1), (x0, y1), nx)]
+             ("right", (x1, y0), (x1, y1), ny + 1)]
     chains = []
     for side, a, b, n in edges:
         ids = []
@@ -203,16 +207,16 @@ def _coordination(ids):
     return 2.0 * n / max(1, len(ids))
 
 
-def bond_chain(loops, cfg):
-    """Bond each chain disc to its two neighbours in its closed loop only; returns the bonded pairs.
+def bond_chain(chains, cfg):
+    """Bond each chain disc to its neighbours in its chain only; returns the bonded pairs.
 
-    ``loops`` is a list of id lists, each one closed loop in order.
+    ``chains`` is a list of id lists, each one open chain in order.
     """
     mm = 1e-3
     enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * mm
     pairs = []
-    for ids in loops:
-        for a, b in zip(ids, ids[1:] + ids[:1]):
+    for ids in chains:
+        for a, b in zip(ids[:-1], ids[1:]):
             # touching neighbours may already be in contact (a frictional CohFrictPhys)
             if not (O.interactions.has(a, b) and O.interactions[a, b].isReal):
                 if O.interactions.has(a, b):

@@ -67,15 +67,21 @@ def parse(argv):
         utils.readParamsFromTable(case="D", scale="smoke", seed=1, out="", noTableOk=True)
         t = params.table
         args.case, args.scale, args.seed = t.case, t.scale, int(t.seed)
-        args.out = t.out or os.path.join(REPO, "results", t.scale, "batch", "%s_seed%d" % (t.case, int(t.seed)))
+        args.out = t.out or os.path.join("results", t.scale, "batch", "%s_seed%d" % (t.case, int(t.seed)))
+        if not os.path.isabs(args.out):
+            args.out = os.path.join(REPO, args.out)
     if not args.case or not args.out:
         ap.error("--case and --out are required")
     return args
 
 
 def steps_per_cycle(cfg, args):
+    """--steps-per-cycle, else --steps-file, else the scale's calibration if it exists, else the config."""
     if args.steps_per_cycle:
         return args.steps_per_cycle
+    default = os.path.join(REPO, "results", cfg["scale"], "calibration", "steps.json")
+    if not args.steps_file and not args.calibrate_steps and os.path.exists(default):
+        args.steps_file = default
     if args.steps_file:
         with open(args.steps_file) as fh:
             return int(json.load(fh)["steps_per_cycle"])
@@ -169,7 +175,7 @@ def build(cfg, case_name, packing_file, seed):
         y_lo, y_hi = col.column_extent(cfg, case)
         xs = col.column_centres(cfg)
         for k, xc in enumerate(xs):
-            col.clear_sand(xc - radius - 2 * rg, xc + radius + 2 * rg, y_lo - 2 * rg, y_hi + 2 * rg, sand,
+            col.clear_sand(xc - radius - 2 * rg, xc + radius + 2 * rg, y_lo - 2 * rg, y_hi, sand,
                            0.5 * p["sand_radius_min_mm"] * MM)
             loop = col.build_chain(xc, radius, y_lo, y_hi, rg, mat["encasement"], mats["encasement"]["density_kg_m3"],
                                    t)
@@ -178,20 +184,16 @@ def build(cfg, case_name, packing_file, seed):
         growth = col.grow_aggregate(aggregate, mats["aggregate"]["density_kg_m3"], t)
         _stage("aggregate grown")
         dem2d.log("build: aggregate radii at %.3f of the gradation (growth stops when jammed)" % growth)
-        phi = math.radians(mats["aggregate"]["contact_friction_deg"])
-        O.materials[mat["aggregate"]].frictionAngle = phi
-        agg = set(aggregate)
-        for inter in O.interactions:
-            if inter.id1 in agg or inter.id2 in agg:
-                other = inter.id2 if inter.id1 in agg else inter.id1
-                phi_o = O.bodies[other].material.frictionAngle
-                inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs = col.bond_chain(loops, cfg)
         apply_mass_scaling(cfg, [i for _, _, ids in chains for i in ids], aggregate)
         _stage("chain bonded")
     sand = [i for i in sand if O.bodies[i] is not None]
+    # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"])
+    if aggregate:
+        set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), mat["aggregate"])
+        settle(d["settle_steps"], d["settle_unbalanced_force"])
     _stage("settled")
 
     # the rigid plate on the surface, free only vertically
@@ -226,6 +228,17 @@ def build(cfg, case_name, packing_file, seed):
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
                  load_start_iter=None, load_start_time=None, loading_wall_s=0.0, resumed_from=[])
+
+
+def set_aggregate_friction(aggregate, phi, mat_id):
+    """Give the aggregate its friction angle, for new contacts and for the existing ones."""
+    O.materials[mat_id].frictionAngle = phi
+    agg = set(aggregate)
+    for inter in O.interactions:
+        if inter.isReal and (inter.id1 in agg or inter.id2 in agg):
+            other = inter.id2 if inter.id1 in agg else inter.id1
+            phi_o = O.bodies[other].material.frictionAngle
+            inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
 
 
 def apply_mass_scaling(cfg, chain_ids, aggregate_ids):
@@ -479,6 +492,7 @@ def main(argv):
         "particles": {"sand": len(scene.sand), "aggregate": len(scene.aggregate), "encasement": chain_count,
                       "total": len(scene.sand) + len(scene.aggregate) + chain_count},
         "bonds": len(scene.pairs), "broken_bonds": broken, "max_bond_tension_N": tension,
+        "columns": len(scene.column_x), "cohesive_interactions": _cohesive_interactions(),
         "bond_strength_N": enc["tensile_strength_kN_per_m"] * 1e3 * t, "bond_kn_N_per_m": scene.bond_kn,
         "interactions": len([i for i in O.interactions if i.isReal]),
         "dt_s": O.dt, "steps_per_cycle": steps, "steps": O.iter, "loading_steps": loading_steps,
@@ -497,6 +511,11 @@ def main(argv):
         os.remove(ck)
     dem2d.log("case %s done: settlement %.3f mm after %d cycles, %.0f steps/s" % (
         scene.case, report["final_settlement_mm"], n_cycles, report["steps_per_s"]))
+
+
+def _cohesive_interactions():
+    """Interactions that carry a bond (adhesion > 0): must be exactly the chain-neighbour pairs."""
+    return sum(1 for i in O.interactions if i.isReal and getattr(i.phys, "normalAdhesion", 0.0) > 0)
 
 
 def _max_excursion(cfg):

@@ -1,0 +1,31 @@
+"""Wall time of each stage of a study, from Snakemake's benchmark files (``make bench``)."""
+import glob
+import os
+import sys
+
+import pandas as pd
+
+
+def stage_times(results_dir):
+    rows = []
+    for path in sorted(glob.glob(os.path.join(results_dir, "benchmarks", "*.tsv"))):
+        df = pd.read_csv(path, sep="\t")
+        rows.append({"job": os.path.basename(path)[:-4], "wall_s": float(df["s"].iloc[0]),
+                     "max_rss_mb": float(df["max_rss"].iloc[0]) if "max_rss" in df else float("nan")})
+    return pd.DataFrame(rows)
+
+
+def main(argv=None):
+    argv = argv if argv is not None else sys.argv[1:]
+    results_dir = argv[0] if argv else "results/quick"
+    df = stage_times(results_dir)
+    if df.empty:
+        print("no benchmark files under %s/benchmarks: run the study first" % results_dir)
+        return 1
+    print(df.to_string(index=False, float_format=lambda v: "%.1f" % v))
+    print("sum of job wall times: %.1f s (jobs run side by side on the cores)" % df["wall_s"].sum())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,148 @@
+"""Benchmark of the DEM model: cost per step and per cycle, measured against baselines in one run.
+
+    yade -n -x -j1 yade_scripts/bench_dem.py [--scale paper] [--case D] [--steps 2000] [--out FILE.json]
+
+Builds (or loads) the packing of the scale, builds the case, saves the scene in memory, then
+runs the same number of steps three times from that state:
+1. naive: YADE's default collider (targetInterv=100, verletDist=-0.5), ScGeom6D with rotation
+   updates, time-step safety 0.8 (the mass scaling of the small particles stays: it is part
+   of the built scene; its gain is the dt ratio printed by a run with dem.*_mass_scale = 1);
+2. bare: this project's engine settings, no recorders;
+3. full: the same with the recorders of a real run (stresses at the load peak, bond states,
+   CSV rows every half cycle).
+It prints steps/s, dt, the physical time simulated per wall second, the recorder overhead
+(goal <= 5 %), seconds per cycle at the calibrated steps per cycle, and the projected wall time
+of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
+"""
+import json
+import os
+import sys
+import tempfile
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
+for p in (REPO, os.path.join(REPO, "yade_scripts")):
+    if p not in sys.path:
+        sys.path.insert(0, p)
+
+from yade import *  # noqa: E402,F401,F403
+
+import dem2d  # noqa: E402
+import recorders as rec  # noqa: E402
+from gesc.config import load_config  # noqa: E402
+
+MM = 1e-3
+
+
+def load_foundation():
+    """The functions of foundation.py, without running its main()."""
+    path = os.path.join(REPO, "yade_scripts", "foundation.py")
+    src = open(path).read()
+    ns = {"__name__": "foundation_for_bench", "__file__": path}
+    exec(compile(src[:src.index("try:\n    main(")], path, "exec"), ns)
+    return ns
+
+
+def timed(steps):
+    t = time.time()
+    O.run(steps, True)
+    return steps / (time.time() - t)
+
+
+def main(argv):
+    import argparse
+    ap = argparse.ArgumentParser(prog="bench_dem.py")
+    ap.add_argument("--scale", default="paper")
+    ap.add_argument("--case", default="D")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--out", default=None)
+    a = ap.parse_args(argv)
+    cfg = load_config(None, a.scale)
+    f = load_foundation()
+    packing = os.path.join(REPO, "results", a.scale, "packing", "seed%d.txt" % a.seed)
+    if not os.path.exists(packing):
+        dem2d.log("bench: building the %s packing first" % a.scale)
+        os.system("yade -n -x -j1 %s --scale %s --seed %d --out %s > /dev/null 2>&1" % (
+            os.path.join(REPO, "yade_scripts", "packing.py"), a.scale, a.seed, packing))
+    steps_file = os.path.join(REPO, "results", a.scale, "calibration", "steps.json")
+    spc = json.load(open(steps_file))["steps_per_cycle"] if os.path.exists(steps_file) else cfg["dem"]["steps_per_cycle"]
+    spc_source = "calibration" if os.path.exists(steps_file) else "config (not calibrated)"
+    t0 = time.time()
+    scene = f["build"](cfg, a.case, packing, a.seed)
+    build_s = time.time() - t0
+    f["install_load"](cfg, scene, spc)
+    O.saveTmp("bench")
+    n = a.steps
+    particles = sum(1 for b in O.bodies if b.shape.__class__.__name__ == "Sphere")
+
+    # 1. naive engines from the same state
+    coll = O.engines[[e.label for e in O.engines].index("collider")]
+    coll.targetInterv, coll.verletDist = 100, -0.5
+    O.engines[[e.label for e in O.engines].index("interactionLoop")].geomDispatcher.functors[0].updateRotations = True
+    ts = O.engines[[e.label for e in O.engines].index("timestepper")]
+    ts.timestepSafetyCoefficient = 0.8
+    dt_tuned = O.dt
+    dem2d.freeze_timestep()
+    dt_naive_safety = O.dt
+    runs_before = coll.numAction
+    naive_rate = timed(n)
+    naive_collider = coll.numAction - runs_before
+
+    # 2. bare: this project's settings
+    O.loadTmp("bench")
+    coll = O.engines[[e.label for e in O.engines].index("collider")]
+    runs_before = coll.numAction
+    bare_rate = timed(n)
+    bare_collider = coll.numAction - runs_before
+
+    # 3. full: with the recorders of a real run
+    O.loadTmp("bench")
+    out = tempfile.mkdtemp(prefix="bench_")
+    history = rec.CsvLog(os.path.join(out, "history.csv"), rec.HISTORY_COLUMNS)
+    m = cfg["model"]
+    y_h = (m["height_mm"] - m["cushion_thickness_mm"]) * MM
+    t = m["out_of_plane_thickness_mm"] * MM
+    D = cfg["plate"]["width_mm"] * MM
+    half = spc // 2
+    t_start = time.time()
+    done = 0
+    while done < n:
+        chunk = min(half, n - done)
+        O.run(chunk, True)
+        done += chunk
+        peak = f["_peak"](scene, y_h, scene.column_x or [scene.plate_x], scene.column_radius or 0.0125, D, t)
+        broken, _ = rec.bond_state(scene.pairs)
+        history.append([dict(peak, cycle=done // spc + 1, settlement_residual_mm=0.0, broken_bonds=broken,
+                             elapsed_s=time.time() - t_start)])
+    full_rate = n / (time.time() - t_start)
+
+    per_cycle = spc / full_rate
+    report = {
+        "scale": a.scale, "case": a.case, "particles": particles, "interactions": len(O.interactions),
+        "threads": O.numThreads, "steps_measured": n, "build_s": build_s,
+        "naive": {"steps_per_s": naive_rate, "dt_s": dt_naive_safety, "collider_runs": naive_collider},
+        "bare": {"steps_per_s": bare_rate, "dt_s": dt_tuned, "collider_runs": bare_collider},
+        "full": {"steps_per_s": full_rate, "dt_s": dt_tuned},
+        "recorder_overhead_pct": 100.0 * (bare_rate / full_rate - 1.0),
+        "physical_time_per_wall_s_gain_vs_naive": (bare_rate * dt_tuned) / (naive_rate * dt_naive_safety),
+        "steps_per_cycle": spc, "steps_per_cycle_source": spc_source,
+        "seconds_per_cycle": per_cycle, "projected_1500_cycles_h": 1500 * per_cycle / 3600.0,
+    }
+    lines = [
+        "DEM benchmark, %s scale, case %s: %d discs, %d interactions, %d thread(s), %d steps each" % (
+            a.scale, a.case, particles, report["interactions"], O.numThreads, n),
+        "  naive engines : %8.1f steps/s  dt %.3g s  collider runs %d" % (naive_rate, dt_naive_safety, naive_collider),
+        "  bare (tuned)  : %8.1f steps/s  dt %.3g s  collider runs %d" % (bare_rate, dt_tuned, bare_collider),
+        "  full recorders: %8.1f steps/s  overhead %.1f %% (goal <= 5 %%)" % (full_rate, report["recorder_overhead_pct"]),
+        "  physical time per wall second, tuned / naive: %.2fx" % report["physical_time_per_wall_s_gain_vs_naive"],
+        "  steps per cycle %d (%s): %.1f s per cycle, 1500 cycles -> %.1f h per case" % (
+            spc, spc_source, per_cycle, report["projected_1500_cycles_h"]),
+    ]
+    sys.stderr.write("\n".join(lines) + "\n")
+    if a.out:
+        with open(a.out, "w") as fh:
+            json.dump(report, fh, indent=1)
+
+
+main(sys.argv[1:])
