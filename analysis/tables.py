@@ -20,7 +20,8 @@ from theory.paper_data import TABLE2, TABLE3
 TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper"]
 TABLE3_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "w_dem_mm", "w_theory_mm", "err_pct", "w_dem_paper_mm",
                   "w_theory_paper_mm", "reduction_vs_A_pct", "w_dem_sd_mm", "re_sd_mm", "n_dem", "w_theory_closed_mm",
-                  "err_closed_pct", "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m"]
+                  "err_closed_pct", "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m",
+                  "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm"]
 
 
 def control_case(cfg):
@@ -71,6 +72,9 @@ def table3(cfg, ens):
                "w_dem_mm": r["w_dem_mm"], "w_dem_sd_mm": r["w_dem_mm_sd"], "re_sd_mm": r.get("re_mm_sd"),
                "n_dem": r["n_limit"], "w_dem_paper_mm": paper[3] if paper else float("nan"),
                "w_theory_paper_mm": paper[4] if paper else float("nan"), "m": m_num,
+               # power-law extrapolation of the DEM settlement to the paper's 1500 cycles (a fit)
+               "w_dem_1500_mm": r.get("w_1500_mm"), "w_dem_1500_lo_mm": r.get("w_1500_lo_mm"),
+               "w_dem_1500_hi_mm": r.get("w_1500_hi_mm"),
                "reduction_vs_A_pct": reduction_vs_control(r["w_dem_mm"], ctrl["w_dem_mm"]) if ctrl is not None else float("nan")}
         if case in terms:
             t = terms[case]
