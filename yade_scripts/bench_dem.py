@@ -108,12 +108,16 @@ def main(argv):
     t_start = time.time()
     done = 0
     while done < n:
-        chunk = min(half, n - done)
-        O.run(chunk, True)
-        done += chunk
+        # as in a real run: stresses at the load peak, bond states and a CSV row at the cycle's end
+        O.run(min(half, n - done), True)
+        done += min(half, n - done)
         peak = f["_peak"](scene, y_h, scene.column_x or [scene.plate_x], scene.column_radius or 0.0125, D, t)
+        if done >= n:
+            break
+        O.run(min(spc - half, n - done), True)
+        done += min(spc - half, n - done)
         broken, _ = rec.bond_state(scene.pairs)
-        history.append([dict(peak, cycle=done // spc + 1, settlement_residual_mm=0.0, broken_bonds=broken,
+        history.append([dict(peak, cycle=done // spc, settlement_residual_mm=0.0, broken_bonds=broken,
                              elapsed_s=time.time() - t_start)])
     full_rate = n / (time.time() - t_start)
 
