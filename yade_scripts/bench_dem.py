@@ -8,8 +8,10 @@ runs the same number of steps three times from that state:
    updates, time-step safety 0.8 (the mass scaling of the small particles stays: it is part
    of the built scene; its gain is the dt ratio printed by a run with dem.*_mass_scale = 1);
 2. bare: this project's engine settings, no recorders;
-3. full: the same with the recorders of a real run (stresses at the load peak, bond states,
-   CSV rows every half cycle).
+3. full: the same cycle loop (``foundation.run_cycles``) with the recorders of a real run
+   (stresses at the load peak, bond states, CSV rows once per cycle); checkpoints and the
+   step-by-step cycles are left out (they cost per checkpoint, not per step).
+Steps are rounded to whole cycles for 2 and 3.
 It prints steps/s, dt, the physical time simulated per wall second, the recorder overhead
 (goal <= 5 %), seconds per cycle at the calibrated steps per cycle, and the projected wall time
 of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
@@ -28,10 +30,8 @@ for p in (REPO, os.path.join(REPO, "yade_scripts")):
 from yade import *  # noqa: E402,F401,F403
 
 import dem2d  # noqa: E402
-import recorders as rec  # noqa: E402
 from gesc.config import load_config  # noqa: E402
 
-MM = 1e-3
 
 
 def load_foundation():
@@ -89,37 +89,27 @@ def main(argv):
     naive_rate = timed(n)
     naive_collider = coll.numAction - runs_before
 
-    # 2. bare: this project's settings
+    # 2. bare: this project's settings, the same cycle loop without recorders
     O.loadTmp("bench")
     coll = O.engines[[e.label for e in O.engines].index("collider")]
     runs_before = coll.numAction
-    bare_rate = timed(n)
+    cycles = max(1, n // spc)
+    scene.cycle = 0
+    t_bare = time.time()
+    f["run_cycles"](cfg, scene, spc, cycles, None, bare=True)
+    bare_rate = cycles * spc / (time.time() - t_bare)
     bare_collider = coll.numAction - runs_before
 
-    # 3. full: with the recorders of a real run
+    # 3. full: the real cycle loop of foundation.py with its recorders (no checkpoints, no
+    #    step-by-step cycles: those cost per checkpoint, not per step)
     O.loadTmp("bench")
+    cycles = max(1, n // spc)
+    run_cfg = dict(cfg, dem=dict(cfg["dem"], checkpoint_every_cycles=10 ** 9, fine_record_cycles=[]))
     out = tempfile.mkdtemp(prefix="bench_")
-    history = rec.CsvLog(os.path.join(out, "history.csv"), rec.HISTORY_COLUMNS)
-    m = cfg["model"]
-    y_h = (m["height_mm"] - m["cushion_thickness_mm"]) * MM
-    t = m["out_of_plane_thickness_mm"] * MM
-    D = cfg["plate"]["width_mm"] * MM
-    half = spc // 2
+    scene.cycle = 0
     t_start = time.time()
-    done = 0
-    while done < n:
-        # as in a real run: stresses at the load peak, bond states and a CSV row at the cycle's end
-        O.run(min(half, n - done), True)
-        done += min(half, n - done)
-        peak = f["_peak"](scene, y_h, scene.column_x or [scene.plate_x], scene.column_radius or 0.0125, D, t)
-        if done >= n:
-            break
-        O.run(min(spc - half, n - done), True)
-        done += min(spc - half, n - done)
-        broken, _ = rec.bond_state(scene.pairs)
-        history.append([dict(peak, cycle=done // spc, settlement_residual_mm=0.0, broken_bonds=broken,
-                             elapsed_s=time.time() - t_start)])
-    full_rate = n / (time.time() - t_start)
+    f["run_cycles"](run_cfg, scene, spc, cycles, out)
+    full_rate = cycles * spc / (time.time() - t_start)
 
     per_cycle = spc / full_rate
     report = {
