@@ -11,6 +11,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from gesc.units import MM
 from theory.bulging import bulging_length, equivalent_radius
 
 
@@ -56,11 +57,11 @@ def fitted_equivalent_radius(profile, radius_mm, friction_angle_deg, length_mm):
 
     The profile is integrated over 0..l0 with the widening taken as 0 at the head.
     """
-    l0 = min(bulging_length(radius_mm * 1e-3, math.radians(friction_angle_deg)) * 1e3, length_mm)
+    l0 = min(bulging_length(radius_mm * MM, math.radians(friction_angle_deg)) / MM, length_mm)
     depth = np.concatenate([[0.0], profile["depth_mm"].to_numpy(), [l0]])
     widen = np.concatenate([[0.0], profile["widening_mm"].to_numpy(), [np.interp(l0, profile["depth_mm"],
                                                                                     profile["widening_mm"])]])
     order = np.argsort(depth, kind="stable")
     depth, widen = depth[order], widen[order]
-    re = equivalent_radius(radius_mm * 1e-3, depth * 1e-3, widen * 1e-3, l0 * 1e-3) * 1e3
+    re = equivalent_radius(radius_mm * MM, depth * MM, widen * MM, l0 * MM) / MM
     return l0, re

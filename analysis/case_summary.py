@@ -12,6 +12,7 @@ import sys
 from analysis import bulge, settlement, stress_ratio
 from analysis.dem_io import read_encasement, read_history, read_run
 from gesc.config import load_config
+from theory.paper_data import PAPER_CYCLES
 
 BULGE_BIN_MM = 10.0
 
@@ -33,7 +34,7 @@ def summarise(cfg, case_name, run_dir):
     }
     try:
         w1, b, cov = settlement.power_law_fit(hist)
-        w, lo, hi = settlement.extrapolate(w1, b, cov, cfg["load"].get("paper_cycles", 1500))
+        w, lo, hi = settlement.extrapolate(w1, b, cov, PAPER_CYCLES)
         out.update({"power_law_w1_mm": w1, "power_law_b": b, "w_1500_mm": w, "w_1500_lo_mm": lo, "w_1500_hi_mm": hi})
     except ValueError:
         pass

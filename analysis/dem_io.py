@@ -4,9 +4,7 @@ import os
 
 import pandas as pd
 
-HISTORY_COLUMNS = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
-                   "soil_stress_kPa", "stress_ratio"]
-ENCASEMENT_COLUMNS = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
+from gesc.dem_files import ENCASEMENT_COLUMNS, HISTORY_COLUMNS
 
 
 class IncompleteRun(RuntimeError):

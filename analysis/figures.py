@@ -14,7 +14,7 @@ import pandas as pd  # noqa: E402
 
 from analysis.dem_io import read_history  # noqa: E402
 from gesc.config import load_config  # noqa: E402
-from theory.paper_data import TABLE2, TABLE3  # noqa: E402
+from theory.paper_data import PAPER_CYCLES, TABLE2, TABLE3  # noqa: E402
 
 GROUPS = (("(a) radius, l = 250 mm", ["A", "B", "C", "D"]), ("(b) length, r = 12.5 mm", ["A", "E", "F", "D"]))
 
@@ -43,7 +43,7 @@ def fig6_bulge(bulges, cfg, path):
     plt.close(fig)
 
 
-def fig7_settlement(histories, path, paper_cycles=1500):
+def fig7_settlement(histories, path, paper_cycles=PAPER_CYCLES):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
     for ax, (title, cases) in zip(axes, GROUPS):
         for case in cases:

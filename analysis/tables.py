@@ -14,6 +14,7 @@ import pandas as pd
 from analysis.ensemble import ensemble
 from analysis.settlement import reduction_vs_control
 from gesc.config import load_config
+from gesc.units import MM
 from theory import case_from_config, cyclic_ratio_fit, cyclic_ratio_from_control, settlement_terms, total_settlement
 from theory.paper_data import TABLE2, TABLE3
 
@@ -48,7 +49,7 @@ def cyclic_ratio(cfg, ens, terms, route="numeric"):
     cols = [c for c in terms]
     w1 = [terms[c]["w1_%s_m" % route] for c in cols]
     rest = [terms[c]["w2_m"] + terms[c]["w3_m"] for c in cols]
-    target = [float(ens[ens["case"] == c]["w_dem_mm"].iloc[0]) * 1e-3 for c in cols]
+    target = [float(ens[ens["case"] == c]["w_dem_mm"].iloc[0]) * MM for c in cols]
     return cyclic_ratio_fit(w1, rest, target), "fit"
 
 
@@ -78,8 +79,8 @@ def table3(cfg, ens):
                "reduction_vs_A_pct": reduction_vs_control(r["w_dem_mm"], ctrl["w_dem_mm"]) if ctrl is not None else float("nan")}
         if case in terms:
             t = terms[case]
-            w = total_settlement(m_num, t["w1_numeric_m"], t["w2_m"], t["w3_m"]) * 1e3
-            wc = total_settlement(m_closed, t["w1_closed_m"], t["w2_m"], t["w3_m"]) * 1e3
+            w = total_settlement(m_num, t["w1_numeric_m"], t["w2_m"], t["w3_m"]) / MM
+            wc = total_settlement(m_closed, t["w1_closed_m"], t["w2_m"], t["w3_m"]) / MM
             row.update({"w_theory_mm": w, "err_pct": 100 * (w - r["w_dem_mm"]) / r["w_dem_mm"],
                         "w_theory_closed_mm": wc, "err_closed_pct": 100 * (wc - r["w_dem_mm"]) / r["w_dem_mm"],
                         "priebe_n0": t["priebe_n0"], "balaam_booker_ratio": t["balaam_booker_settlement_ratio"]})

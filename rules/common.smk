@@ -31,7 +31,7 @@ def write_if_changed(path, data):
     return path
 
 
-def stage_config(sections=None, exclude=()):
+def stage_config(exclude=()):
     """The effective config (as a loadable config file: one scale, no override) of a stage."""
     data = {k: v for k, v in STUDY.items() if k not in exclude}
     data["scales"] = {SCALE: {}}

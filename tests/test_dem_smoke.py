@@ -9,6 +9,7 @@ import pytest
 from tests.conftest import REPO, run
 
 SCRIPT = os.path.join(REPO, "yade_scripts", "foundation.py")
+# the column lists, written out here so that a change to gesc.dem_files fails this test
 HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
            "soil_stress_kPa", "stress_ratio", "broken_bonds", "elapsed_s"]
 ENCASEMENT = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
@@ -75,7 +76,7 @@ def test_physics_sanity(full_run):
     peaks = [float(r["settlement_peak_mm"]) for r in hist]
     assert peaks[0] > 0 and peaks[-1] > peaks[0], "the plate did not move down under load: %s" % peaks
     assert abs(float(hist[0]["plate_force_N"]) - 1500.0) < 5.0, "the peak force is not the configured 1500 N"
-    assert run_["broken_bonds"] == 0 and run_["max_bond_tension_N"] < run_["bond_strength_N"]
+    assert run_["broken_bonds"] == 0 and 0 < run_["max_bond_tension_N"] < run_["bond_strength_N"]
     # each column's chain is open at the head: one bond fewer than discs; and only those are bonded
     assert run_["columns"] == 3 and run_["bonds"] == run_["particles"]["encasement"] - run_["columns"]
     assert run_["cohesive_interactions"] == run_["bonds"] - run_["broken_bonds"]

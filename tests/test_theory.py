@@ -13,6 +13,7 @@ from theory import (balaam_booker_unit_cell, bulging_length, cyclic_ratio_fit, e
 from theory.closed_form import (_zone, coefficient_A, coefficient_B, decay_rho, soil_compression_gradient_zeta,
                                 soil_compression_n1)
 from theory.kernels import disc_force_settlement, uniform_disc_settlement
+from theory.pile import friction_from_axial_stress_gradient
 from theory.problem import PileSoilUnit
 from tests.conftest import DEBIAN_PYTHON, REPO, run
 
@@ -108,7 +109,8 @@ def test_closed_form_readings_satisfy_equilibrium():
     s_plus, _ = _zone(u, 0.0, u.l0, u.equivalent_radius, u.pile_top_force, y + h)
     s_minus, _ = _zone(u, 0.0, u.l0, u.equivalent_radius, u.pile_top_force, y - h)
     _, tau = _zone(u, 0.0, u.l0, u.equivalent_radius, u.pile_top_force, y)
-    assert np.allclose(tau, -0.5 * u.equivalent_radius * (s_plus - s_minus) / (2 * h), rtol=1e-5, atol=1e-6)
+    expected = friction_from_axial_stress_gradient(u.equivalent_radius, (s_plus - s_minus) / (2 * h))   # Eq 24
+    assert np.allclose(tau, expected, rtol=1e-5, atol=1e-6)
 
 
 def test_zeta_is_minus_the_gradient_of_n1_and_kappa_meets_theta():

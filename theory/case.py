@@ -1,6 +1,6 @@
 """One foundation case of the study: from plate force, geometry and n to every settlement term."""
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 from .design_methods import balaam_booker_unit_cell, priebe_improvement_factor, priebe_stress_ratio
 from .load_model import column_and_soil_load

@@ -24,6 +24,7 @@ import math
 import numpy as np
 
 from .kernels import boussinesq_bracket
+from .pile import head_stress
 from .profile import StressProfile, gauss_nodes
 
 
@@ -75,7 +76,7 @@ def _zone(unit, top, bottom, radius, head_force, y):
     c_load = 4.0 * unit.beta_R * unit.soil_pressure * (1.0 + mu) / (math.pi * radius * (1.0 - mu ** 2))
     n1 = soil_compression_n1(y, unit.plate_half_width, mu) - soil_compression_n1(top, unit.plate_half_width, mu)
     zeta = soil_compression_gradient_zeta(y, unit.plate_half_width, mu)
-    head = head_force / (math.pi * radius ** 2)
+    head = head_stress(head_force, radius)                                   # Eq 25
     sigma = head * (rho + ratio * kappa) + c_load * n1                       # Eqs 28 / 42
     tau = head_force / (2.0 * math.pi * radius) * (rho * decay_rate_v(t, A, B)
                                                    - ratio * kappa * decay_rate_v(u, A, B)) \

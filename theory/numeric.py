@@ -15,8 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kernels import base_reaction_settlement, disc_force_settlement, soil_load_settlement
-from .profile import gauss_nodes
+from .kernels import base_reaction_settlement, friction_ring_settlement, soil_load_settlement
 
 
 @dataclass
@@ -57,9 +56,9 @@ def _ring_influence(unit, edges, radius, y, correction, order=8):
             for lo, hi in pieces:
                 s = 0.5 * (hi - lo) * x + 0.5 * (hi + lo)
                 ds = 0.5 * (hi - lo) * w
-                total += np.sum(disc_force_settlement(2.0 * math.pi * rho * ds, rho, yi - s,
-                                                      unit.soil_modulus, unit.soil_poisson))
-            out[i, j] = correction * total
+                total += np.sum(friction_ring_settlement(1.0, rho, ds, yi - s, unit.soil_modulus,
+                                                         unit.soil_poisson, correction))
+            out[i, j] = total
     return out
 
 

@@ -4,6 +4,9 @@ Reference data, not outputs: Table 1 (geometry), Table 2 (n from the DEM), Table
 the bulge fit, the DEM settlement w_a and the theory settlement w). mm as printed.
 """
 
+# load cycles of the paper's simulations (§2.1): the number Table 3's DEM settlements are after
+PAPER_CYCLES = 1500
+
 # case: (r_mm, l_mm)
 TABLE1 = {"B": (7.5, 250.0), "C": (10.0, 250.0), "D": (12.5, 250.0), "E": (12.5, 150.0), "F": (12.5, 200.0)}
 

@@ -3,12 +3,11 @@
 Used to turn the closed-form stresses (Eqs 28-47) into settlements; the numerical solution
 (theory/numeric.py) builds the same terms as matrices.
 """
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from .kernels import base_reaction_settlement, disc_force_settlement, soil_load_settlement
+from .kernels import base_reaction_settlement, friction_ring_settlement, soil_load_settlement
 from .pile import axial_strain
 
 
@@ -36,9 +35,8 @@ def gauss_nodes(a, b, n):
 
 def friction_settlement_at(unit, prof, y, correction):
     """Settlement (m) at depth y caused by the skin friction of ``prof`` (Eqs 12 / 19)."""
-    force = 2.0 * math.pi * prof.radius * prof.skin_friction * prof.weight
-    return correction * float(np.sum(disc_force_settlement(force, prof.radius, y - prof.depth,
-                                                           unit.soil_modulus, unit.soil_poisson)))
+    return float(np.sum(friction_ring_settlement(prof.skin_friction, prof.radius, prof.weight, y - prof.depth,
+                                                 unit.soil_modulus, unit.soil_poisson, correction)))
 
 
 def soil_settlement(unit, prof, y):

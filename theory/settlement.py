@@ -1,5 +1,4 @@
 """Total settlement of the GESC composite foundation (Eqs 1, 49, 50) and the cyclic ratio m."""
-import math
 
 import numpy as np
 

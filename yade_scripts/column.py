@@ -22,6 +22,7 @@ from yade import *  # noqa: F401,F403
 from yade import pack, utils
 
 import dem2d
+from gesc.units import KN_PER_M, MM
 
 SHRINK = 0.6
 GROWTH_STAGES = 15
@@ -34,25 +35,22 @@ RELAX_STEPS = 1500
 
 def column_centres(cfg):
     """x of every column centre (m): a row centred under the plate at the configured spacing."""
-    mm = 1e-3
     n = cfg["columns"]["count_under_plate"]
-    s = cfg["columns"]["spacing_mm"] * mm
-    xm = 0.5 * cfg["model"]["width_mm"] * mm
+    s = cfg["columns"]["spacing_mm"] * MM
+    xm = 0.5 * cfg["model"]["width_mm"] * MM
     return [xm + (k - 0.5 * (n - 1)) * s for k in range(n)]
 
 
 def column_extent(cfg, case):
     """(y_bottom, y_top) of the column (m): from the cushion's base down by its length."""
-    mm = 1e-3
-    top = (cfg["model"]["height_mm"] - cfg["model"]["cushion_thickness_mm"]) * mm
-    return top - case["column_length_mm"] * mm, top
+    top = (cfg["model"]["height_mm"] - cfg["model"]["cushion_thickness_mm"]) * MM
+    return top - case["column_length_mm"] * MM, top
 
 
 def encasement_material(cfg):
-    mm = 1e-3
-    enc, p, t = cfg["materials"]["encasement"], cfg["packing"], cfg["model"]["out_of_plane_thickness_mm"] * mm
-    rg = p["encasement_radius_mm"] * mm
-    kn = enc["tensile_stiffness_kN_per_m"] * 1e3 * t / (2 * rg)
+    enc, p, t = cfg["materials"]["encasement"], cfg["packing"], cfg["model"]["out_of_plane_thickness_mm"] * MM
+    rg = p["encasement_radius_mm"] * MM
+    kn = enc["tensile_stiffness_kN_per_m"] * KN_PER_M * t / (2 * rg)
     mat = CohFrictMat(label="encasement", density=enc["density_kg_m3"], young=kn / rg,
                       poisson=1.0 / enc["printed_stiffness_ratio"] if enc.get("printed_stiffness_ratio") else 1.0,
                       frictionAngle=math.radians(enc["contact_friction_deg"]), isCohesive=True,
@@ -127,9 +125,8 @@ def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness):
 
 def fill_aggregate(xc, r, y_lo, y_hi, cfg, mat_id, seed):
     """A loose seeded cloud of aggregate discs at 60 % of their radii inside the column."""
-    mm = 1e-3
     p = cfg["packing"]
-    amin, amax = p["aggregate_radius_min_mm"] * mm, p["aggregate_radius_max_mm"] * mm
+    amin, amax = p["aggregate_radius_min_mm"] * MM, p["aggregate_radius_max_mm"] * MM
     mean_area = math.pi * (amin ** 2 + amin * amax + amax ** 2) / 3.0
     n = int(AGGREGATE_AREA_FRACTION * 2 * r * (y_hi - y_lo) / mean_area)
     sp = pack.SpherePack()
@@ -191,6 +188,12 @@ def grow_aggregate(aggregate_ids, density, thickness):
     return factor
 
 
+def bond_strengths(cfg):
+    """(normal, shear) adhesion of one bond (N): the sheet's strengths (kN/m) times the thickness t."""
+    enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * MM
+    return enc["tensile_strength_kN_per_m"] * KN_PER_M * t, enc["shear_strength_kN_per_m"] * KN_PER_M * t
+
+
 def _mean_overlap_ratio(ids):
     """Mean penetration depth / radius over the contacts that involve the given discs."""
     total, n = 0.0, 0
@@ -212,8 +215,6 @@ def bond_chain(chains, cfg):
 
     ``chains`` is a list of id lists, each one open chain in order.
     """
-    mm = 1e-3
-    enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * mm
     pairs = []
     for ids in chains:
         for a, b in zip(ids[:-1], ids[1:]):
@@ -225,8 +226,7 @@ def bond_chain(chains, cfg):
             O.interactions[a, b].phys.initCohesion = True
             pairs.append((a, b))
     O.run(1, True)   # the cohesive law initialises the bonds at their current geometry
-    normal = enc["tensile_strength_kN_per_m"] * 1e3 * t
-    shear = enc["shear_strength_kN_per_m"] * 1e3 * t
+    normal, shear = bond_strengths(cfg)
     for a, b in pairs:
         ph = O.interactions[a, b].phys
         ph.normalAdhesion = normal

@@ -41,7 +41,13 @@ def scale_inertia(body, factor, gravity):
     m0 = body.state.mass
     body.state.mass = m0 * factor
     body.state.inertia = body.state.inertia * factor
-    O.forces.setPermF(body.id, Vector3(0, (factor - 1.0) * m0 * gravity, 0))
+    compensate_weight(body, m0, factor, gravity)
+
+
+def compensate_weight(body, physical_mass, factor, gravity):
+    """The permanent upward force (factor - 1) m g that keeps a scaled disc's weight physical."""
+    if factor != 1.0:
+        O.forces.setPermF(body.id, Vector3(0, (factor - 1.0) * physical_mass * gravity, 0))
 
 
 def make_frict_material(label, density, friction_deg, young=1.0e7, poisson=0.5):
@@ -62,7 +68,7 @@ def stiffness_matchmakers(pairs, default_kn, default_ks):
     return kn, ks
 
 
-def engines(kn, ks, damping, gravity, timestep_safety, extra_before_newton=(), verlet=-0.5, target_interval=100):
+def engines(kn, ks, damping, gravity, timestep_safety, verlet=-0.5, target_interval=100):
     """The engine list of every run: collider, contact loop, time stepper, integrator.
 
     The collider starts with YADE's defaults for the build (grains move a lot);
@@ -84,7 +90,7 @@ def engines(kn, ks, damping, gravity, timestep_safety, extra_before_newton=(), v
             label="interactionLoop"),
         GlobalStiffnessTimeStepper(active=True, timeStepUpdateInterval=1, timestepSafetyCoefficient=timestep_safety,
                                    defaultDt=1e-6, label="timestepper"),
-    ] + list(extra_before_newton) + [
+        # (foundation.install_load puts the plate's force engine here, before the integrator)
         NewtonIntegrator(damping=damping, gravity=(0, -gravity, 0), label="newton"),
     ]
 

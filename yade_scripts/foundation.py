@@ -34,8 +34,8 @@ import column as col  # noqa: E402
 import dem2d  # noqa: E402
 import recorders as rec  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
+from gesc.units import KPA, MM  # noqa: E402
 
-MM = 1e-3
 FORCE_TABLE_POINTS = 64
 FINE_CHUNKS = 32
 CALIBRATION_CYCLES = 3
@@ -186,7 +186,7 @@ def build(cfg, case_name, packing_file, seed):
         dem2d.log("build: aggregate radii at %.3f of the gradation (growth stops when jammed)" % growth)
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs = col.bond_chain(loops, cfg)
-        apply_mass_scaling(cfg, [i for _, _, ids in chains for i in ids], aggregate)
+        apply_mass_scaling(cfg, chains, aggregate)
         _stage("chain bonded")
     sand = [i for i in sand if O.bodies[i] is not None]
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
@@ -241,10 +241,16 @@ def set_aggregate_friction(aggregate, phi, mat_id):
             inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
 
 
-def apply_mass_scaling(cfg, chain_ids, aggregate_ids):
-    """Scale the inertia of the chain and the aggregate (``dem.*_mass_scale``), weight kept."""
+def mass_scaled_groups(cfg, chains, aggregate):
+    """[(ids, factor)]: the chain and the aggregate discs with their ``dem.*_mass_scale``."""
+    chain = [i for _, _, ids in chains for i in ids]
+    return [(chain, cfg["dem"]["encasement_mass_scale"]), (aggregate, cfg["dem"]["aggregate_mass_scale"])]
+
+
+def apply_mass_scaling(cfg, chains, aggregate):
+    """Scale the inertia of the chain and the aggregate, weight kept (dem2d.scale_inertia)."""
     g = cfg["model"]["gravity_m_per_s2"]
-    for ids, factor in ((chain_ids, cfg["dem"]["encasement_mass_scale"]), (aggregate_ids, cfg["dem"]["aggregate_mass_scale"])):
+    for ids, factor in mass_scaled_groups(cfg, chains, aggregate):
         for i in ids:
             dem2d.scale_inertia(O.bodies[i], factor, g)
 
@@ -252,13 +258,9 @@ def apply_mass_scaling(cfg, chain_ids, aggregate_ids):
 def restore_weight_compensation(cfg, scene):
     """Permanent forces are not part of a checkpoint: set them again after loading one."""
     g = cfg["model"]["gravity_m_per_s2"]
-    chain = [i for _, _, ids in scene.chains for i in ids]
-    for ids, factor in ((chain, cfg["dem"]["encasement_mass_scale"]), (scene.aggregate, cfg["dem"]["aggregate_mass_scale"])):
-        if factor == 1.0:
-            continue
+    for ids, factor in mass_scaled_groups(cfg, scene.chains, scene.aggregate):
         for i in ids:
-            m0 = O.bodies[i].state.mass / factor
-            O.forces.setPermF(i, (0, (factor - 1.0) * m0 * g, 0))
+            dem2d.compensate_weight(O.bodies[i], O.bodies[i].state.mass / factor, factor, g)
 
 
 def settle(min_steps, limit=0.02, chunk=500, max_factor=8):
@@ -354,7 +356,6 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
         elapsed = scene.loading_wall_s + time.time() - t_wall
         history.append([dict(peak, cycle=k, settlement_residual_mm=settlement_mm(scene), broken_bonds=broken,
                              elapsed_s=elapsed)])
-        done = k - first + 1
         rate = (O.iter - it0) / max(1e-9, time.time() - t_wall)
         eta = (n_cycles - k) * steps / max(rate, 1e-9)
         dem2d.log("cycle %d of %d  settlement %.3f mm  n %.2f  elapsed %.0f s  ETA %.0f s  %.0f steps/s" % (
@@ -378,7 +379,7 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
 def _peak(scene, y_h, xs, radius, D, t):
     sc, ss = rec.horizon_stresses(y_h, xs, radius, scene.plate_x, D, t) if radius else (float("nan"), float("nan"))
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
-            "pile_stress_kPa": sc / 1e3, "soil_stress_kPa": ss / 1e3,
+            "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,
             "stress_ratio": sc / ss if ss and ss > 0 else float("nan")}
 
 
@@ -410,7 +411,7 @@ def resume(out, cfg):
 
 
 # ----------------------------------------------------------------------------- step calibration
-def calibrate_steps(cfg, scene, out):
+def calibrate_steps(cfg, scene):
     """Smallest steps per cycle whose settlement after a few cycles is within 5 % of twice as many."""
     cands = list(cfg["dem"]["steps_per_cycle_candidates"])
     O.saveTmp("built")
@@ -476,7 +477,7 @@ def main(argv):
                                         sum(len(c[2]) for c in scene.chains), len(scene.pairs), scene.dt,
                                         scene.zero_load_drift_mm, scene.build_wall_s))
         if args.calibrate_steps:
-            write_json(os.path.join(out, "steps.json"), calibrate_steps(cfg, scene, out))
+            write_json(os.path.join(out, "steps.json"), calibrate_steps(cfg, scene))
             return
         install_load(cfg, scene, steps)
     finished = run_cycles(cfg, scene, steps, n_cycles, out, bare=args.bare, stop_after=args.stop_after_cycle)
@@ -484,8 +485,6 @@ def main(argv):
         return
     broken, tension = rec.bond_state(scene.pairs)
     loading_steps = O.iter - scene.load_start_iter
-    enc = cfg["materials"]["encasement"]
-    t = cfg["model"]["out_of_plane_thickness_mm"] * MM
     chain_count = sum(len(c[2]) for c in scene.chains)
     report = {
         "complete": True, "case": scene.case, "scale": cfg["scale"], "seed": seed, "cycles": n_cycles,
@@ -493,7 +492,7 @@ def main(argv):
                       "total": len(scene.sand) + len(scene.aggregate) + chain_count},
         "bonds": len(scene.pairs), "broken_bonds": broken, "max_bond_tension_N": tension,
         "columns": len(scene.column_x), "cohesive_interactions": _cohesive_interactions(),
-        "bond_strength_N": enc["tensile_strength_kN_per_m"] * 1e3 * t, "bond_kn_N_per_m": scene.bond_kn,
+        "bond_strength_N": col.bond_strengths(cfg)[0], "bond_kn_N_per_m": scene.bond_kn,
         "interactions": len([i for i in O.interactions if i.isReal]),
         "dt_s": O.dt, "steps_per_cycle": steps, "steps": O.iter, "loading_steps": loading_steps,
         "build_wall_s": scene.build_wall_s, "loading_wall_s": scene.loading_wall_s,

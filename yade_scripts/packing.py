@@ -27,6 +27,7 @@ from yade import pack, utils  # noqa: E402
 
 import dem2d  # noqa: E402
 from gesc.config import load_config  # noqa: E402
+from gesc.units import MM  # noqa: E402
 
 SHRINK = 0.6          # cloud radii relative to the gradation
 GROWTH_STAGES = 20
@@ -47,10 +48,9 @@ def parse(argv):
 
 
 def build_packing(cfg, seed):
-    mm = 1e-3
     m, p, sand = cfg["model"], cfg["packing"], cfg["materials"]["sand"]
-    W, H, t = m["width_mm"] * mm, m["height_mm"] * mm, m["out_of_plane_thickness_mm"] * mm
-    rmin, rmax = p["sand_radius_min_mm"] * mm, p["sand_radius_max_mm"] * mm
+    W, H, t = m["width_mm"] * MM, m["height_mm"] * MM, m["out_of_plane_thickness_mm"] * MM
+    rmin, rmax = p["sand_radius_min_mm"] * MM, p["sand_radius_max_mm"] * MM
     n = p["particle_count"]
     O.reset()
     sand_id = dem2d.make_frict_material("sand", sand["density_kg_m3"], 0.0)

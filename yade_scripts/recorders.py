@@ -12,10 +12,8 @@ import os
 
 from yade import *  # noqa: F401,F403
 
-HISTORY_COLUMNS = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
-                   "soil_stress_kPa", "stress_ratio", "broken_bonds", "elapsed_s"]
-FINE_COLUMNS = ["cycle", "step_in_cycle", "phase", "plate_force_N", "settlement_mm"]
-ENCASEMENT_COLUMNS = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
+from gesc.dem_files import ENCASEMENT_COLUMNS, FINE_COLUMNS, HISTORY_COLUMNS  # noqa: F401
+from gesc.units import MM
 
 
 class CsvLog:
@@ -90,7 +88,7 @@ def encasement_rows(cycle, chains):
             if b is None:
                 continue
             rows.append({"cycle": cycle, "id": i, "column": column, "side": side, "index": k,
-                         "x_mm": b.state.pos[0] * 1e3, "y_mm": b.state.pos[1] * 1e3})
+                         "x_mm": b.state.pos[0] / MM, "y_mm": b.state.pos[1] / MM})
     return rows
 
 
@@ -105,10 +103,8 @@ def bond_state(pairs):
         if getattr(ph, "cohesionBroken", False):
             broken += 1
             continue
-        fn = ph.normalForce
-        geom = O.interactions[a, b].geom
-        n = geom.normal
-        along = fn[0] * n[0] + fn[1] * n[1]
-        # normalForce points along the normal for tension in YADE's sign convention (un > 0 apart)
-        tension = max(tension, along)
+        # YADE: normalForce = kn * penetrationDepth * normal, penetrationDepth > 0 in compression,
+        # so a bond in tension has normalForce . normal < 0 (checked by pulling two bonded discs apart)
+        n = O.interactions[a, b].geom.normal
+        tension = max(tension, -(ph.normalForce[0] * n[0] + ph.normalForce[1] * n[1]))
     return broken, tension
