@@ -67,6 +67,18 @@ materials:
     contact_friction_deg: 30.0        # friction of the chain against sand and aggregate
     density_kg_m3: 1000.0
 
+calibration:                 # §2.2: numerical biaxial tests that set the micro-parameters (yade_scripts/biaxial.py)
+  micro_parameters: calibrated   # foundation runs use results/<scale>/calibration/*.json ('config': the values above)
+  confining_stresses_kPa: [5.0, 10.0, 20.0]  # span the stresses in the model (plate 5.2 kPa, self-weight ~7 kPa at the base)
+  reference_confining_kPa: 10.0  # E and nu are read at this confining stress
+  sample_particles: 2000     # discs in the biaxial sample (of the scale's gradation)
+  sample_aspect_ratio: 2.0   # sample height / width
+  inertial_number: 1.0e-3    # sets the axial strain rate: I = rate d sqrt(rho/sigma3); quasi-static below ~1e-3
+  max_axial_strain: 0.06     # shearing stops here (past the peak of a dense sample)
+  tolerance: 0.10            # every targeted macro value within +-10 % of its target
+  max_iterations: 8          # search steps before the closest iteration is taken (and flagged)
+  search_bounds: {kn_N_per_m: [1.0e+5, 1.0e+10], ks_ratio: [0.02, 1.0], friction_deg: [5.0, 80.0]}
+
 columns:                     # arrangement of the encased stone columns under the plate (Fig 1)
   count_under_plate: 3       # a row of three columns under the plate: each unit cell is D/3 wide
   spacing_mm: 96.67          # centre-to-centre spacing (D/3, cells tile the plate)
@@ -94,6 +106,7 @@ theory:                      # paper §3-4
   cyclic_ratio_m: from_control   # m of Eq 1: a number, 'from_control' (case A) or 'fit'
   numeric_segments: 200      # segments of the numerical compatibility solution
   load_model: plate_pressure # how plate force and n become P and P_s (theory/load_model.py)
+  material_properties: nominal   # E, nu, phi_a: 'nominal' (the values above, the paper's) or 'calibrated' (measured by the biaxial tests)
 
 cases:                       # Table 1; adding a case is an entry here
   A: {column_radius_mm: null, column_length_mm: null, remark: "control group, pure sand"}
@@ -108,6 +121,7 @@ scales:                      # each overrides only what it must
     packing: {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0,
               aggregate_radius_min_mm: 1.5, aggregate_radius_max_mm: 2.1, encasement_radius_mm: 1.0}
     load: {cycles: 3}
+    calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 2.0e-3, max_axial_strain: 0.04}
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2}
   quick:                     # default: the whole study in about half an hour on 2 cores

@@ -13,6 +13,7 @@ import pandas as pd
 
 from analysis.ensemble import ensemble
 from analysis.settlement import reduction_vs_control
+from gesc.calibration import with_measured_macro
 from gesc.config import load_config
 from gesc.units import MM
 from theory import case_from_config, cyclic_ratio_fit, cyclic_ratio_from_control, settlement_terms, total_settlement
@@ -89,6 +90,10 @@ def table3(cfg, ens):
                 row["w_balaam_booker_mm"] = ctrl["w_dem_mm"] * t["balaam_booker_settlement_ratio"]
         rows.append(row)
     meta = {"m": m_num, "m_closed": m_closed, "m_method": how, "load_model": cfg["theory"]["load_model"],
+            "material_properties": cfg["theory"]["material_properties"],
+            "materials": {k: {q: cfg["materials"][k].get(q) for q in ("youngs_modulus_MPa", "poisson_ratio",
+                                                                      "friction_angle_deg")}
+                          for k in ("sand", "aggregate")},
             "terms": terms}
     return pd.DataFrame(rows, columns=TABLE3_COLUMNS), meta
 
@@ -113,8 +118,13 @@ def main(argv=None):
     ap.add_argument("--config", required=True)
     ap.add_argument("--summaries", nargs="+", required=True)
     ap.add_argument("--out-dir", required=True)
+    ap.add_argument("--calibration", default=None, help="calibration directory (theory.material_properties: calibrated)")
     a = ap.parse_args(argv)
     cfg = load_config(a.config)
+    if cfg["theory"]["material_properties"] == "calibrated":
+        if not a.calibration:
+            raise SystemExit("theory.material_properties = calibrated needs --calibration DIR")
+        cfg = with_measured_macro(cfg, a.calibration)
     summaries = []
     for p in a.summaries:
         with open(p) as fh:

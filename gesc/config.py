@@ -217,6 +217,26 @@ def cross_field_errors(config, eff):
     cands = eff["dem"]["steps_per_cycle_candidates"]
     if list(cands) != sorted(set(cands)):
         problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
+    cal = eff["calibration"]
+    sig = cal["confining_stresses_kPa"]
+    if not min(sig) <= cal["reference_confining_kPa"] <= max(sig):
+        problems.append("config key `calibration.reference_confining_kPa` = %g: must lie within"
+                        " `calibration.confining_stresses_kPa` = %r" % (cal["reference_confining_kPa"], sig))
+    for name, (lo, hi) in sorted(cal["search_bounds"].items()):
+        if lo >= hi:
+            problems.append("config key `calibration.search_bounds.%s` = [%g, %g]: the lower bound must be less than"
+                            " the upper" % (name, lo, hi))
+    for mat, key, name in (("sand", "contact_normal_stiffness_N_per_m", "kn_N_per_m"),
+                           ("sand", "contact_stiffness_ratio", "ks_ratio"),
+                           ("sand", "contact_friction_deg", "friction_deg"),
+                           ("aggregate", "contact_normal_stiffness_N_per_m", "kn_N_per_m"),
+                           ("aggregate", "contact_stiffness_ratio", "ks_ratio"),
+                           ("aggregate", "contact_friction_deg", "friction_deg")):
+        lo, hi = cal["search_bounds"][name]
+        v = eff["materials"][mat][key]
+        if not lo <= v <= hi:
+            problems.append("config key `materials.%s.%s` = %g: the start of the calibration must lie within"
+                            " `calibration.search_bounds.%s` = [%g, %g]" % (mat, key, v, name, lo, hi))
     mode = eff.get("theory", {}).get("cyclic_ratio_m")
     if mode == "from_control" and not any(c.get("column_radius_mm") is None for c in eff["cases"].values()):
         problems.append("config key `theory.cyclic_ratio_m` = 'from_control': needs a control case"

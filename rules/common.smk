@@ -54,4 +54,8 @@ def study_targets():
         f"{RESULTS}/figures/fig7_settlement.png",
         f"{RESULTS}/figures/fig8_settlement_vs_geometry.png",
         f"{RESULTS}/figures/stress_ratio.png",
+        f"{RESULTS}/calibration/sand.json",
+        f"{RESULTS}/calibration/aggregate.json",
+        f"{RESULTS}/figures/calibration_sand.png",
+        f"{RESULTS}/figures/calibration_aggregate.png",
     ]

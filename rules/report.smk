@@ -11,6 +11,9 @@ rule tables:
     input:
         config=THEORY_CONFIG,
         summaries=summaries(),
+        # measured macro values, when the theory is told to use them
+        materials=[f"{RESULTS}/calibration/{m}.json" for m in GRANULAR_MATERIALS]
+        if STUDY["theory"]["material_properties"] == "calibrated" else [],
     output:
         table2=report(f"{RESULTS}/table2.csv", caption="../report/table2.rst", category="Tables"),
         table3=report(f"{RESULTS}/table3.csv", caption="../report/table3.rst", category="Tables"),
@@ -26,7 +29,7 @@ rule tables:
         runtime=20,
     shell:
         "{PYTHON} -m analysis.tables --config {input.config} --summaries {input.summaries}"
-        " --out-dir {RESULTS} > {log} 2>&1"
+        " --calibration {RESULTS}/calibration --out-dir {RESULTS} > {log} 2>&1"
 
 
 FIRST_SEED = STUDY["seeds"][0]

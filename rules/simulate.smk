@@ -37,6 +37,7 @@ rule calibrate_steps_per_cycle:
     input:
         config=DEM_CONFIG,
         packing=f"{RESULTS}/packing/seed{STUDY['seeds'][0]}.txt",
+        materials=calibration_inputs(),
     output:
         steps=f"{RESULTS}/calibration/steps.json",
     params:
@@ -52,7 +53,8 @@ rule calibrate_steps_per_cycle:
         runtime=240,
     shell:
         "{YADE} -j1 yade_scripts/foundation.py --config {input.config} --case {params.case}"
-        " --seed {STUDY[seeds][0]} --packing {input.packing} --out {params.out} --calibrate-steps > {log} 2>&1"
+        " --seed {STUDY[seeds][0]} --packing {input.packing} --calibration {RESULTS}/calibration"
+        " --out {params.out} --calibrate-steps > {log} 2>&1"
         " && mv {params.out}/steps.json {output.steps}"
 
 
@@ -61,6 +63,7 @@ rule simulate_case:
         config=DEM_CONFIG,
         packing=f"{RESULTS}/packing/seed{{seed}}.txt",
         steps=f"{RESULTS}/calibration/steps.json",
+        materials=lambda w: calibration_inputs(w.case),
     output:
         history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
         fine=f"{RESULTS}/dem/{{case}}/seed{{seed}}/fine.csv",
@@ -79,5 +82,6 @@ rule simulate_case:
     shell:
         # --resume continues from the last checkpoint if an earlier attempt was interrupted
         "{YADE} -j{threads} yade_scripts/foundation.py --config {input.config} --case {wildcards.case}"
-        " --seed {wildcards.seed} --packing {input.packing} --steps-file {input.steps} --out {params.out}"
+        " --seed {wildcards.seed} --packing {input.packing} --steps-file {input.steps}"
+        " --calibration {RESULTS}/calibration --out {params.out}"
         " --resume > {log} 2>&1"

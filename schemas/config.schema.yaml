@@ -7,7 +7,7 @@ description: >
   Cross-field checks that JSON Schema cannot express live in gesc/config.py.
 type: object
 additionalProperties: false
-required: [scale, seeds, model, plate, load, packing, materials, columns, dem, theory, cases, scales]
+required: [scale, seeds, model, plate, load, packing, materials, calibration, columns, dem, theory, cases, scales]
 properties:
   scale: {type: string, description: "name of an entry of `scales`"}
   seeds:
@@ -20,9 +20,10 @@ properties:
   load: {allOf: [{$ref: "#/$defs/load"}, {required: [waveform, peak_load_N, frequency_Hz, cycles]}]}
   packing: {allOf: [{$ref: "#/$defs/packing"}, {required: [particle_count, sand_radius_min_mm, sand_radius_max_mm, aggregate_radius_min_mm, aggregate_radius_max_mm, encasement_radius_mm, min_area_fraction, max_area_fraction]}]}
   materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}]}
+  calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}]}
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm]}]}
   dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_candidates, settle_steps, settle_unbalanced_force, zero_load_drift_limit_mm, zero_load_drift_max_windows, checkpoint_every_cycles, threads, fine_record_cycles, vtk]}]}
-  theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model]}]}
+  theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}]}
   cases:
     type: object
     minProperties: 1
@@ -104,6 +105,31 @@ $defs:
       sand: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg]}]}
       aggregate: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, friction_angle_deg, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg]}]}
       encasement: {allOf: [{$ref: "#/$defs/encasement_material"}, {required: [tensile_stiffness_kN_per_m, tensile_strength_kN_per_m, shear_strength_kN_per_m, bending_stiffness_factor, contact_friction_deg, density_kg_m3]}]}
+  calibration:
+    type: object
+    additionalProperties: false
+    properties:
+      micro_parameters: {enum: [calibrated, config], description: "DEM micro-parameters from the biaxial calibration or as written in materials"}
+      confining_stresses_kPa:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 10000}
+      reference_confining_kPa: {type: number, exclusiveMinimum: 0, maximum: 10000}
+      sample_particles: {type: integer, minimum: 50, maximum: 200000}
+      sample_aspect_ratio: {type: number, minimum: 1, maximum: 4}
+      inertial_number: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "quasi-static below ~1e-3"}
+      max_axial_strain: {type: number, exclusiveMinimum: 0, maximum: 0.3}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+      max_iterations: {type: integer, minimum: 1, maximum: 50}
+      search_bounds:
+        type: object
+        additionalProperties: false
+        required: [kn_N_per_m, ks_ratio, friction_deg]
+        properties:
+          kn_N_per_m: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}}
+          ks_ratio: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 10}}
+          friction_deg: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, exclusiveMaximum: 90}}
   columns:
     type: object
     additionalProperties: false
@@ -144,6 +170,7 @@ $defs:
           - {enum: [from_control, fit]}
       numeric_segments: {type: integer, minimum: 4, maximum: 5000}
       load_model: {enum: [plate_pressure, plate_force]}
+      material_properties: {enum: [nominal, calibrated], description: "E, nu, phi of the theory: config.yaml's or the biaxial tests' measured values"}
   case:
     type: object
     additionalProperties: false
@@ -161,6 +188,7 @@ $defs:
       plate: {$ref: "#/$defs/plate"}
       load: {$ref: "#/$defs/load"}
       packing: {$ref: "#/$defs/packing"}
+      calibration: {$ref: "#/$defs/calibration"}
       columns: {$ref: "#/$defs/columns"}
       dem: {$ref: "#/$defs/dem"}
       theory: {$ref: "#/$defs/theory"}

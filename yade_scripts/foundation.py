@@ -33,6 +33,7 @@ from yade import pack, utils  # noqa: E402
 import column as col  # noqa: E402
 import dem2d  # noqa: E402
 import recorders as rec  # noqa: E402
+from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
 from gesc.units import KPA, MM  # noqa: E402
 
@@ -56,6 +57,9 @@ def parse(argv):
     ap.add_argument("--steps-per-cycle", type=int, default=None)
     ap.add_argument("--steps-file", default=None, help="JSON with steps_per_cycle (the step calibration)")
     ap.add_argument("--cycles", type=int, default=None, help="override load.cycles")
+    ap.add_argument("--calibration", default=None,
+                    help="directory of the biaxial calibration (sand.json, aggregate.json; default:"
+                         " results/<scale>/calibration); used when calibration.micro_parameters is 'calibrated'")
     ap.add_argument("--resume", action="store_true", help="continue from the last checkpoint in --out")
     ap.add_argument("--bare", action="store_true", help="no recorders (benchmark baseline)")
     ap.add_argument("--calibrate-steps", action="store_true",
@@ -458,6 +462,17 @@ def main(argv):
     cfg = load_config(args.config, args.scale)
     steps = steps_per_cycle(cfg, args)
     check_inputs(cfg, args, steps)
+    # the contact micro-parameters: from the biaxial calibration (or the config's, as configured)
+    column_case = cfg["cases"][args.case]["column_radius_mm"] is not None
+    cfg, micro_source = with_micro_parameters(
+        cfg, args.calibration or os.path.join(REPO, "results", cfg["scale"], "calibration"),
+        ("sand", "aggregate") if column_case else ("sand",))
+    for mat in ("sand", "aggregate"):
+        m = cfg["materials"][mat]
+        dem2d.log("micro-parameters of the %s (%s): kn %.4g N/m, ks/kn %.3f, friction %.1f deg" % (
+            mat, micro_source.get(mat, {}).get("file", "config") if isinstance(micro_source.get(mat), dict)
+            else "config", m["contact_normal_stiffness_N_per_m"], m["contact_stiffness_ratio"],
+            m["contact_friction_deg"]))
     seed = args.seed if args.seed is not None else cfg["seeds"][0]
     n_cycles = args.cycles or cfg["load"]["cycles"]
     packing_file = args.packing or os.path.join(REPO, "results", cfg["scale"], "packing", "seed%d.txt" % seed)
@@ -500,6 +515,10 @@ def main(argv):
         "seconds_per_cycle": scene.loading_wall_s / max(1, n_cycles),
         "zero_load_drift_mm": scene.zero_load_drift_mm, "zero_load_drift_ok": scene.drift_ok,
         "threads": O.numThreads, "yade_version": yade.config.version, "bare": args.bare,
+        "micro_parameters": {mat: {"kn_N_per_m": cfg["materials"][mat]["contact_normal_stiffness_N_per_m"],
+                                   "ks_ratio": cfg["materials"][mat]["contact_stiffness_ratio"],
+                                   "friction_deg": cfg["materials"][mat]["contact_friction_deg"],
+                                   "source": micro_source.get(mat, "not used")} for mat in ("sand", "aggregate")},
         "resumed_from_cycles": scene.resumed_from, "final_settlement_mm": settlement_mm(scene),
         "plate_y_mm": O.bodies[scene.plate].state.pos[1] / MM,
         "max_particle_excursion_mm": _max_excursion(cfg),

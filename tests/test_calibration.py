@@ -1,0 +1,192 @@
+"""The biaxial calibration: the analysis on synthetic records, the search step, the config
+plumbing, and a smoke-size biaxial test through the real YADE."""
+import json
+import math
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis import biaxial as bx
+from gesc import calibration as gcal
+from gesc.config import ConfigError, load_config
+
+from conftest import REPO
+
+
+def linear_record(E_kpa, nu, sigma3, eps_max=0.02, n=200, q_peak_at=0.6):
+    """An elastic-perfectly-plastic-looking record: linear up to a peak, then flat."""
+    eps = np.linspace(0, eps_max, n)
+    q = E_kpa * eps
+    q_peak = E_kpa * q_peak_at * eps_max
+    q = np.minimum(q, q_peak)
+    # make the peak unique: soften slightly after it
+    k = int(np.argmax(q >= q_peak))
+    q[k + 1:] -= 1e-6 * np.arange(1, n - k)
+    return {"axial_strain": eps, "lateral_strain": -nu * eps, "volumetric_strain": (1 - nu) * eps,
+            "axial_stress_kPa": sigma3 + q, "lateral_stress_kPa": np.full(n, sigma3), "deviator_kPa": q,
+            "platen_imbalance": np.zeros(n), "inertial_number": np.full(n, 1e-4)}
+
+
+def test_secant_modulus_of_a_linear_record_is_recovered_exactly():
+    rec = linear_record(E_kpa=12345.0, nu=0.3, sigma3=10.0)
+    E50, e50 = bx.secant_modulus_50(rec["axial_strain"], rec["deviator_kPa"])
+    assert E50 == pytest.approx(12345.0, rel=1e-12)
+    assert bx.poisson_ratio_secant(rec["axial_strain"], rec["lateral_strain"], e50) == pytest.approx(0.3, rel=1e-12)
+
+
+def test_secant_modulus_ignores_the_start_offset_and_uses_half_the_peak():
+    eps = np.array([0.0, 0.001, 0.002, 0.004, 0.008, 0.010])
+    q = np.array([1.0, 3.0, 5.0, 7.0, 9.0, 8.0])      # peak 9 at 0.008; half-way from q0=1 is 5 at 0.002
+    E50, e50 = bx.secant_modulus_50(eps, q)
+    assert e50 == pytest.approx(0.002)
+    assert E50 == pytest.approx((5.0 - 1.0) / 0.002)
+
+
+def test_a_record_that_never_rises_is_refused():
+    with pytest.raises(ValueError, match="never rises"):
+        bx.secant_modulus_50(np.linspace(0, 0.01, 5), np.array([5.0, 4.0, 3.0, 2.0, 1.0]))
+
+
+def test_mohr_coulomb_envelope_recovers_phi_and_c():
+    phi, c = math.radians(33.0), 2.0
+    s3 = np.array([5.0, 10.0, 20.0])
+    # sigma1 on the envelope: sigma1 = sigma3 (1 + sin)/(1 - sin) + 2 c cos/(1 - sin)
+    s1 = s3 * (1 + math.sin(phi)) / (1 - math.sin(phi)) + 2 * c * math.cos(phi) / (1 - math.sin(phi))
+    phi_fit, c_fit = bx.mohr_coulomb_envelope(s1, s3)
+    assert phi_fit == pytest.approx(33.0, abs=1e-9)
+    assert c_fit == pytest.approx(2.0, abs=1e-9)
+
+
+def test_dilatancy_angle_of_a_constant_dilation_rate():
+    eps1 = np.linspace(0, 0.05, 101)
+    slope = -0.4                                   # eps_v falls: dilation
+    psi = bx.dilatancy_angle(eps1, slope * eps1, eps_peak=0.02)
+    assert psi == pytest.approx(math.degrees(math.asin(0.4 / 2.4)), abs=1e-9)
+
+
+def test_plane_strain_equivalent():
+    E, nu = bx.plane_strain_equivalent(10.0, 0.25)
+    assert nu == pytest.approx(0.2)
+    assert E == pytest.approx(10.0 * 0.96)
+
+
+def test_macro_properties_over_three_confinements():
+    recs = {s: linear_record(E_kpa=8000.0 + 100 * s, nu=0.28, sigma3=s) for s in (5.0, 10.0, 20.0)}
+    macro = bx.macro_properties(recs, reference_kpa=10.0)
+    assert macro["reference_confining_kPa"] == 10.0
+    assert macro["youngs_modulus_MPa"] == pytest.approx(9.0, rel=1e-9)
+    assert macro["poisson_ratio"] == pytest.approx(0.28, rel=1e-9)
+    assert len(macro["per_test"]) == 3
+
+
+def test_search_moves_each_micro_parameter_the_right_way_and_stays_in_bounds():
+    goal = {"youngs_modulus_MPa": 10.0, "poisson_ratio": 0.3, "friction_angle_deg": 35.0}
+    bounds = {"kn_N_per_m": [1e5, 1e10], "ks_ratio": [0.02, 1.0], "friction_deg": [5.0, 80.0]}
+    micro = {"kn_N_per_m": 1e7, "ks_ratio": 0.5, "friction_deg": 30.0}
+    macro = {"youngs_modulus_MPa": 5.0, "poisson_ratio": 0.2, "friction_angle_deg": 25.0}
+    new = bx.next_micro([(micro, macro)], goal, bounds)
+    assert new["kn_N_per_m"] == pytest.approx(2e7)         # E proportional to kn
+    assert new["ks_ratio"] < 0.5                           # nu too low: softer shear springs
+    assert new["friction_deg"] > 30.0                      # phi too low: more friction
+    far = {"youngs_modulus_MPa": 5.0, "poisson_ratio": 0.2, "friction_angle_deg": 0.1}
+    assert bx.next_micro([(micro, far)], goal, bounds)["friction_deg"] == 80.0
+
+
+def test_calibration_search_converges_on_a_model_material():
+    """The search on a smooth made-up response E = kn/1e6 * (1 + r), nu = (1 - r)/(3 + r), phi = 0.6 mu + 8."""
+    goal = {"youngs_modulus_MPa": 10.0, "poisson_ratio": 0.3, "friction_angle_deg": 35.0}
+    bounds = {"kn_N_per_m": [1e5, 1e10], "ks_ratio": [0.02, 1.0], "friction_deg": [5.0, 80.0]}
+
+    def response(m):
+        r = m["ks_ratio"]
+        return {"youngs_modulus_MPa": m["kn_N_per_m"] / 1e6 * (1 + r), "poisson_ratio": (1 - r) / (3 + r),
+                "friction_angle_deg": 0.6 * m["friction_deg"] + 8.0}
+
+    hist = []
+    micro = {"kn_N_per_m": 1e7, "ks_ratio": 0.5, "friction_deg": 26.6}
+    for _ in range(8):
+        macro = response(micro)
+        hist.append((micro, macro))
+        if max(abs(e) for e in bx.relative_errors(macro, goal).values()) < 0.01:
+            break
+        micro = bx.next_micro(hist, goal, bounds)
+    assert max(abs(e) for e in bx.relative_errors(hist[-1][1], goal).values()) < 0.01
+
+
+def test_config_refuses_a_reference_outside_the_confining_stresses():
+    cfg = load_config(None, "smoke")
+    from gesc.config import cross_field_errors
+    cfg["calibration"]["reference_confining_kPa"] = 50.0
+    problems = cross_field_errors(cfg, cfg)
+    assert any("calibration.reference_confining_kPa" in p for p in problems)
+
+
+def test_missing_calibration_file_is_a_clear_error(tmp_path):
+    cfg = load_config(None, "smoke")
+    with pytest.raises(ConfigError, match="biaxial"):
+        gcal.with_micro_parameters(cfg, str(tmp_path))
+
+
+def test_calibrated_values_reach_the_config(tmp_path):
+    cfg = load_config(None, "smoke")
+    for m in ("sand", "aggregate"):
+        (tmp_path / ("%s.json" % m)).write_text(json.dumps({
+            "material": m, "converged": True,
+            "micro": {"kn_N_per_m": 2.5e7, "ks_ratio": 0.2, "friction_deg": 33.0},
+            "macro": {"youngs_modulus_MPa": 9.5, "poisson_ratio": 0.31, "friction_angle_deg": 30.0}}))
+    out, source = gcal.with_micro_parameters(cfg, str(tmp_path))
+    assert out["materials"]["sand"]["contact_normal_stiffness_N_per_m"] == 2.5e7
+    assert out["materials"]["aggregate"]["contact_stiffness_ratio"] == 0.2
+    assert source["sand"]["converged"] is True
+    macro = gcal.with_measured_macro(cfg, str(tmp_path))
+    assert macro["materials"]["sand"]["youngs_modulus_MPa"] == 9.5
+    assert macro["materials"]["aggregate"]["friction_angle_deg"] == 30.0
+    assert "friction_angle_deg" not in macro["materials"]["sand"]
+
+
+@pytest.fixture(scope="module")
+def smoke_biaxial(tmp_path_factory):
+    assert shutil.which("yade"), "yade is not installed (make test installs it with apt-get)"
+    out = tmp_path_factory.mktemp("biaxial") / "sand.json"
+    proc = subprocess.run(["yade", "-n", "-x", "-j1", os.path.join(REPO, "yade_scripts", "biaxial.py"),
+                           "--material", "sand", "--scale", "smoke", "--no-search", "--out", str(out)],
+                          cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return out
+
+
+def test_smoke_biaxial_writes_the_calibration_and_its_records(smoke_biaxial):
+    cal = json.loads(smoke_biaxial.read_text())
+    assert cal["material"] == "sand"
+    for key in ("micro", "macro", "targets", "iterations", "relative_errors", "method"):
+        assert key in cal
+    assert set(cal["targets"]) == {"youngs_modulus_MPa", "poisson_ratio"}
+    tests = pd.read_csv(str(smoke_biaxial).replace(".json", "_tests.csv"))
+    cfg = load_config(None, "smoke")
+    assert sorted(tests["confining_kPa"].unique()) == sorted(cfg["calibration"]["confining_stresses_kPa"])
+
+
+def test_smoke_biaxial_stress_rises_with_strain_and_confinement_holds(smoke_biaxial):
+    tests = pd.read_csv(str(smoke_biaxial).replace(".json", "_tests.csv"))
+    for sigma, df in tests.groupby("confining_kPa"):
+        q = df["deviator_kPa"].to_numpy()
+        eps = df["axial_strain"].to_numpy()
+        assert eps[-1] > eps[0]
+        k_peak = int(np.argmax(q))
+        assert q[k_peak] > q[0] + 0.3 * sigma          # the sample carries a deviator
+        assert eps[k_peak] > 0
+        # the lateral servo holds sigma3: median within 5 %, over the whole test
+        lat = df["lateral_stress_kPa"].to_numpy()
+        assert abs(np.median(lat) - sigma) < 0.05 * sigma
+
+
+def test_smoke_biaxial_macro_values_are_physical(smoke_biaxial):
+    cal = json.loads(smoke_biaxial.read_text())
+    macro = cal["macro"]
+    assert macro["youngs_modulus_MPa"] > 0
+    assert 0 < macro["poisson_ratio"] < 1.0
+    assert 5.0 < macro["friction_angle_deg"] < 45.0
