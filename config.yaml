@@ -73,8 +73,8 @@ calibration:                 # §2.2: numerical biaxial tests that set the micro
   reference_confining_kPa: 10.0  # E and nu are read at this confining stress
   sample_particles: 2000     # discs in the biaxial sample (of the scale's gradation)
   sample_aspect_ratio: 2.0   # sample height / width
-  inertial_number: 1.0e-3    # sets the axial strain rate: I = rate d sqrt(rho/sigma3); quasi-static below ~1e-3
-  max_axial_strain: 0.06     # shearing stops here (past the peak of a dense sample)
+  inertial_number: 1.0e-4    # sets the axial strain rate: I = rate d sqrt(rho/sigma3); measured: 1e-3 is not quasi-static here (README)
+  max_axial_strain: 0.05     # shearing stops here (past the peak: 1.3-2.5 % measured)
   tolerance: 0.10            # every targeted macro value within +-10 % of its target
   max_iterations: 8          # search steps before the closest iteration is taken (and flagged)
   search_bounds: {kn_N_per_m: [1.0e+5, 1.0e+10], ks_ratio: [0.02, 1.0], friction_deg: [5.0, 80.0]}
@@ -121,15 +121,16 @@ scales:                      # each overrides only what it must
     packing: {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0,
               aggregate_radius_min_mm: 1.5, aggregate_radius_max_mm: 2.1, encasement_radius_mm: 1.0}
     load: {cycles: 3}
-    calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 2.0e-3, max_axial_strain: 0.04}
+    calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 1.0e-3, max_axial_strain: 0.03}  # pipeline check only
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2}
   quick:                     # default: the whole study in about half an hour on 2 cores
-    packing: {particle_count: 6000, sand_radius_min_mm: 1.9, sand_radius_max_mm: 3.8,
+    packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
-    load: {cycles: 30}
+    load: {cycles: 20}
+    calibration: {sample_particles: 1000, max_iterations: 6}
     dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 10, settle_steps: 2000,
-          steps_per_cycle_candidates: [250, 500, 1000, 2000]}
+          steps_per_cycle_candidates: [500, 1000, 2000]}
   paper:                     # the paper's model: 22,286 particles, 1500 cycles
     packing: {particle_count: 22286}
     load: {cycles: 1500}

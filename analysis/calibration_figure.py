@@ -32,12 +32,18 @@ def calibration_figure(cal, tests, path):
         ax_v.plot(eps, 100 * df["volumetric_strain"].to_numpy(), color=line.get_color())
         t = per.get(round(float(sigma), 6))
         if t is not None and abs(sigma - macro["reference_confining_kPa"]) < 1e-9:
+            # the secant E50 at the reference confinement, in an inset of the first strains
             e50 = t["strain_at_half_peak"]
             q0 = float(df["deviator_kPa"].iloc[0])
             E_kpa = 1000 * t["youngs_modulus_MPa"]
+            inset = ax_q.inset_axes([0.55, 0.12, 0.42, 0.4])
+            sel = df["axial_strain"].to_numpy() <= 1.5 * t["strain_at_peak"]
+            inset.plot(eps[sel], df["deviator_kPa"].to_numpy()[sel], color=line.get_color())
             xs = np.array([0.0, 2 * e50])
-            ax_q.plot(100 * xs, q0 + E_kpa * xs, "k--", lw=1,
-                      label="E50 = %.2f MPa (sigma3 = %g kPa)" % (t["youngs_modulus_MPa"], sigma))
+            inset.plot(100 * xs, q0 + E_kpa * xs, "k--", lw=1)
+            inset.plot([100 * e50], [q0 + E_kpa * e50], "ko", ms=3)
+            inset.set_title("E50 = %.2f MPa at %g kPa" % (t["youngs_modulus_MPa"], sigma), fontsize=7)
+            inset.tick_params(labelsize=6)
     ax_q.set_xlabel("axial strain (%)")
     ax_q.set_ylabel("deviator stress q = sigma1 - sigma3 (kPa)")
     ax_q.legend(fontsize=8)

@@ -12,6 +12,7 @@ import sys
 from analysis import bulge, settlement, stress_ratio
 from analysis.dem_io import read_encasement, read_history, read_run
 from gesc.config import load_config
+from gesc.units import MM
 from theory.paper_data import PAPER_CYCLES
 
 BULGE_BIN_MM = 10.0
@@ -32,6 +33,15 @@ def summarise(cfg, case_name, run_dir):
         "broken_bonds": run["broken_bonds"], "bonds": run["bonds"], "steps_per_cycle": run["steps_per_cycle"],
         "wall_s": run["build_wall_s"] + run["loading_wall_s"], "zero_load_drift_mm": run["zero_load_drift_mm"],
     }
+    # how quasi-static the cycles were: the inertial number of the last load hump
+    if len(hist) >= 2:
+        amp = (hist["settlement_peak_mm"].iloc[-1] - hist["settlement_residual_mm"].iloc[-2]) * MM
+        p = cfg["packing"]
+        d = (p["sand_radius_min_mm"] + p["sand_radius_max_mm"]) * MM
+        D = cfg["plate"]["width_mm"] * MM
+        q = cfg["load"]["peak_load_N"] / (D * cfg["model"]["out_of_plane_thickness_mm"] * MM)
+        out["loading_inertial_number"] = settlement.loading_inertial_number(
+            amp, 0.5 * run["steps_per_cycle"] * run["dt_s"], D, d, cfg["materials"]["sand"]["density_kg_m3"], q)
     try:
         w1, b, cov = settlement.power_law_fit(hist)
         w, lo, hi = settlement.extrapolate(w1, b, cov, PAPER_CYCLES)

@@ -43,6 +43,42 @@ THEORY_CONFIG = write_if_changed(f"{RESULTS}/config/theory.json", stage_config()
 DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude=THEORY_SECTIONS))
 
 
+def packing_fingerprint():
+    """Everything the sand packing depends on: the DEM config without the cases."""
+    data = stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"))
+    return data
+
+
+PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", packing_fingerprint())
+
+
+def widest_case():
+    """The column case whose footprint the control case's stresses are measured in (the widest)."""
+    cols = {n: c["column_radius_mm"] for n, c in STUDY["cases"].items() if c["column_radius_mm"] is not None}
+    if not cols:
+        return None
+    widest = max(cols.values())
+    return sorted(n for n, r in cols.items() if r == widest)[0]     # a tie keeps the first name
+
+
+def case_config(case):
+    """The DEM config of one case: every DEM section, but of `cases` only what this run reads.
+
+    A foundation run reads its own case, and the control case also the widest column (its
+    stresses are measured in that footprint). So adding or editing another case leaves this
+    file, and the run, alone.
+    """
+    data = stage_config(exclude=THEORY_SECTIONS)
+    keep = {case}
+    if STUDY["cases"][case]["column_radius_mm"] is None and widest_case():
+        keep.add(widest_case())
+    data["cases"] = {k: v for k, v in STUDY["cases"].items() if k in keep}
+    return data
+
+
+CASE_CONFIG = {c: write_if_changed(f"{RESULTS}/config/case_{c}.json", case_config(c)) for c in STUDY["cases"]}
+
+
 def study_targets():
     """Every file the study produces at the chosen scale (extended stage by stage)."""
     return [

@@ -1,5 +1,7 @@
 # §2: the DEM model. The sand packing of each seed is built once and every case starts from it;
-# the steps per quasi-static load cycle are calibrated once per scale; then each case runs.
+# each case's model is built and equilibrated once (columns inserted, plate placed, zero-load
+# drift checked); the steps per quasi-static load cycle are calibrated once per scale on the
+# built model of one case; then each built model is loaded cycle by cycle.
 # YADE runs under Debian's Python through the `yade` launcher, one thread per case (two cases
 # side by side at one thread each beat one case on two threads).
 
@@ -15,10 +17,13 @@ def calibration_case():
 
 rule packing:
     input:
-        config=DEM_CONFIG,
+        fingerprint=PACKING_CONFIG,
     output:
         packing=f"{RESULTS}/packing/seed{{seed}}.txt",
         stats=f"{RESULTS}/packing/seed{{seed}}.txt.json",
+    params:
+        # the full DEM config is read, but only what the fingerprint holds matters
+        config=DEM_CONFIG,
     log:
         f"{RESULTS}/logs/packing_seed{{seed}}.log",
     benchmark:
@@ -29,17 +34,45 @@ rule packing:
         runtime=60,
     shell:
         # one thread: a seed gives the same particles every time
-        "{YADE} -j1 yade_scripts/packing.py --config {input.config} --seed {wildcards.seed}"
+        "{YADE} -j1 yade_scripts/packing.py --config {params.config} --seed {wildcards.seed}"
         " --out {output.packing} > {log} 2>&1"
+
+
+rule build_case:
+    input:
+        config=lambda w: CASE_CONFIG[w.case],
+        packing=f"{RESULTS}/packing/seed{{seed}}.txt",
+        materials=lambda w: calibration_inputs(w.case),
+    output:
+        built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
+        report=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.json",
+    params:
+        out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
+    # the step calibration waits for its case's model: build that one first
+    priority: lambda w: 10 if w.case == calibration_case() else 0
+    log:
+        f"{RESULTS}/logs/build_{{case}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/build_{{case}}_seed{{seed}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=3000,
+        runtime=240,
+    shell:
+        "{YADE} -j1 yade_scripts/foundation.py --config {input.config} --case {wildcards.case}"
+        " --seed {wildcards.seed} --packing {input.packing} --calibration {RESULTS}/calibration"
+        " --out {params.out} --build-only > {log} 2>&1"
 
 
 rule calibrate_steps_per_cycle:
     input:
-        config=DEM_CONFIG,
-        packing=f"{RESULTS}/packing/seed{STUDY['seeds'][0]}.txt",
+        config=CASE_CONFIG[calibration_case()],
+        built=f"{RESULTS}/dem/{calibration_case()}/seed{STUDY['seeds'][0]}/built.yade.gz",
         materials=calibration_inputs(),
     output:
         steps=f"{RESULTS}/calibration/steps.json",
+    # every run waits for it: ahead of the remaining builds
+    priority: 10
     params:
         case=calibration_case(),
         out=f"{RESULTS}/calibration/steps_run",
@@ -53,15 +86,15 @@ rule calibrate_steps_per_cycle:
         runtime=240,
     shell:
         "{YADE} -j1 yade_scripts/foundation.py --config {input.config} --case {params.case}"
-        " --seed {STUDY[seeds][0]} --packing {input.packing} --calibration {RESULTS}/calibration"
+        " --seed {STUDY[seeds][0]} --from-built {input.built} --calibration {RESULTS}/calibration"
         " --out {params.out} --calibrate-steps > {log} 2>&1"
         " && mv {params.out}/steps.json {output.steps}"
 
 
 rule simulate_case:
     input:
-        config=DEM_CONFIG,
-        packing=f"{RESULTS}/packing/seed{{seed}}.txt",
+        config=lambda w: CASE_CONFIG[w.case],
+        built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
         steps=f"{RESULTS}/calibration/steps.json",
         materials=lambda w: calibration_inputs(w.case),
     output:
@@ -82,6 +115,6 @@ rule simulate_case:
     shell:
         # --resume continues from the last checkpoint if an earlier attempt was interrupted
         "{YADE} -j{threads} yade_scripts/foundation.py --config {input.config} --case {wildcards.case}"
-        " --seed {wildcards.seed} --packing {input.packing} --steps-file {input.steps}"
+        " --seed {wildcards.seed} --from-built {input.built} --steps-file {input.steps}"
         " --calibration {RESULTS}/calibration --out {params.out}"
         " --resume > {log} 2>&1"

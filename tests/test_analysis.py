@@ -96,3 +96,12 @@ def test_tables_have_the_columns_and_m_from_control():
     d = t3[t3["case"] == "D"].iloc[0]
     assert d["reduction_vs_A_pct"] == pytest.approx(25.0)
     assert d["w_theory_mm"] > 0 and d["w_priebe_mm"] == pytest.approx(4.0 / d["priebe_n0"])
+
+
+def test_loading_inertial_number():
+    from analysis.settlement import loading_inertial_number
+    # 1 mm over 0.29 m in 0.01 s: eps_dot = 0.3448 /s; d = 5 mm; sqrt(2650 / 5172) = 0.7158
+    I = loading_inertial_number(1e-3, 0.01, 0.29, 5e-3, 2650.0, 5172.4)
+    assert abs(I - (1e-3 / (0.29 * 0.01)) * 5e-3 * (2650.0 / 5172.4) ** 0.5) < 1e-15
+    with pytest.raises(ValueError):
+        loading_inertial_number(1e-3, 0.0, 0.29, 5e-3, 2650.0, 5172.4)

@@ -23,6 +23,21 @@ def yade(*args, timeout=600):
 
 
 @pytest.fixture(scope="module")
+def nominal_config(tmp_path_factory):
+    """config.yaml with the config's own contact values (no biaxial calibration needed).
+
+    These tests check the DEM model alone; the calibrated micro-parameters are checked end to end
+    in tests/test_workflow.py.
+    """
+    text = open(os.path.join(REPO, "config.yaml")).read()
+    old = "micro_parameters: calibrated"
+    assert text.count(old) == 1, "config.yaml no longer says '%s'" % old
+    path = tmp_path_factory.mktemp("config") / "config.yaml"
+    path.write_text(text.replace(old, "micro_parameters: config"))
+    return str(path)
+
+
+@pytest.fixture(scope="module")
 def smoke_packing(tmp_path_factory):
     out = str(tmp_path_factory.mktemp("packing") / "seed1.txt")
     res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke", "--seed", "1", "--out", out)
@@ -46,9 +61,10 @@ def test_packing_is_reproducible_from_its_seed(smoke_packing, tmp_path):
 
 
 @pytest.fixture(scope="module")
-def full_run(smoke_packing, tmp_path_factory):
+def full_run(smoke_packing, nominal_config, tmp_path_factory):
     out = str(tmp_path_factory.mktemp("runD"))
-    res = yade(SCRIPT, "--scale", "smoke", "--case", "D", "--packing", smoke_packing, "--out", out, "--cycles", "3")
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--out", out, "--cycles", "3")
     assert res.returncode == 0, res.stderr[-4000:]
     return out
 
@@ -82,14 +98,16 @@ def test_physics_sanity(full_run):
     assert run_["cohesive_interactions"] == run_["bonds"] - run_["broken_bonds"]
 
 
-def test_kill_and_resume_matches(full_run, smoke_packing, tmp_path):
+def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_path):
     out = str(tmp_path)
-    res = yade(SCRIPT, "--scale", "smoke", "--case", "D", "--packing", smoke_packing, "--out", out, "--cycles", "3",
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--out", out, "--cycles", "3",
                "--stop-after-cycle", "2")
     assert res.returncode == 0, res.stderr[-3000:]
     assert not os.path.exists(os.path.join(out, "run.json")), "an interrupted run must not look finished"
     assert os.path.exists(os.path.join(out, "checkpoint.yade.gz"))
-    res = yade(SCRIPT, "--scale", "smoke", "--case", "D", "--packing", smoke_packing, "--out", out, "--cycles", "3",
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--out", out, "--cycles", "3",
                "--resume")
     assert res.returncode == 0, res.stderr[-3000:]
     assert "resumed from the checkpoint after cycle 2" in res.stderr
@@ -107,7 +125,8 @@ def test_kill_and_resume_matches(full_run, smoke_packing, tmp_path):
     assert json.load(open(os.path.join(out, "run.json")))["resumed_from_cycles"] == [2]
 
 
-def test_bad_case_is_refused_before_building(smoke_packing, tmp_path):
-    res = yade(SCRIPT, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing, "--out", str(tmp_path))
+def test_bad_case_is_refused_before_building(smoke_packing, nominal_config, tmp_path):
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing,
+               "--out", str(tmp_path))
     assert res.returncode == 2
     assert "--case 'Z'" in res.stderr and not os.listdir(tmp_path)

@@ -47,7 +47,22 @@ def test_every_output_exists_and_parses(smoke_study):
         assert float(x["w_dem_mm"]) > 0 and float(x["w_theory_mm"]) > 0 and float(x["re_mm"]) > 0
         for k in ("w_priebe_mm", "w_balaam_booker_mm", "m"):
             assert float(x[k]) > 0
-    for fig in ("fig6_bulge.png", "fig7_settlement.png", "fig8_settlement_vs_geometry.png", "stress_ratio.png"):
+    for mat in ("sand", "aggregate"):
+        cal = yaml.safe_load(open(os.path.join(r, "calibration", "%s.json" % mat)))
+        assert cal["material"] == mat and cal["iterations"]
+        for k in cal["targets"]:
+            assert cal["macro"][k] > 0
+        assert header(os.path.join(r, "calibration", "%s_tests.csv" % mat))[:2] == ["confining_kPa", "axial_strain"]
+    run_d = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "run.json")))
+    cal_d = yaml.safe_load(open(os.path.join(r, "calibration", "aggregate.json")))
+    # the run loaded the scene its build job saved
+    built_d = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "built.json")))
+    assert run_d["build_wall_s"] == built_d["build_wall_s"] and run_d["zero_load_drift_mm"] == \
+        built_d["zero_load_drift_mm"]
+    # the foundation ran with the calibrated micro-parameters
+    assert run_d["micro_parameters"]["aggregate"]["kn_N_per_m"] == cal_d["micro"]["kn_N_per_m"]
+    for fig in ("fig6_bulge.png", "fig7_settlement.png", "fig8_settlement_vs_geometry.png", "stress_ratio.png",
+                "calibration_sand.png", "calibration_aggregate.png"):
         path = os.path.join(r, "figures", fig)
         assert os.path.getsize(path) > 10000
         with open(path, "rb") as fh:
@@ -79,4 +94,50 @@ def test_theory_change_reruns_no_dem_job(smoke_study):
         yaml.safe_dump(cfg, fh)
     jobs, out = _dry_run_jobs(smoke_study)
     assert "tables" in jobs, out[-2000:]
-    assert not jobs & {"packing", "calibrate_steps_per_cycle", "simulate_case", "case_summary"}, jobs
+    assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "simulate_case", "case_summary",
+                       "calibrate_material"}, jobs
+
+
+def test_a_new_case_runs_alone(smoke_study):
+    path = os.path.join(smoke_study, "config.yaml")
+    with open(path) as fh:
+        original = fh.read()
+    cfg = yaml.safe_load(original)
+    cfg["cases"]["G"] = {"column_radius_mm": 10.0, "column_length_mm": 150.0}
+    try:
+        with open(path, "w") as fh:
+            yaml.safe_dump(cfg, fh)
+        _, out = _dry_run_jobs(smoke_study)
+        blocks = out.split("\nrule ")
+        dem_jobs = {"build_case": set(), "simulate_case": set()}
+        for b in blocks:
+            rule = b.split(":", 1)[0]
+            if rule in dem_jobs:
+                dem_jobs[rule] |= set(re.findall(r"case=(\w+)", b))
+            assert rule not in ("packing", "calibrate_steps_per_cycle", "calibrate_material"), out[-3000:]
+        assert dem_jobs == {"build_case": {"G"}, "simulate_case": {"G"}}, out[-3000:]
+    finally:
+        with open(path, "w") as fh:
+            fh.write(original)
+
+
+def test_a_material_change_recalibrates_that_material_only(smoke_study):
+    # (last: rewriting the config and back leaves newer config files behind, which Snakemake's
+    # mtime trigger then takes for changes)
+    path = os.path.join(smoke_study, "config.yaml")
+    with open(path) as fh:
+        original = fh.read()
+    cfg = yaml.safe_load(original)
+    cfg["materials"]["aggregate"]["youngs_modulus_MPa"] = 25.0
+    try:
+        with open(path, "w") as fh:
+            yaml.safe_dump(cfg, fh)
+        _, out = _dry_run_jobs(smoke_study)
+        recalibrated = set(re.findall(r"calibration/(\w+)\.json", " ".join(
+            line for line in out.splitlines() if line.strip().startswith("output:"))))
+        assert "aggregate" in recalibrated, out[-3000:]
+        assert "sand" not in recalibrated, out[-3000:]
+    finally:
+        with open(path, "w") as fh:
+            fh.write(original)
+

@@ -30,7 +30,8 @@ for p in (REPO, os.path.join(REPO, "yade_scripts")):
 from yade import *  # noqa: E402,F401,F403
 
 import dem2d  # noqa: E402
-from gesc.config import load_config  # noqa: E402
+from gesc.calibration import with_micro_parameters  # noqa: E402
+from gesc.config import ConfigError, load_config  # noqa: E402
 
 
 
@@ -59,6 +60,11 @@ def main(argv):
     ap.add_argument("--out", default=None)
     a = ap.parse_args(argv)
     cfg = load_config(None, a.scale)
+    try:       # the calibrated micro-parameters when the scale has them, as a real run
+        cfg, micro = with_micro_parameters(cfg, os.path.join(REPO, "results", a.scale, "calibration"))
+        micro_source = "calibration" if cfg["calibration"]["micro_parameters"] == "calibrated" else "config"
+    except ConfigError:
+        micro_source = "config (no calibration files for this scale)"
     f = load_foundation()
     packing = os.path.join(REPO, "results", a.scale, "packing", "seed%d.txt" % a.seed)
     if not os.path.exists(packing):
@@ -120,12 +126,13 @@ def main(argv):
         "full": {"steps_per_s": full_rate, "dt_s": dt_tuned},
         "recorder_overhead_pct": 100.0 * (bare_rate / full_rate - 1.0),
         "physical_time_per_wall_s_gain_vs_naive": (bare_rate * dt_tuned) / (naive_rate * dt_naive_safety),
-        "steps_per_cycle": spc, "steps_per_cycle_source": spc_source,
+        "steps_per_cycle": spc, "steps_per_cycle_source": spc_source, "micro_parameters": micro_source,
         "seconds_per_cycle": per_cycle, "projected_1500_cycles_h": 1500 * per_cycle / 3600.0,
     }
     lines = [
-        "DEM benchmark, %s scale, case %s: %d discs, %d interactions, %d thread(s), %d steps each" % (
-            a.scale, a.case, particles, report["interactions"], O.numThreads, n),
+        "DEM benchmark, %s scale, case %s: %d discs, %d interactions, %d thread(s), %d steps each,"
+        " micro-parameters from %s" % (a.scale, a.case, particles, report["interactions"], O.numThreads, n,
+                                       micro_source),
         "  naive engines : %8.1f steps/s  dt %.3g s  collider runs %d" % (naive_rate, dt_naive_safety, naive_collider),
         "  bare (tuned)  : %8.1f steps/s  dt %.3g s  collider runs %d" % (bare_rate, dt_tuned, bare_collider),
         "  full recorders: %8.1f steps/s  overhead %.1f %% (goal <= 5 %%)" % (full_rate, report["recorder_overhead_pct"]),

@@ -58,7 +58,7 @@ from yade import pack, utils  # noqa: E402
 import dem2d  # noqa: E402
 from analysis import biaxial as bx  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
-from gesc.units import KPA, MM, MPA  # noqa: E402
+from gesc.units import KPA, MM  # noqa: E402
 
 SHRINK = 0.6
 GROWTH_STAGES = 10

@@ -2,7 +2,7 @@
 
     yade -n -x -j1 yade_scripts/foundation.py --case D --scale quick --out results/quick/dem/D/seed1 \
         [--config FILE] [--seed 1] [--packing FILE] [--steps-per-cycle N | --steps-file FILE] \
-        [--cycles N] [--resume] [--bare]
+        [--cycles N] [--resume] [--bare] [--build-only | --from-built FILE]
     yade-batch yade_scripts/cases.table yade_scripts/foundation.py      (one job per table row)
 
 Stages: load the cached sand packing -> insert the columns (sand removed, encasement chain,
@@ -14,6 +14,11 @@ the end of each cycle, with checkpoints every ``dem.checkpoint_every_cycles``.
 The paper's 1 Hz is not simulated in physical time (1500 s at a time step of microseconds):
 each cycle is applied quasi-statically in ``steps_per_cycle`` steps, a number found by the
 step calibration (``--calibrate-steps``), not guessed.
+
+The build does not depend on the steps per cycle: ``--build-only`` stops after it and saves the
+equilibrated scene (``built.yade.gz``, with ``built.json``); ``--from-built FILE`` starts the
+loading (or the step calibration) from such a file. The workflow builds every case once, so
+the step calibration and the run of a case load the very same scene.
 """
 import json
 import math
@@ -64,6 +69,9 @@ def parse(argv):
     ap.add_argument("--bare", action="store_true", help="no recorders (benchmark baseline)")
     ap.add_argument("--calibrate-steps", action="store_true",
                     help="find the smallest steps per cycle within 5 %% of twice as many; write --out/steps.json")
+    ap.add_argument("--build-only", action="store_true",
+                    help="build and equilibrate the case, save --out/built.yade.gz and built.json, stop")
+    ap.add_argument("--from-built", default=None, help="start from a scene saved by --build-only")
     ap.add_argument("--stop-after-cycle", type=int, default=None, help="exit after this cycle (tests of resume)")
     args = ap.parse_args(argv)
     if os.environ.get("PARAM_TABLE"):        # run by yade-batch: the table row sets the parameters
@@ -76,6 +84,8 @@ def parse(argv):
             args.out = os.path.join(REPO, args.out)
     if not args.case or not args.out:
         ap.error("--case and --out are required")
+    if args.build_only and (args.from_built or args.calibrate_steps):
+        ap.error("--build-only excludes --from-built and --calibrate-steps")
     return args
 
 
@@ -103,6 +113,8 @@ def check_inputs(cfg, args, steps):
         problems.append("steps per cycle %r: must be an even number >= 20" % steps)
     if args.cycles is not None and args.cycles < 1:
         problems.append("--cycles %r: must be >= 1" % args.cycles)
+    if args.from_built and not os.path.exists(args.from_built):
+        problems.append("--from-built %r: no such file (build it with --build-only)" % args.from_built)
     if problems:
         raise ConfigError(problems)
 
@@ -196,6 +208,7 @@ def build(cfg, case_name, packing_file, seed):
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"])
     if aggregate:
+        _stage("settled, no friction")
         set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), mat["aggregate"])
         settle(d["settle_steps"], d["settle_unbalanced_force"])
     _stage("settled")
@@ -274,13 +287,17 @@ def settle(min_steps, limit=0.02, chunk=500, max_factor=8):
     while utils.unbalancedForce() > limit and done < max_factor * min_steps:
         O.run(chunk, True)
         done += chunk
+    dem2d.log("build: settle %d steps, unbalanced force %.4f (limit %g)" % (done, utils.unbalancedForce(), limit))
     return done
+
+
+_T0 = time.time()
 
 
 def _stage(what):
     z, worst, vmax = dem2d.packing_state()
     dem2d.log("build: %-16s step %7d  coordination %.2f  max overlap/r %.3f  max speed %.3g m/s  dt %.3g s"
-              % (what, O.iter, z, worst, vmax, O.dt))
+              "  (%.0f s)" % (what, O.iter, z, worst, vmax, O.dt, time.time() - _T0))
 
 
 def reference_radius(cfg):
@@ -402,16 +419,37 @@ def checkpoint(scene, out):
     os.replace(tmp, path)
 
 
+def load_scene(path, cfg):
+    """A scene saved by :func:`checkpoint` or :func:`save_built`, with what lives only in Python."""
+    O.load(path)
+    scene = Scene.from_json(O.tags["gesc_scene"])
+    restore_weight_compensation(cfg, scene)
+    return scene
+
+
 def resume(out, cfg):
     path = os.path.join(out, "checkpoint.yade.gz")
     if not os.path.exists(path):
         return None
-    O.load(path)
-    scene = Scene.from_json(O.tags["gesc_scene"])
+    scene = load_scene(path, cfg)
     scene.resumed_from = list(scene.resumed_from) + [scene.cycle]
-    restore_weight_compensation(cfg, scene)
     dem2d.log("resumed from the checkpoint after cycle %d" % scene.cycle)
     return scene
+
+
+def save_built(scene, cfg, out):
+    """The equilibrated scene before any load (built.yade.gz) and its build report (built.json)."""
+    O.tags["gesc_scene"] = scene.to_json()
+    tmp = os.path.join(out, "built.tmp.yade.gz")
+    O.save(tmp)
+    os.replace(tmp, os.path.join(out, "built.yade.gz"))
+    write_json(os.path.join(out, "built.json"), {
+        "case": scene.case, "scale": cfg["scale"], "seed": scene.seed, "dt_s": scene.dt,
+        "build_wall_s": scene.build_wall_s, "build_steps": scene.build_steps,
+        "zero_load_drift_mm": scene.zero_load_drift_mm, "zero_load_drift_ok": scene.drift_ok,
+        "drift_window_steps": scene.drift_window_steps,
+        "particles": {"sand": len(scene.sand), "aggregate": len(scene.aggregate),
+                      "encasement": sum(len(c[2]) for c in scene.chains)}, "bonds": len(scene.pairs)})
 
 
 # ----------------------------------------------------------------------------- step calibration
@@ -476,7 +514,7 @@ def main(argv):
     seed = args.seed if args.seed is not None else cfg["seeds"][0]
     n_cycles = args.cycles or cfg["load"]["cycles"]
     packing_file = args.packing or os.path.join(REPO, "results", cfg["scale"], "packing", "seed%d.txt" % seed)
-    if not os.path.exists(packing_file):
+    if not args.from_built and not os.path.exists(packing_file):
         raise SystemExit("packing file %s does not exist: build it with yade_scripts/packing.py" % packing_file)
     out = args.out
     os.makedirs(out, exist_ok=True)
@@ -486,11 +524,23 @@ def main(argv):
         for f in ("history.csv", "fine.csv", "encasement.csv", "run.json", "checkpoint.yade.gz"):
             if os.path.exists(os.path.join(out, f)):
                 os.remove(os.path.join(out, f))
-        scene = build(cfg, args.case, packing_file, seed)
+        if args.from_built:
+            scene = load_scene(args.from_built, cfg)
+            if scene.case != args.case or scene.seed != seed:
+                raise ConfigError(["--from-built %s: holds case %s seed %d, not case %s seed %d"
+                                   % (args.from_built, scene.case, scene.seed, args.case, seed)])
+            dem2d.log("loaded the built scene of case %s from %s (built in %.1f s)" % (
+                scene.case, args.from_built, scene.build_wall_s))
+        else:
+            scene = build(cfg, args.case, packing_file, seed)
+            if args.build_only:
+                save_built(scene, cfg, out)
         dem2d.log("built case %s: %d sand, %d aggregate, %d chain discs, %d bonds, dt %.3g s, zero-load drift"
                   " %.4f mm, %.1f s" % (scene.case, len(scene.sand), len(scene.aggregate),
                                         sum(len(c[2]) for c in scene.chains), len(scene.pairs), scene.dt,
                                         scene.zero_load_drift_mm, scene.build_wall_s))
+        if args.build_only:
+            return
         if args.calibrate_steps:
             write_json(os.path.join(out, "steps.json"), calibrate_steps(cfg, scene))
             return
