@@ -16,7 +16,7 @@ CORES ?= all
 SNAKEMAKE_ARGS ?=
 SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
 
-.PHONY: study test system-deps venv dry-run bench-dem bench clean-results
+.PHONY: study test system-deps venv dry-run bench-dem bench clean-results validate-extrapolation
 
 system-deps:
 	@missing=""; \
@@ -52,6 +52,23 @@ test: venv
 # DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles
 bench-dem: venv
 	yade -n -x -j1 yade_scripts/bench_dem.py --scale $(or $(SCALE),paper) --out results/bench_dem_$(or $(SCALE),paper).json
+
+# the power-law extrapolation to 1500 cycles checked on runs that simulate all 1500 cycles
+# (scale `long`: the smoke model; `make -j2 validate-extrapolation` runs the cases side by side)
+LONG_CASES ?= A D
+LONG := results/long
+validate-extrapolation: $(addprefix $(LONG)/extrapolation_,$(addsuffix .json,$(LONG_CASES)))
+
+$(LONG)/packing/seed1.txt: | venv
+	mkdir -p $(LONG)/packing
+	yade -n -x -j1 yade_scripts/packing.py --scale long --seed 1 --out $@ > $(LONG)/packing/seed1.log 2>&1
+
+$(LONG)/extrapolation_%.json: $(LONG)/packing/seed1.txt
+	mkdir -p $(LONG)/dem/$*/seed1
+	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --packing $< \
+	  --out $(LONG)/dem/$*/seed1 --resume > $(LONG)/dem/$*/seed1/log.txt 2>&1
+	$(VPY) -m analysis.extrapolation_check --run $(LONG)/dem/$*/seed1 --fit-cycles 20 50 150 --target 1500 \
+	  --out $@ --figure $(LONG)/figures/extrapolation_$*.png
 
 # wall time of each stage of the study (Snakemake's benchmark files)
 bench: venv

@@ -118,7 +118,7 @@ cases:                       # Table 1; adding a case is an entry here
 
 scales:                      # each overrides only what it must
   smoke:                     # CI: a few thousand particles, a few cycles, seconds per case
-    packing: {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0,
+    packing: &smoke_packing {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0,
               aggregate_radius_min_mm: 1.5, aggregate_radius_max_mm: 2.1, encasement_radius_mm: 1.0}
     load: {cycles: 3}
     calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 1.0e-3, max_axial_strain: 0.03}  # pipeline check only
@@ -131,6 +131,13 @@ scales:                      # each overrides only what it must
     calibration: {sample_particles: 1000, max_iterations: 6}
     dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 10, settle_steps: 2000,
           steps_per_cycle_candidates: [500, 1000, 2000]}
+  long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
+    packing: *smoke_packing  # (make validate-extrapolation; config micro-parameters, steps not calibrated)
+    load: {cycles: 1500}
+    calibration: {micro_parameters: config}
+    dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, checkpoint_every_cycles: 100,
+          fine_record_cycles: [1], zero_load_drift_max_windows: 2}
+    cases: [A, D]
   paper:                     # the paper's model: 22,286 particles, 1500 cycles
     packing: {particle_count: 22286}
     load: {cycles: 1500}

@@ -105,3 +105,28 @@ def test_loading_inertial_number():
     assert abs(I - (1e-3 / (0.29 * 0.01)) * 5e-3 * (2650.0 / 5172.4) ** 0.5) < 1e-15
     with pytest.raises(ValueError):
         loading_inertial_number(1e-3, 0.0, 0.29, 5e-3, 2650.0, 5172.4)
+
+
+def _long_history(law, cycles=1500):
+    n = np.arange(1, cycles + 1)
+    w = law(n)
+    return pd.DataFrame({"cycle": n, "settlement_peak_mm": w, "settlement_residual_mm": w})
+
+
+def test_extrapolation_check_recovers_the_law_that_made_the_data():
+    from analysis.extrapolation_check import check
+    rows = check(_long_history(lambda n: 0.5 * n ** 0.3), [20, 150], 1500)
+    for r in rows:
+        assert r["power_law_error_pct"] == pytest.approx(0.0, abs=1e-8) and r["measured_within_1sd"]
+        assert r["log_law_error_pct"] < -10.0       # the wrong law under-predicts a power law
+    rows = check(_long_history(lambda n: 1.0 + 0.4 * np.log(n)), [20], 1500)
+    assert rows[0]["log_law_error_pct"] == pytest.approx(0.0, abs=1e-8)
+    assert rows[0]["power_law_error_pct"] > 5.0       # and the power law over-predicts a log law
+
+
+def test_extrapolation_check_refuses_a_short_run():
+    from analysis.extrapolation_check import check
+    with pytest.raises(ValueError, match="fewer than the target"):
+        check(_long_history(lambda n: 0.5 * n ** 0.3, cycles=100), [20], 1500)
+    with pytest.raises(ValueError, match="fit length 2"):
+        check(_long_history(lambda n: 0.5 * n ** 0.3), [2], 1500)

@@ -15,7 +15,11 @@ def test_shipped_config_is_valid_at_every_scale():
     for scale in BASE["scales"]:
         eff = load_config(scale=scale)
         assert eff["scale"] == scale
-        assert set(eff["cases"]) >= {"A", "B", "C", "D", "E", "F"}
+        subset = BASE["scales"][scale].get("cases")
+        if subset:      # a check scale (`long`) runs the cases it names, exactly
+            assert sorted(eff["cases"]) == sorted(subset)
+    for scale in ("smoke", "quick", "paper"):     # the study scales run every case of Table 1
+        assert set(load_config(scale=scale)["cases"]) >= {"A", "B", "C", "D", "E", "F"}
 
 
 def test_paper_values_are_in_the_config():
