@@ -86,6 +86,7 @@ def study_targets():
         "results/theory/paper_table3.json",
         f"{RESULTS}/table2.csv",
         f"{RESULTS}/table3.csv",
+        f"{RESULTS}/trends.csv",
         f"{RESULTS}/figures/fig6_bulge.png",
         f"{RESULTS}/figures/fig7_settlement.png",
         f"{RESULTS}/figures/fig8_settlement_vs_geometry.png",

@@ -32,6 +32,22 @@ rule tables:
         " --calibration {RESULTS}/calibration --out-dir {RESULTS} > {log} 2>&1"
 
 
+rule paper_trends:
+    input:
+        cases=f"{RESULTS}/cases.csv",
+    output:
+        csv=report(f"{RESULTS}/trends.csv", caption="../report/trends.rst", category="Tables"),
+        md=f"{RESULTS}/trends.md",
+    log:
+        f"{RESULTS}/logs/trends.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "{PYTHON} -m analysis.trends {input.cases} --csv {output.csv} --md {output.md} > {log} 2>&1"
+
+
 FIRST_SEED = STUDY["seeds"][0]
 COLUMN_CASES = [c for c in sorted(STUDY["cases"]) if STUDY["cases"][c]["column_radius_mm"] is not None]
 

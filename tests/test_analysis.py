@@ -130,3 +130,35 @@ def test_extrapolation_check_refuses_a_short_run():
         check(_long_history(lambda n: 0.5 * n ** 0.3, cycles=100), [20], 1500)
     with pytest.raises(ValueError, match="fit length 2"):
         check(_long_history(lambda n: 0.5 * n ** 0.3), [2], 1500)
+
+
+def _paper_cases():
+    """cases.csv as the paper's own DEM numbers would fill it (A: more than every column case)."""
+    from theory.paper_data import TABLE2, TABLE3
+    rows = [{"case": "A", "r_mm": float("nan"), "l_mm": float("nan"), "w_dem_mm": 14.0, "n_limit": float("nan"),
+             "max_bulge_depth_mm": float("nan")}]
+    for case, (r, _, l, w, _, _) in sorted(TABLE3.items()):
+        rows.append({"case": case, "r_mm": r, "l_mm": l, "w_dem_mm": w, "n_limit": TABLE2[case],
+                     "max_bulge_depth_mm": 0.2 * l})
+    return pd.DataFrame(rows)
+
+
+def test_the_papers_own_numbers_show_every_trend():
+    from analysis.trends import paper_trends
+    trends = paper_trends(_paper_cases())
+    assert len(trends) == 6 and all(t["holds"] for t in trends), trends
+    assert "B 11.6, C 10.5, D 9.29" in [t for t in trends if t["trend"].startswith("settlement falls as r")][0][
+        "evidence"]
+
+
+def test_a_reversed_trend_is_reported_as_not_holding():
+    from analysis.trends import paper_trends
+    cases = _paper_cases()
+    cases.loc[cases["case"] == "B", "w_dem_mm"] = 9.0        # B now settles less than C and D
+    cases.loc[cases["case"] == "A", "w_dem_mm"] = 10.0       # and A less than B... than E
+    cases.loc[cases["case"] == "E", "max_bulge_depth_mm"] = 120.0
+    holds = {t["trend"]: t["holds"] for t in paper_trends(cases)}
+    assert holds["settlement falls as r grows (l = 250 mm)"] is False
+    assert holds["the control (no column) settles most"] is False
+    assert holds["the largest bulge sits in the upper half of the column"] is False
+    assert holds["settlement falls as l grows (r = 12.5 mm)"] is True

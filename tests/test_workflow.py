@@ -40,6 +40,9 @@ def rows(path):
 def test_every_output_exists_and_parses(smoke_study):
     r = os.path.join(smoke_study, "results", "smoke")
     assert header(os.path.join(r, "table2.csv")) == TABLE2
+    trends = rows(os.path.join(r, "trends.csv"))
+    assert list(trends[0].keys()) == ["trend", "holds", "evidence"] and len(trends) == 6
+    assert {t["holds"] for t in trends} <= {"True", "False"}
     assert header(os.path.join(r, "table3.csv"))[:len(TABLE3)] == TABLE3
     t3 = rows(os.path.join(r, "table3.csv"))
     assert [x["case"] for x in t3] == ["A", "B", "C", "D", "E", "F"]
