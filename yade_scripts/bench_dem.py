@@ -1,6 +1,7 @@
 """Benchmark of the DEM model: cost per step and per cycle, measured against baselines in one run.
 
-    yade -n -x -j1 yade_scripts/bench_dem.py [--scale paper] [--case D] [--steps 2000] [--out FILE.json]
+    yade -n -x -j1 yade_scripts/bench_dem.py [--scale paper] [--case D] [--steps 2000] [--out FILE.json] \
+        [--calibration DIR]
 
 Builds (or loads) the packing of the scale, builds the case, saves the scene in memory, then
 runs the same number of steps three times from that state:
@@ -58,13 +59,18 @@ def main(argv):
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--calibration", default=None,
+                    help="calibration directory whose micro-parameters to use (default: results/<scale>/calibration;"
+                         " linear contacts of radius-independent stiffness carry over between gradations)")
     a = ap.parse_args(argv)
     cfg = load_config(None, a.scale)
+    cal_dir = a.calibration or os.path.join(REPO, "results", a.scale, "calibration")
     try:       # the calibrated micro-parameters when the scale has them, as a real run
-        cfg, micro = with_micro_parameters(cfg, os.path.join(REPO, "results", a.scale, "calibration"))
-        micro_source = "calibration" if cfg["calibration"]["micro_parameters"] == "calibrated" else "config"
+        cfg, micro = with_micro_parameters(cfg, cal_dir)
+        micro_source = ("calibration %s" % cal_dir if cfg["calibration"]["micro_parameters"] == "calibrated"
+                        else "config")
     except ConfigError:
-        micro_source = "config (no calibration files for this scale)"
+        micro_source = "config (no calibration files in %s)" % cal_dir
     f = load_foundation()
     packing = os.path.join(REPO, "results", a.scale, "packing", "seed%d.txt" % a.seed)
     if not os.path.exists(packing):
@@ -128,6 +134,9 @@ def main(argv):
         "physical_time_per_wall_s_gain_vs_naive": (bare_rate * dt_tuned) / (naive_rate * dt_naive_safety),
         "steps_per_cycle": spc, "steps_per_cycle_source": spc_source, "micro_parameters": micro_source,
         "seconds_per_cycle": per_cycle, "projected_1500_cycles_h": 1500 * per_cycle / 3600.0,
+        # the same rate at other step counts (the step calibration has not converged by 2000)
+        "projected_1500_cycles_h_at": {str(k): 1500 * k / full_rate / 3600.0
+                                       for k in sorted(set(cfg["dem"]["steps_per_cycle_candidates"] + [spc]))},
     }
     lines = [
         "DEM benchmark, %s scale, case %s: %d discs, %d interactions, %d thread(s), %d steps each,"
@@ -139,6 +148,8 @@ def main(argv):
         "  physical time per wall second, tuned / naive: %.2fx" % report["physical_time_per_wall_s_gain_vs_naive"],
         "  steps per cycle %d (%s): %.1f s per cycle, 1500 cycles -> %.1f h per case" % (
             spc, spc_source, per_cycle, report["projected_1500_cycles_h"]),
+        "  1500 cycles at other steps per cycle: " + ", ".join(
+            "%s -> %.1f h" % kv for kv in report["projected_1500_cycles_h_at"].items()),
     ]
     sys.stderr.write("\n".join(lines) + "\n")
     if a.out:
