@@ -92,6 +92,7 @@ dem:                         # numerical settings of the YADE model (choices, st
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000]  # searched by the step calibration
   settle_steps: 4000         # minimum equilibration steps after building, before loading
   settle_unbalanced_force: 0.01  # ... and until YADE's unbalanced force ratio is below this
+  settle_max_factor: 8       # ... or until settle_steps times this (the ratio is rarely reached: README)
   zero_load_drift_limit_mm: 0.02  # allowed plate drift under zero load per check window after equilibration
   zero_load_drift_max_windows: 30 # check windows (settle_steps/2 each) before loading starts anyway (flagged)
   checkpoint_every_cycles: 50
@@ -122,7 +123,8 @@ scales:                      # each overrides only what it must
               aggregate_radius_min_mm: 1.5, aggregate_radius_max_mm: 2.1, encasement_radius_mm: 1.0}
     load: {cycles: 3}
     calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 1.0e-3, max_axial_strain: 0.03}  # pipeline check only
-    dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, checkpoint_every_cycles: 2,
+    dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, settle_max_factor: 3,
+          checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2}
   quick:                     # default: the whole study in about half an hour on 2 cores
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,

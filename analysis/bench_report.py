@@ -11,6 +11,7 @@ def stage_times(results_dir):
     for path in sorted(glob.glob(os.path.join(results_dir, "benchmarks", "*.tsv"))):
         df = pd.read_csv(path, sep="\t")
         rows.append({"job": os.path.basename(path)[:-4], "wall_s": float(df["s"].iloc[0]),
+                     "cpu_s": float(df["cpu_time"].iloc[0]) if "cpu_time" in df else float("nan"),
                      "max_rss_mb": float(df["max_rss"].iloc[0]) if "max_rss" in df else float("nan")})
     return pd.DataFrame(rows)
 
@@ -24,6 +25,10 @@ def main(argv=None):
         return 1
     print(df.to_string(index=False, float_format=lambda v: "%.1f" % v))
     print("sum of job wall times: %.1f s (jobs run side by side on the cores)" % df["wall_s"].sum())
+    # CPU time is what a job consumed, whatever else ran beside it (other jobs, a host's steal):
+    # on a quiet machine a one-thread job's wall time is close to it
+    print("sum of job CPU times: %.1f s; / 2 cores = %.1f s (a lower bound of the study's wall time on an"
+          " otherwise idle 2-core machine)" % (df["cpu_s"].sum(), df["cpu_s"].sum() / 2))
     return 0
 
 

@@ -206,11 +206,11 @@ def build(cfg, case_name, packing_file, seed):
         _stage("chain bonded")
     sand = [i for i in sand if O.bodies[i] is not None]
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
-    settle(d["settle_steps"], d["settle_unbalanced_force"])
+    settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     if aggregate:
         _stage("settled, no friction")
         set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), mat["aggregate"])
-        settle(d["settle_steps"], d["settle_unbalanced_force"])
+        settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     _stage("settled")
 
     # the rigid plate on the surface, free only vertically
@@ -222,7 +222,7 @@ def build(cfg, case_name, packing_file, seed):
     pb = O.bodies[plate]
     pb.state.blockedDOFs = "xzXYZ"
     pb.state.mass = cfg["plate"]["mass_kg"]
-    settle(max(200, d["settle_steps"] // 2), d["settle_unbalanced_force"])
+    settle(max(200, d["settle_steps"] // 2), d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     _stage("plate placed")
 
     # zero-load drift: a column built with voids keeps sinking under the plate's weight alone
