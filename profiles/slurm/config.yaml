@@ -14,5 +14,10 @@ set-resources:
   simulate_case:
     runtime: 5760          # a paper-scale case: several days at ~50 steps/s (see make bench-dem)
     mem_mb: 4000
+  build_case:
+    runtime: 1440          # a paper-scale build: settles of up to 8 x 4000 steps and the zero-load drift check
+    mem_mb: 4000
   calibrate_steps_per_cycle:
-    runtime: 2880
+    runtime: 1440          # a few cycles at each candidate, from the built model
+  calibrate_material:
+    runtime: 720
