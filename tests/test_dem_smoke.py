@@ -83,6 +83,11 @@ def test_outputs_exist_with_their_columns(full_run):
                 "steps_per_s", "seed", "threads", "yade_version", "scale"):
         assert key in run_, key
     assert run_["complete"] is True and run_["threads"] == 1 and run_["scale"] == "smoke"
+    # the loading clock: the checkpoint after cycle 2 must not count cycles 1-2 a second time
+    # (it did: cycle 3 then took longer than cycles 1 and 2 together)
+    e = [float(r["elapsed_s"]) for r in hist]
+    assert 0 < e[0] < e[1] and e[2] - e[1] < e[1], e
+    assert e[2] <= run_["loading_wall_s"] < e[2] + (e[2] - e[1]), (run_["loading_wall_s"], e)
 
 
 def test_physics_sanity(full_run):

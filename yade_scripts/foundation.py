@@ -350,6 +350,7 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
         if scene.cycle == 0:
             enc_log.append(rec.encasement_rows(0, scene.chains))
     t_wall = time.time()
+    wall_before = scene.loading_wall_s     # loading time of earlier attempts (resumes)
     first = scene.cycle + 1
     it0 = O.iter
     for k in range(first, n_cycles + 1):
@@ -374,7 +375,7 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             O.run(steps - half, True)
         broken, _ = rec.bond_state(scene.pairs)
         scene.cycle = k
-        elapsed = scene.loading_wall_s + time.time() - t_wall
+        elapsed = wall_before + time.time() - t_wall
         history.append([dict(peak, cycle=k, settlement_residual_mm=settlement_mm(scene), broken_bonds=broken,
                              elapsed_s=elapsed)])
         rate = (O.iter - it0) / max(1e-9, time.time() - t_wall)
@@ -393,7 +394,7 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             checkpoint(scene, out)
             dem2d.log("stopping after cycle %d as asked (--stop-after-cycle)" % k)
             return False
-    scene.loading_wall_s += time.time() - t_wall
+    scene.loading_wall_s = wall_before + time.time() - t_wall
     return True
 
 
