@@ -25,10 +25,10 @@ def main(argv=None):
         return 1
     print(df.to_string(index=False, float_format=lambda v: "%.1f" % v))
     print("sum of job wall times: %.1f s (jobs run side by side on the cores)" % df["wall_s"].sum())
-    # CPU time is what a job consumed, whatever else ran beside it (other jobs, a host's steal):
-    # on a quiet machine a one-thread job's wall time is close to it
-    print("sum of job CPU times: %.1f s; / 2 cores = %.1f s (a lower bound of the study's wall time on an"
-          " otherwise idle 2-core machine)" % (df["cpu_s"].sum(), df["cpu_s"].sum() / 2))
+    # CPU time is what a job consumed, not the time it waited for a core; it still grows when the
+    # host slows the cores (steal, shared caches), so it is no estimate for a different machine
+    print("sum of job CPU times: %.1f s; / 2 cores = %.1f s (the wall time this CPU work needs on two cores"
+          " with no waiting, at this run's speed per CPU second)" % (df["cpu_s"].sum(), df["cpu_s"].sum() / 2))
     return 0
 
 

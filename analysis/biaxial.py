@@ -33,6 +33,20 @@ COLUMNS = ("axial_strain", "lateral_strain", "volumetric_strain", "axial_stress_
            "deviator_kPa", "platen_imbalance", "inertial_number")
 
 
+def inertial_number(strain_rate, grain_diameter, grain_density, pressure):
+    """I = eps_dot d sqrt(rho_p / p) (-), the quasi-static criterion of granular flow (GDR MiDi 2004).
+
+    Not an equation of the paper. SI units: strain rate 1/s, d m, rho_p kg/m3, p Pa. Below about
+    1e-4 the calibrated materials here are rate-independent (README, biaxial rate study).
+    """
+    return strain_rate * grain_diameter * math.sqrt(grain_density / pressure)
+
+
+def strain_rate_at_inertial_number(inertial, grain_diameter, grain_density, pressure):
+    """The strain rate (1/s) at which :func:`inertial_number` equals ``inertial``."""
+    return inertial / (grain_diameter * math.sqrt(grain_density / pressure))
+
+
 def as_arrays(rows):
     """A list of record dicts -> dict of float arrays (one per column)."""
     return {k: np.array([float(r[k]) for r in rows]) for k in COLUMNS if k in rows[0]}

@@ -13,6 +13,7 @@ from analysis import bulge, settlement, stress_ratio
 from analysis.dem_io import read_encasement, read_history, read_run
 from gesc.config import load_config
 from gesc.units import MM
+from theory.load_model import plate_pressure
 from theory.paper_data import PAPER_CYCLES
 
 BULGE_BIN_MM = 10.0
@@ -39,7 +40,7 @@ def summarise(cfg, case_name, run_dir):
         p = cfg["packing"]
         d = (p["sand_radius_min_mm"] + p["sand_radius_max_mm"]) * MM
         D = cfg["plate"]["width_mm"] * MM
-        q = cfg["load"]["peak_load_N"] / (D * cfg["model"]["out_of_plane_thickness_mm"] * MM)
+        q = plate_pressure(cfg["load"]["peak_load_N"], D, cfg["model"]["out_of_plane_thickness_mm"] * MM)
         out["loading_inertial_number"] = settlement.loading_inertial_number(
             amp, 0.5 * run["steps_per_cycle"] * run["dt_s"], D, d, cfg["materials"]["sand"]["density_kg_m3"], q)
     try:

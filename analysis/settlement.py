@@ -1,6 +1,7 @@
 """Settlement of the plate against cycles (Fig 7), the final value and the reduction against case A."""
-import math
 import numpy as np
+
+from analysis.biaxial import inertial_number
 
 
 def final_settlement(history):
@@ -47,16 +48,15 @@ def extrapolate(w1, b, cov, cycles):
 
 
 def loading_inertial_number(amplitude_m, half_period_s, depth_m, grain_diameter_m, grain_density, pressure):
-    """Inertial number I = eps_dot d sqrt(rho_p / p) of the ground under the plate during one load hump.
+    """Inertial number (analysis.biaxial.inertial_number) of the ground under the plate in one load hump.
 
-    Not an equation of the paper: the quasi-static criterion of granular flow (GDR MiDi 2004),
-    the same one the biaxial calibration uses, so that the cyclic loading can be compared with
-    the rate below which the calibrated sand is rate-independent (I <~ 1e-4). The strain rate is
-    estimated as eps_dot = amplitude / (depth * half_period): the plate's settlement amplitude in
-    a cycle spread over a depth of influence (the plate width) during the rising half of the
-    hump. SI units; p is the plate pressure.
+    Not an equation of the paper: it compares the cyclic loading with the rate below which the
+    calibrated sand is rate-independent. The strain rate is estimated as
+    eps_dot = amplitude / (depth * half_period): the plate's settlement amplitude in a cycle
+    spread over a depth of influence (the plate width) during the rising half of the hump.
+    SI units; p is the plate pressure.
     """
     if half_period_s <= 0 or depth_m <= 0 or pressure <= 0:
         raise ValueError("half period, depth and pressure must be positive")
     rate = abs(amplitude_m) / (depth_m * half_period_s)
-    return rate * grain_diameter_m * math.sqrt(grain_density / pressure)
+    return inertial_number(rate, grain_diameter_m, grain_density, pressure)

@@ -2,8 +2,8 @@
 
     python -m analysis.study_table results/quick
 
-Reads cases.csv, table3.csv, and every dem/<case>/seed<k>/run.json and
-analysis/<case>/seed<k>/summary.json of the first seed; prints one row per case with what the
+Reads table3.csv and, for the first seed of each case, dem/<case>/seed<k>/run.json and
+analysis/<case>/seed<k>/summary.json; prints one row per case with what the
 DEM issue asks for (final settlement, stress ratio, broken bonds, steps per cycle, wall time)
 and the loading's inertial number.
 """

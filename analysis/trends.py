@@ -15,10 +15,6 @@ import sys
 import pandas as pd
 
 
-def _is_control(row):
-    return row["r_mm"] != row["r_mm"]       # NaN radius: no column
-
-
 def _values(df, key):
     sd = key + "_sd"
     return ", ".join("%s %.3g%s" % (r["case"], r[key], " ± %.2g" % r[sd] if sd in r and r[sd] == r[sd] and r[sd] > 0
@@ -34,9 +30,8 @@ def _monotonic(values, decreasing, strict):
 
 def paper_trends(cases):
     """[{trend, holds, evidence}] for the paper's findings; ``cases`` is the study's cases.csv."""
-    cases = cases.copy()
-    control = cases[cases.apply(_is_control, axis=1)]
-    columns = cases[~cases.apply(_is_control, axis=1)]
+    no_column = cases["r_mm"].isna()
+    control, columns = cases[no_column], cases[~no_column]
     out = []
     if len(control) and len(columns):
         w_a = float(control["w_dem_mm"].max())

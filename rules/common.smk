@@ -43,13 +43,9 @@ THEORY_CONFIG = write_if_changed(f"{RESULTS}/config/theory.json", stage_config()
 DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude=THEORY_SECTIONS))
 
 
-def packing_fingerprint():
-    """Everything the sand packing depends on: the DEM config without the cases."""
-    data = stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"))
-    return data
-
-
-PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", packing_fingerprint())
+# the sand packing depends on the DEM config without the cases and the calibration settings
+PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json",
+                                  stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration")))
 
 
 def widest_case():

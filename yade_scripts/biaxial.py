@@ -315,7 +315,7 @@ def shear_test(cfg, s, sigma3, kn, ks_ratio, friction_deg):
     dem2d.freeze_timestep(60)          # dt of this stiffness, frozen for the test
     consolidate(s, sigma3)
     w0, h0 = s.width(), s.height()
-    rate = c["inertial_number"] / (s.d_mean * math.sqrt(s.density / sigma3))   # axial strain rate, 1/s
+    rate = bx.strain_rate_at_inertial_number(c["inertial_number"], s.d_mean, s.density, sigma3)   # axial, 1/s
     v = 0.5 * rate * h0
     BOUNDARY.set({"left": sigma3, "right": sigma3}, {"top": -v, "bottom": -v})
     eps_max = c["max_axial_strain"]
@@ -350,7 +350,7 @@ def _record(s, sigma3, w0, h0, rate):
     e_ax = (h0 - s.height()) / h0
     e_lat = (w0 - s.width()) / w0
     e_vol = 1.0 - (s.width() * s.height()) / (w0 * h0)
-    inertial = rate * s.d_mean * math.sqrt(s.density / max(s_lat, 1e-9))
+    inertial = bx.inertial_number(rate, s.d_mean, s.density, max(s_lat, 1e-9))
     return {"confining_kPa": sigma3 / KPA, "axial_strain": e_ax, "lateral_strain": e_lat, "volumetric_strain": e_vol,
             "axial_stress_kPa": s_ax / KPA, "lateral_stress_kPa": s_lat / KPA, "deviator_kPa": (s_ax - s_lat) / KPA,
             "platen_imbalance": imb, "inertial_number": inertial}

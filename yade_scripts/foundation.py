@@ -198,20 +198,20 @@ def build(cfg, case_name, packing_file, seed):
             chains += [(k, side, ids) for side, ids in loop]
             aggregate += list(col.fill_aggregate(xc, radius, y_lo, y_hi, cfg, mat["aggregate"], seed * 1000 + k))
         growth = col.grow_aggregate(aggregate, mats["aggregate"]["density_kg_m3"], t)
-        _stage("aggregate grown")
+        _stage("aggregate grown", t_start)
         dem2d.log("build: aggregate radii at %.3f of the gradation (growth stops when jammed)" % growth)
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs = col.bond_chain(loops, cfg)
         apply_mass_scaling(cfg, chains, aggregate)
-        _stage("chain bonded")
+        _stage("chain bonded", t_start)
     sand = [i for i in sand if O.bodies[i] is not None]
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     if aggregate:
-        _stage("settled, no friction")
+        _stage("settled, no friction", t_start)
         set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), mat["aggregate"])
         settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
-    _stage("settled")
+    _stage("settled", t_start)
 
     # the rigid plate on the surface, free only vertically
     xm = W / 2
@@ -223,7 +223,7 @@ def build(cfg, case_name, packing_file, seed):
     pb.state.blockedDOFs = "xzXYZ"
     pb.state.mass = cfg["plate"]["mass_kg"]
     settle(max(200, d["settle_steps"] // 2), d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
-    _stage("plate placed")
+    _stage("plate placed", t_start)
 
     # zero-load drift: a column built with voids keeps sinking under the plate's weight alone
     window = max(1000, d["settle_steps"] // 2)
@@ -291,13 +291,10 @@ def settle(min_steps, limit=0.02, chunk=500, max_factor=8):
     return done
 
 
-_T0 = time.time()
-
-
-def _stage(what):
+def _stage(what, t_start):
     z, worst, vmax = dem2d.packing_state()
     dem2d.log("build: %-16s step %7d  coordination %.2f  max overlap/r %.3f  max speed %.3g m/s  dt %.3g s"
-              "  (%.0f s)" % (what, O.iter, z, worst, vmax, O.dt, time.time() - _T0))
+              "  (%.0f s)" % (what, O.iter, z, worst, vmax, O.dt, time.time() - t_start))
 
 
 def reference_radius(cfg):
@@ -412,16 +409,20 @@ def _vtk(out, k):
 
 
 # ----------------------------------------------------------------------------- checkpoints
-def checkpoint(scene, out):
+def save_scene(scene, path):
+    """O.save with the Python side of the scene in O.tags, written atomically (tmp, then rename)."""
     O.tags["gesc_scene"] = scene.to_json()
-    path = os.path.join(out, "checkpoint.yade.gz")
-    tmp = os.path.join(out, "checkpoint.tmp.yade.gz")
+    tmp = path.replace(".yade.gz", ".tmp.yade.gz")
     O.save(tmp)
     os.replace(tmp, path)
 
 
+def checkpoint(scene, out):
+    save_scene(scene, os.path.join(out, "checkpoint.yade.gz"))
+
+
 def load_scene(path, cfg):
-    """A scene saved by :func:`checkpoint` or :func:`save_built`, with what lives only in Python."""
+    """A scene saved by :func:`save_scene`, with what lives only in Python."""
     O.load(path)
     scene = Scene.from_json(O.tags["gesc_scene"])
     restore_weight_compensation(cfg, scene)
@@ -440,10 +441,7 @@ def resume(out, cfg):
 
 def save_built(scene, cfg, out):
     """The equilibrated scene before any load (built.yade.gz) and its build report (built.json)."""
-    O.tags["gesc_scene"] = scene.to_json()
-    tmp = os.path.join(out, "built.tmp.yade.gz")
-    O.save(tmp)
-    os.replace(tmp, os.path.join(out, "built.yade.gz"))
+    save_scene(scene, os.path.join(out, "built.yade.gz"))
     write_json(os.path.join(out, "built.json"), {
         "case": scene.case, "scale": cfg["scale"], "seed": scene.seed, "dt_s": scene.dt,
         "build_wall_s": scene.build_wall_s, "build_steps": scene.build_steps,
