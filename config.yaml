@@ -47,6 +47,9 @@ materials:
     contact_normal_stiffness_N_per_m: 1.0e+7   # micro kn ~ E_s t (start value until the biaxial calibration)
     contact_stiffness_ratio: 0.5              # micro ks/kn
     contact_friction_deg: 26.6                # micro friction angle (tan = 0.5)
+    # warm start of the biaxial search: the quick scale's calibrated values of 2026-12-14 (README);
+    # the calibration still runs and checks every target, it needs fewer iterations from here
+    calibration_start: {kn_N_per_m: 1.824e+7, ks_ratio: 0.639, friction_deg: 26.6}
   aggregate:
     youngs_modulus_MPa: 30.0 # E_a
     poisson_ratio: 0.25      # mu_a
@@ -55,6 +58,7 @@ materials:
     contact_normal_stiffness_N_per_m: 3.0e+7   # ~ E_a t
     contact_stiffness_ratio: 0.5
     contact_friction_deg: 40.0                # raised friction: 'mechanical occlusal effect' of §2.1
+    calibration_start: {kn_N_per_m: 4.783e+7, ks_ratio: 0.791, friction_deg: 77.6}  # as for the sand
   encasement:                # bonded particle chain (parallel-bond-like)
     printed_linear_modulus: 2.0e+7     # as printed ('2e7 MPa'); read as Pa, see tensile_stiffness
     printed_stiffness_ratio: 1.0      # as printed, linear stiffness ratio kn/ks

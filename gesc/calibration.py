@@ -21,6 +21,17 @@ MACRO_KEYS = {"youngs_modulus_MPa": "youngs_modulus_MPa", "poisson_ratio": "pois
               "friction_angle_deg": "friction_angle_deg"}
 
 
+def calibration_start(cfg, material):
+    """Start of the calibration search for one material: {kn_N_per_m, ks_ratio, friction_deg}.
+
+    ``materials.<name>.calibration_start`` where given (a warm start, e.g. the result of an
+    earlier calibration), else the material's own contact values.
+    """
+    m = cfg["materials"][material]
+    given = m.get("calibration_start") or {}
+    return {k: float(given.get(k, m[key])) for k, key in MICRO_KEYS.items()}
+
+
 def calibration_path(directory, material):
     return os.path.join(directory, "%s.json" % material)
 

@@ -226,17 +226,15 @@ def cross_field_errors(config, eff):
         if lo >= hi:
             problems.append("config key `calibration.search_bounds.%s` = [%g, %g]: the lower bound must be less than"
                             " the upper" % (name, lo, hi))
-    for mat, key, name in (("sand", "contact_normal_stiffness_N_per_m", "kn_N_per_m"),
-                           ("sand", "contact_stiffness_ratio", "ks_ratio"),
-                           ("sand", "contact_friction_deg", "friction_deg"),
-                           ("aggregate", "contact_normal_stiffness_N_per_m", "kn_N_per_m"),
-                           ("aggregate", "contact_stiffness_ratio", "ks_ratio"),
-                           ("aggregate", "contact_friction_deg", "friction_deg")):
-        lo, hi = cal["search_bounds"][name]
-        v = eff["materials"][mat][key]
-        if not lo <= v <= hi:
-            problems.append("config key `materials.%s.%s` = %g: the start of the calibration must lie within"
-                            " `calibration.search_bounds.%s` = [%g, %g]" % (mat, key, v, name, lo, hi))
+    from gesc.calibration import MICRO_KEYS, calibration_start  # (gesc.calibration imports this module)
+    for mat in ("sand", "aggregate"):
+        start, given = calibration_start(eff, mat), eff["materials"][mat].get("calibration_start") or {}
+        for name, key in sorted(MICRO_KEYS.items()):
+            lo, hi = cal["search_bounds"][name]
+            where = "calibration_start.%s" % name if name in given else key
+            if not lo <= start[name] <= hi:
+                problems.append("config key `materials.%s.%s` = %g: the start of the calibration must lie within"
+                                " `calibration.search_bounds.%s` = [%g, %g]" % (mat, where, start[name], name, lo, hi))
     mode = eff.get("theory", {}).get("cyclic_ratio_m")
     if mode == "from_control" and not any(c.get("column_radius_mm") is None for c in eff["cases"].values()):
         problems.append("config key `theory.cyclic_ratio_m` = 'from_control': needs a control case"

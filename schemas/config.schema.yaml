@@ -85,6 +85,14 @@ $defs:
       contact_normal_stiffness_N_per_m: {type: number, exclusiveMinimum: 0}
       contact_stiffness_ratio: {type: number, exclusiveMinimum: 0, maximum: 10}
       contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
+      calibration_start:
+        type: object
+        additionalProperties: false
+        description: "start of the biaxial calibration's search (default: the contact values above)"
+        properties:
+          kn_N_per_m: {type: number, exclusiveMinimum: 0}
+          ks_ratio: {type: number, exclusiveMinimum: 0, maximum: 10}
+          friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
   encasement_material:
     type: object
     additionalProperties: false

@@ -148,6 +148,17 @@ def test_calibrated_values_reach_the_config(tmp_path):
     assert "friction_angle_deg" not in macro["materials"]["sand"]
 
 
+def test_calibration_start_is_the_warm_start_or_the_contact_values():
+    cfg = load_config(None, "smoke")
+    sand = cfg["materials"]["sand"]
+    sand["calibration_start"] = {"kn_N_per_m": 3.0e7}
+    start = gcal.calibration_start(cfg, "sand")
+    assert start == {"kn_N_per_m": 3.0e7, "ks_ratio": sand["contact_stiffness_ratio"],
+                     "friction_deg": sand["contact_friction_deg"]}
+    del sand["calibration_start"]
+    assert gcal.calibration_start(cfg, "sand")["kn_N_per_m"] == sand["contact_normal_stiffness_N_per_m"]
+
+
 @pytest.fixture(scope="module")
 def smoke_biaxial(tmp_path_factory):
     assert shutil.which("yade"), "yade is not installed (make test installs it with apt-get)"
@@ -165,6 +176,9 @@ def test_smoke_biaxial_writes_the_calibration_and_its_records(smoke_biaxial):
     for key in ("micro", "macro", "targets", "iterations", "relative_errors", "method"):
         assert key in cal
     assert set(cal["targets"]) == {"youngs_modulus_MPa", "poisson_ratio"}
+    # the search starts where the config says (materials.sand.calibration_start)
+    start = gcal.calibration_start(load_config(None, "smoke"), "sand")
+    assert cal["iterations"][0]["micro"] == pytest.approx(start)
     tests = pd.read_csv(str(smoke_biaxial).replace(".json", "_tests.csv"))
     cfg = load_config(None, "smoke")
     assert sorted(tests["confining_kPa"].unique()) == sorted(cfg["calibration"]["confining_stresses_kPa"])

@@ -90,6 +90,9 @@ BAD = [
     ("half a column", "cases.C.column_length_mm", None, "cases.C.column_radius_mm"),
     ("record cycle beyond the last", "dem.fine_record_cycles", [2000], "dem.fine_record_cycles"),
     ("seed of the wrong type", "seeds", ["one"], "seeds"),
+    ("calibration start outside the search bounds", "materials.aggregate.calibration_start.kn_N_per_m", 1.0e+12,
+     "materials.aggregate.calibration_start.kn_N_per_m"),
+    ("unknown key of the calibration start", "materials.sand.calibration_start.kn", 1.0e+7, "kn"),
 ]
 
 

@@ -57,6 +57,7 @@ from yade import pack, utils  # noqa: E402
 
 import dem2d  # noqa: E402
 from analysis import biaxial as bx  # noqa: E402
+from gesc.calibration import calibration_start  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
 from gesc.units import KPA, MM  # noqa: E402
 
@@ -448,10 +449,10 @@ def main(argv):
     args = parse(argv)
     cfg = load_config(args.config, args.scale)
     check_inputs(cfg, args)
-    m = cfg["materials"][args.material]
-    start = {"kn_N_per_m": args.kn or m["contact_normal_stiffness_N_per_m"],
-             "ks_ratio": args.ks_ratio or m["contact_stiffness_ratio"],
-             "friction_deg": args.friction_deg if args.friction_deg is not None else m["contact_friction_deg"]}
+    start = calibration_start(cfg, args.material)
+    for k, v in (("kn_N_per_m", args.kn), ("ks_ratio", args.ks_ratio), ("friction_deg", args.friction_deg)):
+        if v is not None:
+            start[k] = v
     seed = args.seed if args.seed is not None else cfg["seeds"][0]
     t0 = time.time()
     s = build_sample(cfg, args.material, seed)
