@@ -49,9 +49,26 @@ dry-run: venv
 test: venv
 	$(VPY) -m pytest tests
 
-# DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles
-bench-dem: venv
-	yade -n -x -j1 yade_scripts/bench_dem.py --scale $(or $(SCALE),paper) --out results/bench_dem_$(or $(SCALE),paper).json
+# DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles.
+# The packing and the build of case D are their own (logged, resumable-by-file) steps: at the paper
+# scale they take hours. Micro-parameters: the scale's own calibration, else the quick study's.
+BENCH_SCALE := $(or $(SCALE),paper)
+BENCH := results/$(BENCH_SCALE)
+BENCH_CALIBRATION ?= $(patsubst %/aggregate.json,%,$(firstword $(wildcard \
+  $(BENCH)/calibration/aggregate.json results/quick/calibration/aggregate.json)))
+bench-dem: $(BENCH)/dem/D/seed1/built.yade.gz
+	set -o pipefail; yade -n -x -j1 yade_scripts/bench_dem.py --scale $(BENCH_SCALE) --calibration $(BENCH_CALIBRATION) \
+	  --from-built $< --out results/bench_dem_$(BENCH_SCALE).json 2>&1 | tee $(BENCH)/logs/bench_dem.log
+
+$(BENCH)/packing/seed1.txt: | venv
+	mkdir -p $(BENCH)/packing $(BENCH)/logs
+	yade -n -x -j1 yade_scripts/packing.py --scale $(BENCH_SCALE) --seed 1 --out $@ > $(BENCH)/logs/packing_seed1.log 2>&1
+
+$(BENCH)/dem/D/seed1/built.yade.gz: $(BENCH)/packing/seed1.txt
+	@[ -n "$(BENCH_CALIBRATION)" ] || { echo "bench-dem: no calibration (run make study, or set BENCH_CALIBRATION=DIR)"; exit 2; }
+	mkdir -p $(BENCH)/dem/D/seed1 $(BENCH)/logs
+	yade -n -x -j1 yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --packing $< \
+	  --calibration $(BENCH_CALIBRATION) --build-only --out $(BENCH)/dem/D/seed1 > $(BENCH)/logs/build_D_seed1.log 2>&1
 
 # the power-law extrapolation to 1500 cycles checked on runs that simulate all 1500 cycles
 # (scale `long`: the smoke model; `make -j2 validate-extrapolation` runs the cases side by side)

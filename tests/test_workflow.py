@@ -76,6 +76,31 @@ def test_every_output_exists_and_parses(smoke_study):
         assert os.path.exists(os.path.join(r, "benchmarks", "simulate_%s_seed1.tsv" % case))
 
 
+def test_dem_benchmark_runs_from_the_built_model(smoke_study):
+    """bench_dem.py from a saved build: the three rates, the overhead and the projections are printed."""
+    r = os.path.join(smoke_study, "results", "smoke")
+    out = os.path.join(smoke_study, "bench.json")
+    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/bench_dem.py", "--scale", "smoke", "--case", "D",
+               "--from-built", os.path.join(r, "dem", "D", "seed1", "built.yade.gz"),
+               "--calibration", os.path.join(r, "calibration"), "--steps", "1000", "--out", out],
+              cwd=smoke_study, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    bench = yaml.safe_load(open(out))
+    built = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "built.json")))
+    assert bench["build_s"] == built["build_wall_s"] and bench["build_steps"] == built["build_steps"]
+    for k in ("naive", "bare", "full"):
+        assert bench[k]["steps_per_s"] > 0
+    assert bench["steps_per_cycle_source"] == "calibration" and bench["micro_parameters"].startswith("calibration")
+    assert bench["projected_1500_cycles_h"] > 0
+    for label in ("naive engines", "bare (tuned)", "full recorders", "overhead", "1500 cycles"):
+        assert label in res.stderr
+    # a build of another case is refused, not benchmarked
+    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/bench_dem.py", "--scale", "smoke", "--case", "B",
+               "--from-built", os.path.join(r, "dem", "D", "seed1", "built.yade.gz"), "--steps", "1000"],
+              cwd=smoke_study, timeout=300)
+    assert res.returncode == 2 and "holds case D" in res.stderr
+
+
 def _dry_run_jobs(work, extra=()):
     res = run([snakemake_exe(), "-n", "--cores", "1", "--config", "scale=smoke"] + list(extra), cwd=work, timeout=300)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]

@@ -1,9 +1,11 @@
 """Benchmark of the DEM model: cost per step and per cycle, measured against baselines in one run.
 
     yade -n -x -j1 yade_scripts/bench_dem.py [--scale paper] [--case D] [--steps 2000] [--out FILE.json] \
-        [--calibration DIR]
+        [--calibration DIR] [--from-built results/<scale>/dem/D/seed1/built.yade.gz]
 
-Builds (or loads) the packing of the scale, builds the case, saves the scene in memory, then
+Builds (or loads) the packing of the scale, builds the case (or loads the scene that
+``foundation.py --build-only`` saved: the paper-scale build is hours, worth doing once and as its
+own logged job), saves the scene in memory, then
 runs the same number of steps three times from that state:
 1. naive: YADE's default collider (targetInterv=100, verletDist=-0.5), ScGeom6D with rotation
    updates, time-step safety 0.8 (the mass scaling of the small particles stays: it is part
@@ -59,6 +61,9 @@ def main(argv):
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--from-built", default=None,
+                    help="start from a scene saved by foundation.py --build-only (of this scale and case) instead"
+                         " of building it here; the build's own wall time is then read from the file")
     ap.add_argument("--calibration", default=None,
                     help="calibration directory whose micro-parameters to use (default: results/<scale>/calibration;"
                          " linear contacts of radius-independent stiffness carry over between gradations)")
@@ -71,18 +76,27 @@ def main(argv):
                         else "config")
     except ConfigError:
         micro_source = "config (no calibration files in %s)" % cal_dir
+    if a.from_built and not os.path.exists(a.from_built):
+        raise ConfigError(["--from-built %r: no such file (foundation.py --build-only writes it)" % a.from_built])
     f = load_foundation()
     packing = os.path.join(REPO, "results", a.scale, "packing", "seed%d.txt" % a.seed)
-    if not os.path.exists(packing):
+    if not a.from_built and not os.path.exists(packing):
         dem2d.log("bench: building the %s packing first" % a.scale)
         os.system("yade -n -x -j1 %s --scale %s --seed %d --out %s > /dev/null 2>&1" % (
             os.path.join(REPO, "yade_scripts", "packing.py"), a.scale, a.seed, packing))
     steps_file = os.path.join(REPO, "results", a.scale, "calibration", "steps.json")
     spc = json.load(open(steps_file))["steps_per_cycle"] if os.path.exists(steps_file) else cfg["dem"]["steps_per_cycle"]
     spc_source = "calibration" if os.path.exists(steps_file) else "config (not calibrated)"
-    t0 = time.time()
-    scene = f["build"](cfg, a.case, packing, a.seed)
-    build_s = time.time() - t0
+    if a.from_built:
+        scene = f["load_scene"](a.from_built, cfg)
+        if scene.case != a.case or scene.seed != a.seed:
+            raise ConfigError(["--from-built %s: holds case %s seed %d, not case %s seed %d"
+                               % (a.from_built, scene.case, scene.seed, a.case, a.seed)])
+        build_s = scene.build_wall_s
+    else:
+        t0 = time.time()
+        scene = f["build"](cfg, a.case, packing, a.seed)
+        build_s = time.time() - t0
     f["install_load"](cfg, scene, spc)
     O.saveTmp("bench")
     n = a.steps
@@ -126,7 +140,8 @@ def main(argv):
     per_cycle = spc / full_rate
     report = {
         "scale": a.scale, "case": a.case, "particles": particles, "interactions": len(O.interactions),
-        "threads": O.numThreads, "steps_measured": n, "build_s": build_s,
+        "threads": O.numThreads, "steps_measured": n, "build_s": build_s, "from_built": a.from_built,
+        "build_steps": scene.build_steps,
         "naive": {"steps_per_s": naive_rate, "dt_s": dt_naive_safety, "collider_runs": naive_collider},
         "bare": {"steps_per_s": bare_rate, "dt_s": dt_tuned, "collider_runs": bare_collider},
         "full": {"steps_per_s": full_rate, "dt_s": dt_tuned},
@@ -151,10 +166,16 @@ def main(argv):
         "  1500 cycles at other steps per cycle: " + ", ".join(
             "%s -> %.1f h" % kv for kv in report["projected_1500_cycles_h_at"].items()),
     ]
+    lines.insert(1, "  build: %.0f s, %d steps%s" % (build_s, scene.build_steps,
+                                                    " (read from %s)" % a.from_built if a.from_built else ""))
     sys.stderr.write("\n".join(lines) + "\n")
     if a.out:
         with open(a.out, "w") as fh:
             json.dump(report, fh, indent=1)
 
 
-main(sys.argv[1:])
+try:
+    main(sys.argv[1:])
+except ConfigError as err:
+    sys.stderr.write(str(err) + "\n")
+    raise SystemExit(2)
