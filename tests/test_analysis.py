@@ -162,3 +162,17 @@ def test_a_reversed_trend_is_reported_as_not_holding():
     assert holds["the control (no column) settles most"] is False
     assert holds["the largest bulge sits in the upper half of the column"] is False
     assert holds["settlement falls as l grows (r = 12.5 mm)"] is True
+
+
+def test_creep_power_law_recovers_the_exponent_and_refuses_no_creep():
+    from analysis.creep import creep_power_law, creep_rate_per_decade
+    s = np.arange(500, 200001, 500, dtype=float)
+    w = 2.0 + 0.003 * (s - 500.0) ** 0.35
+    a, b, dw = creep_power_law(s, w)
+    assert b == pytest.approx(0.35, abs=1e-9) and a == pytest.approx(0.003, rel=1e-9)
+    assert dw == pytest.approx(w[-1] - w[0])
+    # a logarithmic creep has a constant settlement per decade
+    w_log = 1.0 + 0.05 * np.log10(s)
+    assert creep_rate_per_decade(s, w_log) == pytest.approx(0.05, rel=1e-9)
+    with pytest.raises(ValueError, match="positive settlement increment"):
+        creep_power_law(s, np.full_like(s, 2.0))       # a ground that has stopped

@@ -101,6 +101,22 @@ def test_dem_benchmark_runs_from_the_built_model(smoke_study):
     assert res.returncode == 2 and "holds case D" in res.stderr
 
 
+def test_creep_test_holds_the_peak_load_from_the_built_model(smoke_study):
+    r = os.path.join(smoke_study, "results", "smoke")
+    out = os.path.join(smoke_study, "creep")
+    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/foundation.py", "--scale", "smoke", "--case", "D",
+               "--from-built", os.path.join(r, "dem", "D", "seed1", "built.yade.gz"), "--out", out,
+               "--creep-test", "2000"], cwd=smoke_study, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    creep = rows(os.path.join(out, "creep.csv"))
+    assert [int(x["hold_steps"]) for x in creep] == [500, 1000, 1500, 2000]
+    peak = yaml.safe_load(open(os.path.join(r, "config", "dem.json")))["load"]["peak_load_N"]
+    for x in creep:                      # the load is held at its peak over the whole hold
+        assert float(x["plate_force_N"]) == pytest.approx(peak, rel=1e-6)
+        assert float(x["settlement_mm"]) > 0
+    assert yaml.safe_load(open(os.path.join(out, "creep.json")))["complete"] is True
+
+
 def _dry_run_jobs(work, extra=()):
     res = run([snakemake_exe(), "-n", "--cores", "1", "--config", "scale=smoke"] + list(extra), cwd=work, timeout=300)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]

@@ -19,7 +19,13 @@ The build does not depend on the steps per cycle: ``--build-only`` stops after i
 equilibrated scene (``built.yade.gz``, with ``built.json``); ``--from-built FILE`` starts the
 loading (or the step calibration) from such a file. The workflow builds every case once, so
 the step calibration and the run of a case load the very same scene.
+
+``--creep-test HOLD_STEPS`` (with ``--from-built``) is a diagnostic: the plate force rises to its
+peak in half a cycle's steps and is held for HOLD_STEPS; ``creep.csv`` (``hold_steps,
+hold_time_s, plate_force_N, settlement_mm, unbalanced_force``) shows whether the built ground
+stops settling under a constant load (``python -m analysis.creep`` fits it).
 """
+import csv
 import json
 import math
 import os
@@ -43,6 +49,7 @@ from gesc.config import ConfigError, load_config  # noqa: E402
 from gesc.units import KPA, MM  # noqa: E402
 
 FORCE_TABLE_POINTS = 64
+CREEP_RECORD_EVERY = 500     # steps between the rows of creep.csv
 FINE_CHUNKS = 32
 CALIBRATION_CYCLES = 3
 CALIBRATION_TOLERANCE = 0.05
@@ -72,6 +79,9 @@ def parse(argv):
     ap.add_argument("--build-only", action="store_true",
                     help="build and equilibrate the case, save --out/built.yade.gz and built.json, stop")
     ap.add_argument("--from-built", default=None, help="start from a scene saved by --build-only")
+    ap.add_argument("--creep-test", type=int, default=None, metavar="HOLD_STEPS",
+                    help="diagnostic: raise the plate load to its peak over a quarter of a cycle, hold it this many"
+                         " steps, write --out/creep.csv (settlement against steps) and stop")
     ap.add_argument("--stop-after-cycle", type=int, default=None, help="exit after this cycle (tests of resume)")
     args = ap.parse_args(argv)
     if os.environ.get("PARAM_TABLE"):        # run by yade-batch: the table row sets the parameters
@@ -84,8 +94,10 @@ def parse(argv):
             args.out = os.path.join(REPO, args.out)
     if not args.case or not args.out:
         ap.error("--case and --out are required")
-    if args.build_only and (args.from_built or args.calibrate_steps):
-        ap.error("--build-only excludes --from-built and --calibrate-steps")
+    if args.build_only and (args.from_built or args.calibrate_steps or args.creep_test):
+        ap.error("--build-only excludes --from-built, --calibrate-steps and --creep-test")
+    if args.calibrate_steps and args.creep_test:
+        ap.error("--calibrate-steps excludes --creep-test")
     return args
 
 
@@ -115,6 +127,8 @@ def check_inputs(cfg, args, steps):
         problems.append("--cycles %r: must be >= 1" % args.cycles)
     if args.from_built and not os.path.exists(args.from_built):
         problems.append("--from-built %r: no such file (build it with --build-only)" % args.from_built)
+    if args.creep_test is not None and not CREEP_RECORD_EVERY <= args.creep_test <= 10 ** 8:
+        problems.append("--creep-test %r: must be in [%d, 1e8] steps" % (args.creep_test, CREEP_RECORD_EVERY))
     if problems:
         raise ConfigError(problems)
 
@@ -486,6 +500,47 @@ def calibrate_steps(cfg, scene):
             "dt_s": O.dt}
 
 
+# ----------------------------------------------------------------------------- creep test
+def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
+    """Settlement under the peak plate load held constant: does the built ground stop settling?
+
+    The force rises over ``ramp_steps`` as the first quarter of the load cycle's sine, then stays at
+    ``load.peak_load_N`` for ``hold_steps``. A ground in equilibrium under the load stops
+    settling; one that creeps keeps going, and then no number of steps per cycle is quasi-static.
+    Returns one row per ``every`` steps of the hold.
+    """
+    every = every or CREEP_RECORD_EVERY
+    F, t0, n = cfg["load"]["peak_load_N"], O.time, FORCE_TABLE_POINTS
+    times = [t0 + ramp_steps * O.dt * k / n for k in range(n + 1)] + [t0 + (ramp_steps + hold_steps + every) * O.dt]
+    mags = [F * math.sin(0.5 * math.pi * k / n) for k in range(n + 1)] + [F]
+    eng = InterpolatingDirectedForceEngine(ids=[scene.plate], times=times, magnitudes=mags, direction=(0, -1, 0),
+                                           wrap=False, label="plateLoad")
+    O.engines = O.engines[:-1] + [eng] + [O.engines[-1]]
+    O.run(ramp_steps, True)
+    rows, done, t_start = [], 0, time.time()
+    while done < hold_steps:
+        O.run(every, True)
+        done += every
+        rows.append({"hold_steps": done, "hold_time_s": done * O.dt, "plate_force_N": applied_force(),
+                     "settlement_mm": settlement_mm(scene), "unbalanced_force": utils.unbalancedForce()})
+        if len(rows) % 20 == 0 or done >= hold_steps:
+            wall = time.time() - t_start
+            dem2d.log("creep test: %d of %d steps held, settlement %.4f mm, elapsed %.0f s, ETA %.0f s" % (
+                done, hold_steps, rows[-1]["settlement_mm"], wall, wall * (hold_steps - done) / done))
+    return rows
+
+
+def write_creep(out, rows, scene, ramp_steps):
+    path = os.path.join(out, "creep.csv")
+    with open(path + ".tmp", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(path + ".tmp", path)
+    write_json(os.path.join(out, "creep.json"), {"case": scene.case, "ramp_steps": ramp_steps, "dt_s": O.dt,
+                                                 "hold_steps": rows[-1]["hold_steps"], "complete": True})
+
+
 # ----------------------------------------------------------------------------- main
 def write_json(path, data):
     tmp = path + ".tmp"
@@ -542,6 +597,9 @@ def main(argv):
             return
         if args.calibrate_steps:
             write_json(os.path.join(out, "steps.json"), calibrate_steps(cfg, scene))
+            return
+        if args.creep_test:
+            write_creep(out, creep_test(cfg, scene, steps // 2, args.creep_test), scene, steps // 2)
             return
         install_load(cfg, scene, steps)
     finished = run_cycles(cfg, scene, steps, n_cycles, out, bare=args.bare, stop_after=args.stop_after_cycle)
