@@ -47,6 +47,8 @@ def summarise(cfg, case_name, run_dir):
         w1, b, cov = settlement.power_law_fit(hist)
         w, lo, hi = settlement.extrapolate(w1, b, cov, PAPER_CYCLES)
         out.update({"power_law_w1_mm": w1, "power_law_b": b, "w_1500_mm": w, "w_1500_lo_mm": lo, "w_1500_hi_mm": hi})
+        a, c = settlement.logarithmic_fit(hist)
+        out.update({"log_law_a_mm": a, "log_law_c_mm": c, "w_1500_log_mm": a + c * math.log(PAPER_CYCLES)})
     except ValueError:
         pass
     profile = None

@@ -1,7 +1,8 @@
 """Does the settlement law fitted to the first cycles predict the settlement after 1500?
 
 The reduced scales run tens of cycles and the study extrapolates their peak settlement to the
-paper's 1500 cycles with the power law of :func:`analysis.settlement.power_law_fit`. This
+paper's 1500 cycles with the power law of :func:`analysis.settlement.power_law_fit` (and the
+logarithmic law of :func:`analysis.settlement.logarithmic_fit` beside it). This
 check takes a run in which all cycles were simulated (``make validate-extrapolation``: the
 smoke model, 1500 cycles), fits the law to its first ``fit_cycles`` cycles only, as the study
 does, and compares the extrapolation with what the run then measured.
@@ -20,22 +21,6 @@ from analysis import settlement
 from analysis.dem_io import read_history
 
 
-def logarithmic_fit(history, first_cycle=2):
-    """Fit w(N) = a + c ln N to the peak settlements from ``first_cycle`` on (least squares).
-
-    The other common form of accumulated settlement under cycles (its increments fall as 1/N);
-    shown beside the power law so that the choice of law is tested too. Returns (a mm, c mm).
-    """
-    h = history[history["cycle"] >= first_cycle]
-    n = h["cycle"].to_numpy(float)
-    w = h["settlement_peak_mm"].to_numpy(float)
-    if len(n) < 3:
-        raise ValueError("need at least 3 cycles to fit the logarithmic law")
-    X = np.column_stack([np.ones(len(n)), np.log(n)])
-    (a, c), *_ = np.linalg.lstsq(X, w, rcond=None)
-    return float(a), float(c)
-
-
 def check(history, fit_cycles, target):
     """One row per fit length: prediction of both laws at ``target`` against the measured value."""
     last = int(history["cycle"].max())
@@ -49,7 +34,7 @@ def check(history, fit_cycles, target):
         part = history[history["cycle"] <= k]
         w1, b, cov = settlement.power_law_fit(part)
         w, lo, hi = settlement.extrapolate(w1, b, cov, target)
-        a, c = logarithmic_fit(part)
+        a, c = settlement.logarithmic_fit(part)
         w_log = a + c * np.log(target)
         rows.append({
             "fit_cycles": k, "target_cycles": target, "measured_mm": measured,

@@ -39,6 +39,23 @@ def power_law_fit(history, first_cycle=2):
     return float(np.exp(coef[0])), float(coef[1]), cov
 
 
+def logarithmic_fit(history, first_cycle=2):
+    """Fit w(N) = a + c ln N to the peak settlements from ``first_cycle`` on (least squares).
+
+    The other common form of accumulated settlement under cycles (its increments fall as 1/N);
+    shown beside the power law so that the choice of law is tested too (make
+    validate-extrapolation). Returns (a mm, c mm).
+    """
+    h = history[history["cycle"] >= first_cycle]
+    n = h["cycle"].to_numpy(float)
+    w = h["settlement_peak_mm"].to_numpy(float)
+    if len(n) < 3:
+        raise ValueError("need at least 3 cycles to fit the logarithmic law")
+    X = np.column_stack([np.ones(len(n)), np.log(n)])
+    (a, c), *_ = np.linalg.lstsq(X, w, rcond=None)
+    return float(a), float(c)
+
+
 def extrapolate(w1, b, cov, cycles):
     """Settlement (mm) at ``cycles`` from the power law and its 1-sigma range (mm)."""
     g = np.array([1.0, np.log(cycles)])

@@ -23,7 +23,7 @@ TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper"]
 TABLE3_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "w_dem_mm", "w_theory_mm", "err_pct", "w_dem_paper_mm",
                   "w_theory_paper_mm", "reduction_vs_A_pct", "w_dem_sd_mm", "re_sd_mm", "n_dem", "w_theory_closed_mm",
                   "err_closed_pct", "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m",
-                  "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm"]
+                  "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm", "w_dem_1500_log_mm"]
 
 
 def control_case(cfg):
@@ -77,6 +77,9 @@ def table3(cfg, ens):
                # power-law extrapolation of the DEM settlement to the paper's 1500 cycles (a fit)
                "w_dem_1500_mm": r.get("w_1500_mm"), "w_dem_1500_lo_mm": r.get("w_1500_lo_mm"),
                "w_dem_1500_hi_mm": r.get("w_1500_hi_mm"),
+               # the logarithmic law a + c ln N beside it: the check at the long scale found either law
+               # off by far more than the power law's band, depending on the case (README)
+               "w_dem_1500_log_mm": r.get("w_1500_log_mm"),
                "reduction_vs_A_pct": reduction_vs_control(r["w_dem_mm"], ctrl["w_dem_mm"]) if ctrl is not None else float("nan")}
         if case in terms:
             t = terms[case]

@@ -176,3 +176,11 @@ def test_creep_power_law_recovers_the_exponent_and_refuses_no_creep():
     assert creep_rate_per_decade(s, w_log) == pytest.approx(0.05, rel=1e-9)
     with pytest.raises(ValueError, match="positive settlement increment"):
         creep_power_law(s, np.full_like(s, 2.0))       # a ground that has stopped
+
+
+def test_logarithmic_law_is_recovered_from_cycles_two_on():
+    n = np.arange(1, 41)
+    w = 1.5 + 0.8 * np.log(n)
+    w[0] = 9.0                              # the first cycle is not fitted
+    a, c = settlement.logarithmic_fit(pd.DataFrame({"cycle": n, "settlement_peak_mm": w}))
+    assert a == pytest.approx(1.5, rel=1e-9) and c == pytest.approx(0.8, rel=1e-9)

@@ -92,7 +92,9 @@ def test_dem_benchmark_runs_from_the_built_model(smoke_study):
         assert bench[k]["steps_per_s"] > 0
     assert bench["steps_per_cycle_source"] == "calibration" and bench["micro_parameters"].startswith("calibration")
     assert bench["projected_1500_cycles_h"] > 0
-    for label in ("naive engines", "bare (tuned)", "full recorders", "overhead", "1500 cycles"):
+    assert len(bench["recorder_overhead_pct_each"]) == bench["repeats"] == 3
+    assert 0 < bench["recorder_cpu_s_per_cycle"] and 0 < bench["recorder_share_of_cycle_pct"] < 100
+    for label in ("naive engines", "bare (tuned)", "full recorders", "overhead", "in CPU time", "1500 cycles"):
         assert label in res.stderr
     # a build of another case is refused, not benchmarked
     res = run(["yade", "-n", "-x", "-j1", "yade_scripts/bench_dem.py", "--scale", "smoke", "--case", "B",

@@ -6,7 +6,7 @@
 Builds (or loads) the packing of the scale, builds the case (or loads the scene that
 ``foundation.py --build-only`` saved: the paper-scale build is hours, worth doing once and as its
 own logged job), saves the scene in memory, then
-runs the same number of steps three times from that state:
+runs the same number of steps from that state:
 1. naive: YADE's default collider (targetInterv=100, verletDist=-0.5), ScGeom6D with rotation
    updates, time-step safety 0.8 (the mass scaling of the small particles stays: it is part
    of the built scene; its gain is the dt ratio printed by a run with dem.*_mass_scale = 1);
@@ -14,13 +14,16 @@ runs the same number of steps three times from that state:
 3. full: the same cycle loop (``foundation.run_cycles``) with the recorders of a real run
    (stresses at the load peak, bond states, CSV rows once per cycle); checkpoints and the
    step-by-step cycles are left out (they cost per checkpoint, not per step).
-Steps are rounded to whole cycles for 2 and 3.
+Steps are rounded to whole cycles for 2 and 3, which alternate ``--repeats`` times (default 3)
+from the same state; their medians give the overhead (one pair alone differs by several per
+cent by chance on a shared machine).
 It prints steps/s, dt, the physical time simulated per wall second, the recorder overhead
 (goal <= 5 %), seconds per cycle at the calibrated steps per cycle, and the projected wall time
 of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
 """
 import json
 import os
+import statistics
 import sys
 import tempfile
 import time
@@ -35,6 +38,7 @@ from yade import *  # noqa: E402,F401,F403
 import dem2d  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
+from gesc.units import MM  # noqa: E402
 
 
 
@@ -45,6 +49,24 @@ def load_foundation():
     ns = {"__name__": "foundation_for_bench", "__file__": path}
     exec(compile(src[:src.index("try:\n    main(")], path, "exec"), ns)
     return ns
+
+
+def recorder_seconds(f, cfg, scene, repeats=3):
+    """CPU seconds of one cycle's recording (stresses at the peak, bonds, CSV rows), median of ``repeats``."""
+    import recorders as rec
+    m = cfg["model"]
+    y_h = (m["height_mm"] - m["cushion_thickness_mm"]) * MM
+    radius = scene.column_radius or f["reference_radius"](cfg)
+    xs = scene.column_x or ([scene.plate_x] if radius else [])
+    log = rec.CsvLog(os.path.join(tempfile.mkdtemp(prefix="bench_rec_"), "history.csv"), rec.HISTORY_COLUMNS)
+    times = []
+    for _ in range(repeats):
+        c0 = time.process_time()
+        peak = f["_peak"](scene, y_h, xs, radius, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM)
+        broken, _ = rec.bond_state(scene.pairs)
+        log.append([dict(peak, cycle=1, settlement_residual_mm=0.0, broken_bonds=broken, elapsed_s=0.0)])
+        times.append(time.process_time() - c0)
+    return statistics.median(times)
 
 
 def timed(steps):
@@ -60,6 +82,7 @@ def main(argv):
     ap.add_argument("--case", default="D")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--repeats", type=int, default=3, help="bare and full runs, alternated (medians reported)")
     ap.add_argument("--out", default=None)
     ap.add_argument("--from-built", default=None,
                     help="start from a scene saved by foundation.py --build-only (of this scale and case) instead"
@@ -76,6 +99,8 @@ def main(argv):
                         else "config")
     except ConfigError:
         micro_source = "config (no calibration files in %s)" % cal_dir
+    if a.repeats < 1:
+        raise ConfigError(["--repeats %r: must be >= 1" % a.repeats])
     if a.from_built and not os.path.exists(a.from_built):
         raise ConfigError(["--from-built %r: no such file (foundation.py --build-only writes it)" % a.from_built])
     f = load_foundation()
@@ -115,27 +140,43 @@ def main(argv):
     naive_rate = timed(n)
     naive_collider = coll.numAction - runs_before
 
-    # 2. bare: this project's settings, the same cycle loop without recorders
-    O.loadTmp("bench")
-    coll = O.engines[[e.label for e in O.engines].index("collider")]
-    runs_before = coll.numAction
-    cycles = max(1, n // spc)
-    scene.cycle = 0
-    t_bare = time.time()
-    f["run_cycles"](cfg, scene, spc, cycles, None, bare=True)
-    bare_rate = cycles * spc / (time.time() - t_bare)
-    bare_collider = coll.numAction - runs_before
-
+    # 2. bare: this project's settings, the same cycle loop without recorders, and
     # 3. full: the real cycle loop of foundation.py with its recorders (no checkpoints, no
-    #    step-by-step cycles: those cost per checkpoint, not per step)
-    O.loadTmp("bench")
+    #    step-by-step cycles: those cost per checkpoint, not per step).
+    # Both from the same saved state, --repeats times, in alternating order: on a shared machine one pair
+    # of runs differs by several per cent by chance; the medians are reported.
     cycles = max(1, n // spc)
     run_cfg = dict(cfg, dem=dict(cfg["dem"], checkpoint_every_cycles=10 ** 9, fine_record_cycles=[]))
-    out = tempfile.mkdtemp(prefix="bench_")
-    scene.cycle = 0
-    t_start = time.time()
-    f["run_cycles"](run_cfg, scene, spc, cycles, out)
-    full_rate = cycles * spc / (time.time() - t_start)
+    bare_rates, full_rates, bare_cpu, full_cpu, bare_collider = [], [], [], [], None
+    def bare_run():
+        nonlocal bare_collider
+        O.loadTmp("bench")
+        coll = O.engines[[e.label for e in O.engines].index("collider")]
+        runs_before = coll.numAction
+        scene.cycle, scene.loading_wall_s = 0, 0.0
+        t_bare, c_bare = time.time(), time.process_time()
+        f["run_cycles"](cfg, scene, spc, cycles, None, bare=True)
+        bare_rates.append(cycles * spc / (time.time() - t_bare))
+        bare_cpu.append(cycles * spc / (time.process_time() - c_bare))
+        if bare_collider is None:
+            bare_collider = coll.numAction - runs_before
+
+    def full_run():
+        O.loadTmp("bench")
+        scene.cycle, scene.loading_wall_s = 0, 0.0
+        t_start, c_start = time.time(), time.process_time()
+        f["run_cycles"](run_cfg, scene, spc, cycles, tempfile.mkdtemp(prefix="bench_"))
+        full_rates.append(cycles * spc / (time.time() - t_start))
+        full_cpu.append(cycles * spc / (time.process_time() - c_start))
+
+    for rep in range(a.repeats):
+        for run in ((bare_run, full_run) if rep % 2 == 0 else (full_run, bare_run)):   # order alternates
+            run()
+        dem2d.log("bench: repeat %d of %d: bare %.1f, full %.1f steps per wall s; %.1f, %.1f per CPU s" % (
+            rep + 1, a.repeats, bare_rates[-1], full_rates[-1], bare_cpu[-1], full_cpu[-1]))
+    bare_rate, full_rate = statistics.median(bare_rates), statistics.median(full_rates)
+    # the recorders' own work in one cycle, timed directly on the final state (no run-to-run noise)
+    rec_s = recorder_seconds(f, run_cfg, scene)
 
     per_cycle = spc / full_rate
     report = {
@@ -143,8 +184,16 @@ def main(argv):
         "threads": O.numThreads, "steps_measured": n, "build_s": build_s, "from_built": a.from_built,
         "build_steps": scene.build_steps,
         "naive": {"steps_per_s": naive_rate, "dt_s": dt_naive_safety, "collider_runs": naive_collider},
-        "bare": {"steps_per_s": bare_rate, "dt_s": dt_tuned, "collider_runs": bare_collider},
-        "full": {"steps_per_s": full_rate, "dt_s": dt_tuned},
+        "bare": {"steps_per_s": bare_rate, "dt_s": dt_tuned, "collider_runs": bare_collider,
+                 "steps_per_s_each": bare_rates},
+        "full": {"steps_per_s": full_rate, "dt_s": dt_tuned, "steps_per_s_each": full_rates},
+        "repeats": a.repeats, "steps_per_run": cycles * spc,
+        "recorder_overhead_pct_each": [100.0 * (b / f_ - 1.0) for b, f_ in zip(bare_rates, full_rates)],
+        "cpu_steps_per_s": {"bare": statistics.median(bare_cpu), "full": statistics.median(full_cpu),
+                            "bare_each": bare_cpu, "full_each": full_cpu},
+        "recorder_overhead_cpu_pct": 100.0 * (statistics.median(bare_cpu) / statistics.median(full_cpu) - 1.0),
+        "recorder_cpu_s_per_cycle": rec_s,
+        "recorder_share_of_cycle_pct": 100.0 * rec_s / (spc / statistics.median(bare_cpu)),
         "recorder_overhead_pct": 100.0 * (bare_rate / full_rate - 1.0),
         "physical_time_per_wall_s_gain_vs_naive": (bare_rate * dt_tuned) / (naive_rate * dt_naive_safety),
         "steps_per_cycle": spc, "steps_per_cycle_source": spc_source, "micro_parameters": micro_source,
@@ -159,7 +208,13 @@ def main(argv):
                                        micro_source),
         "  naive engines : %8.1f steps/s  dt %.3g s  collider runs %d" % (naive_rate, dt_naive_safety, naive_collider),
         "  bare (tuned)  : %8.1f steps/s  dt %.3g s  collider runs %d" % (bare_rate, dt_tuned, bare_collider),
-        "  full recorders: %8.1f steps/s  overhead %.1f %% (goal <= 5 %%)" % (full_rate, report["recorder_overhead_pct"]),
+        "  full recorders: %8.1f steps/s  overhead %.1f %% (goal <= 5 %%; medians of %d alternated runs of %d"
+        " steps, each: %s %%)" % (full_rate, report["recorder_overhead_pct"], a.repeats, cycles * spc,
+                                  ", ".join("%.1f" % x for x in report["recorder_overhead_pct_each"])),
+        "  in CPU time: bare %.1f, full %.1f steps/s: overhead %.1f %%; the recorders' own work, timed alone:"
+        " %.3f s per cycle = %.2f %% of a cycle" % (report["cpu_steps_per_s"]["bare"], report["cpu_steps_per_s"]["full"],
+                                                  report["recorder_overhead_cpu_pct"], rec_s,
+                                                  report["recorder_share_of_cycle_pct"]),
         "  physical time per wall second, tuned / naive: %.2fx" % report["physical_time_per_wall_s_gain_vs_naive"],
         "  steps per cycle %d (%s): %.1f s per cycle, 1500 cycles -> %.1f h per case" % (
             spc, spc_source, per_cycle, report["projected_1500_cycles_h"]),
