@@ -5,7 +5,8 @@
 
 rule case_summary:
     input:
-        config=DEM_CONFIG,
+        # the case's own DEM config: another case or another seed leaves this summary alone
+        config=lambda w: CASE_CONFIG[w.case],
         run=f"{RESULTS}/dem/{{case}}/seed{{seed}}/run.json",
         history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
         encasement=f"{RESULTS}/dem/{{case}}/seed{{seed}}/encasement.csv",

@@ -31,10 +31,16 @@ def write_if_changed(path, data):
     return path
 
 
-def stage_config(exclude=()):
-    """The effective config (as a loadable config file: one scale, no override) of a stage."""
+def stage_config(exclude=(), per_seed=False):
+    """The effective config (as a loadable config file: one scale, no override) of a stage.
+
+    ``per_seed``: for jobs that get their seed as a wildcard, the list of seeds is cut to the first
+    (a loadable default), so that adding a seed leaves the jobs of the other seeds alone.
+    """
     data = {k: v for k, v in STUDY.items() if k not in exclude}
     data["scales"] = {SCALE: {}}
+    if per_seed:
+        data["seeds"] = STUDY["seeds"][:1]
     return data
 
 
@@ -45,7 +51,7 @@ DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude
 
 # the sand packing depends on the DEM config without the cases and the calibration settings
 PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json",
-                                  stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration")))
+                                  stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"), per_seed=True))
 
 
 def widest_case():
@@ -64,7 +70,7 @@ def case_config(case):
     stresses are measured in that footprint). So adding or editing another case leaves this
     file, and the run, alone.
     """
-    data = stage_config(exclude=THEORY_SECTIONS)
+    data = stage_config(exclude=THEORY_SECTIONS, per_seed=True)
     keep = {case}
     if STUDY["cases"][case]["column_radius_mm"] is None and widest_case():
         keep.add(widest_case())

@@ -167,6 +167,28 @@ def test_a_new_case_runs_alone(smoke_study):
             fh.write(original)
 
 
+def test_a_new_seed_runs_alone(smoke_study):
+    path = os.path.join(smoke_study, "config.yaml")
+    with open(path) as fh:
+        original = fh.read()
+    cfg = yaml.safe_load(original)
+    cfg["seeds"] = [1, 2]
+    try:
+        with open(path, "w") as fh:
+            yaml.safe_dump(cfg, fh)
+        _, out = _dry_run_jobs(smoke_study)
+        seeds = {}
+        for b in out.split("\nrule ")[1:]:
+            rule = b.split(":", 1)[0]
+            if rule in ("packing", "build_case", "simulate_case", "case_summary"):
+                seeds.setdefault(rule, set()).update(re.findall(r"seed=(\d+)", b))
+            assert rule not in ("calibrate_steps_per_cycle", "calibrate_material"), out[-3000:]
+        assert seeds == {r: {"2"} for r in ("packing", "build_case", "simulate_case", "case_summary")}, seeds
+    finally:
+        with open(path, "w") as fh:
+            fh.write(original)
+
+
 def test_a_material_change_recalibrates_that_material_only(smoke_study):
     # (last: rewriting the config and back leaves newer config files behind, which Snakemake's
     # mtime trigger then takes for changes)
