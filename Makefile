@@ -15,6 +15,9 @@ SCALE ?=
 CORES ?= all
 SNAKEMAKE_ARGS ?=
 SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
+# extra config files laid over config.yaml (e.g. CONFIGFILES=seeds.yaml for a seed ensemble)
+CONFIGFILES ?=
+SCALE_ARG += $(if $(CONFIGFILES),--configfile config.yaml $(CONFIGFILES),)
 
 .PHONY: study test system-deps venv dry-run bench-dem bench clean-results validate-extrapolation
 
