@@ -44,7 +44,7 @@ materials:
     youngs_modulus_MPa: 10.0 # E_s
     poisson_ratio: 0.3       # mu_s
     density_kg_m3: 2650.0    # grain density (not printed in the paper; quartz)
-    contact_normal_stiffness_N_per_m: 1.0e+7   # micro kn ~ E_s t (start value until the biaxial calibration)
+    contact_normal_stiffness_N_per_m: 1.0e+7   # micro kn ~ E_s t (used with `calibration.micro_parameters: config`)
     contact_stiffness_ratio: 0.5              # micro ks/kn
     contact_friction_deg: 26.6                # micro friction angle (tan = 0.5)
     # warm start of the biaxial search: the quick scale's calibrated values of 2026-12-14 (README);
