@@ -38,7 +38,6 @@ from yade import *  # noqa: E402,F401,F403
 import dem2d  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
-from gesc.units import MM  # noqa: E402
 
 
 
@@ -54,15 +53,12 @@ def load_foundation():
 def recorder_seconds(f, cfg, scene, repeats=3):
     """CPU seconds of one cycle's recording (stresses at the peak, bonds, CSV rows), median of ``repeats``."""
     import recorders as rec
-    m = cfg["model"]
-    y_h = (m["height_mm"] - m["cushion_thickness_mm"]) * MM
-    radius = scene.column_radius or f["reference_radius"](cfg)
-    xs = scene.column_x or ([scene.plate_x] if radius else [])
+    geometry = f["stress_geometry"](cfg, scene)
     log = rec.CsvLog(os.path.join(tempfile.mkdtemp(prefix="bench_rec_"), "history.csv"), rec.HISTORY_COLUMNS)
     times = []
     for _ in range(repeats):
         c0 = time.process_time()
-        peak = f["_peak"](scene, y_h, xs, radius, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM)
+        peak = f["peak_record"](scene, geometry)
         broken, _ = rec.bond_state(scene.pairs)
         log.append([dict(peak, cycle=1, settlement_residual_mm=0.0, broken_bonds=broken, elapsed_s=0.0)])
         times.append(time.process_time() - c0)
@@ -206,6 +202,8 @@ def main(argv):
         "DEM benchmark, %s scale, case %s: %d discs, %d interactions, %d thread(s), %d steps each,"
         " micro-parameters from %s" % (a.scale, a.case, particles, report["interactions"], O.numThreads, n,
                                        micro_source),
+        "  build: %.0f s, %d steps%s" % (build_s, scene.build_steps,
+                                        " (read from %s)" % a.from_built if a.from_built else ""),
         "  naive engines : %8.1f steps/s  dt %.3g s  collider runs %d" % (naive_rate, dt_naive_safety, naive_collider),
         "  bare (tuned)  : %8.1f steps/s  dt %.3g s  collider runs %d" % (bare_rate, dt_tuned, bare_collider),
         "  full recorders: %8.1f steps/s  overhead %.1f %% (goal <= 5 %%; medians of %d alternated runs of %d"
@@ -221,8 +219,6 @@ def main(argv):
         "  1500 cycles at other steps per cycle: " + ", ".join(
             "%s -> %.1f h" % kv for kv in report["projected_1500_cycles_h_at"].items()),
     ]
-    lines.insert(1, "  build: %.0f s, %d steps%s" % (build_s, scene.build_steps,
-                                                    " (read from %s)" % a.from_built if a.from_built else ""))
     sys.stderr.write("\n".join(lines) + "\n")
     if a.out:
         with open(a.out, "w") as fh:

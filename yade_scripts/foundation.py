@@ -318,16 +318,24 @@ def reference_radius(cfg):
 
 
 # ----------------------------------------------------------------------------- loading
+def sine_table(t0, duration, peak, phase_span):
+    """(times, magnitudes): F = peak sin(pi * phase_span * k / n) over [t0, t0 + duration], n = FORCE_TABLE_POINTS."""
+    n = FORCE_TABLE_POINTS
+    return ([t0 + duration * k / n for k in range(n + 1)],
+            [peak * math.sin(math.pi * phase_span * k / n) for k in range(n + 1)])
+
+
+def install_plate_force(scene, times, magnitudes, wrap):
+    """The plate's downward force as a table in time, in C++ (before the integrator)."""
+    eng = InterpolatingDirectedForceEngine(ids=[scene.plate], times=times, magnitudes=magnitudes,
+                                           direction=(0, -1, 0), wrap=wrap, label="plateLoad")
+    O.engines = O.engines[:-1] + [eng] + [O.engines[-1]]
+
+
 def install_load(cfg, scene, steps):
     """Half-sine plate force, one hump per cycle, in C++: F = F_peak sin(pi * phase)."""
-    period = steps * O.dt
     t0 = O.time
-    times = [t0 + period * k / FORCE_TABLE_POINTS for k in range(FORCE_TABLE_POINTS + 1)]
-    mags = [cfg["load"]["peak_load_N"] * math.sin(math.pi * k / FORCE_TABLE_POINTS)
-            for k in range(FORCE_TABLE_POINTS + 1)]
-    eng = InterpolatingDirectedForceEngine(ids=[scene.plate], times=times, magnitudes=mags, direction=(0, -1, 0),
-                                           wrap=True, label="plateLoad")
-    O.engines = O.engines[:-1] + [eng] + [O.engines[-1]]
+    install_plate_force(scene, *sine_table(t0, steps * O.dt, cfg["load"]["peak_load_N"], 1.0), wrap=True)
     scene.load_start_iter, scene.load_start_time = O.iter, t0
 
 
@@ -344,12 +352,8 @@ def applied_force():
 
 def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
     """Apply cycles scene.cycle+1 .. n_cycles, recording and checkpointing."""
-    d, m = cfg["dem"], cfg["model"]
-    t = m["out_of_plane_thickness_mm"] * MM
-    D = cfg["plate"]["width_mm"] * MM
-    y_h = (m["height_mm"] - m["cushion_thickness_mm"]) * MM
-    radius = scene.column_radius or reference_radius(cfg)
-    xs = scene.column_x or ([scene.plate_x] if radius else [])
+    d = cfg["dem"]
+    geometry = stress_geometry(cfg, scene)
     fine = set(d["fine_record_cycles"])
     half = steps // 2
     if not bare:
@@ -378,11 +382,11 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
                 rows.append({"cycle": k, "step_in_cycle": mark, "phase": mark / steps,
                              "plate_force_N": applied_force(), "settlement_mm": settlement_mm(scene)})
                 if mark == half:
-                    peak = _peak(scene, y_h, xs, radius, D, t)
+                    peak = peak_record(scene, geometry)
             fine_log.append(rows)
         else:
             O.run(half, True)
-            peak = _peak(scene, y_h, xs, radius, D, t)
+            peak = peak_record(scene, geometry)
             O.run(steps - half, True)
         broken, _ = rec.bond_state(scene.pairs)
         scene.cycle = k
@@ -409,7 +413,19 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
     return True
 
 
-def _peak(scene, y_h, xs, radius, D, t):
+def stress_geometry(cfg, scene):
+    """Where the stresses at the load peak are read: (column-head level y, footprint centres, footprint
+    radius, plate width, out-of-plane thickness), SI; the control case uses the widest column's footprint."""
+    m = cfg["model"]
+    radius = scene.column_radius or reference_radius(cfg)
+    xs = scene.column_x or ([scene.plate_x] if radius else [])
+    return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, xs, radius, cfg["plate"]["width_mm"] * MM,
+            m["out_of_plane_thickness_mm"] * MM)
+
+
+def peak_record(scene, geometry):
+    """The history.csv entries read at the load peak (settlement, force, stresses, their ratio)."""
+    y_h, xs, radius, D, t = geometry
     sc, ss = rec.horizon_stresses(y_h, xs, radius, scene.plate_x, D, t) if radius else (float("nan"), float("nan"))
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,
@@ -510,13 +526,10 @@ def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
     Returns one row per ``every`` steps of the hold.
     """
     every = every or CREEP_RECORD_EVERY
-    F, t0, n = cfg["load"]["peak_load_N"], O.time, FORCE_TABLE_POINTS
-    times = [t0 + ramp_steps * O.dt * k / n for k in range(n + 1)] + [t0 + (ramp_steps + hold_steps + every) * O.dt]
-    mags = [F * math.sin(0.5 * math.pi * k / n) for k in range(n + 1)] + [F]
-    eng = InterpolatingDirectedForceEngine(ids=[scene.plate], times=times, magnitudes=mags, direction=(0, -1, 0),
-                                           wrap=False, label="plateLoad")
-    O.engines = O.engines[:-1] + [eng] + [O.engines[-1]]
-    O.run(ramp_steps, True)
+    F, t0 = cfg["load"]["peak_load_N"], O.time
+    times, mags = sine_table(t0, ramp_steps * O.dt, F, 0.5)       # the rise of a cycle's hump ...
+    install_plate_force(scene, times + [t0 + (ramp_steps + hold_steps + every) * O.dt], mags + [F], wrap=False)
+    O.run(ramp_steps, True)                                         # ... then the peak, held
     rows, done, t_start = [], 0, time.time()
     while done < hold_steps:
         O.run(every, True)
