@@ -47,9 +47,13 @@ materials:
     contact_normal_stiffness_N_per_m: 1.0e+7   # micro kn ~ E_s t (used with `calibration.micro_parameters: config`)
     contact_stiffness_ratio: 0.5              # micro ks/kn
     contact_friction_deg: 26.6                # micro friction angle (tan = 0.5)
-    # warm start of the biaxial search: the quick scale's calibrated values of 2026-12-14 (README);
-    # the calibration still runs and checks every target, it needs fewer iterations from here
-    calibration_start: {kn_N_per_m: 1.824e+7, ks_ratio: 0.639, friction_deg: 26.6}
+    # rolling resistance (README, 'Rolling resistance'): discs that roll freely let the ground creep
+    # under a held load; the rolling moment is elastic (kr = alpha ks R1 R2) up to eta min(R1, R2) Fn
+    rolling_friction: 0.1                     # eta (0.3 arrests the creep faster but gives the sand phi 45 deg: README)
+    rolling_stiffness_factor: 0.5             # alpha (2.0 arrests the creep too, at a 1.5x smaller dt: README)
+    # warm start of the biaxial search: the quick scale's calibrated values with rolling resistance
+    # (2026-12-15, README); the calibration still runs and checks every target, in fewer iterations
+    calibration_start: {kn_N_per_m: 1.58e+7, ks_ratio: 0.42, friction_deg: 26.6}
   aggregate:
     youngs_modulus_MPa: 30.0 # E_a
     poisson_ratio: 0.25      # mu_a
@@ -58,7 +62,9 @@ materials:
     contact_normal_stiffness_N_per_m: 3.0e+7   # ~ E_a t
     contact_stiffness_ratio: 0.5
     contact_friction_deg: 40.0                # raised friction: 'mechanical occlusal effect' of §2.1
-    calibration_start: {kn_N_per_m: 4.783e+7, ks_ratio: 0.791, friction_deg: 77.6}  # as for the sand
+    rolling_friction: 0.1                     # eta, as for the sand
+    rolling_stiffness_factor: 0.5             # alpha
+    calibration_start: {kn_N_per_m: 4.783e+7, ks_ratio: 0.5, friction_deg: 30.0}  # as for the sand
   encasement:                # bonded particle chain (parallel-bond-like)
     printed_linear_modulus: 2.0e+7     # as printed ('2e7 MPa'); read as Pa, see tensile_stiffness
     printed_stiffness_ratio: 1.0      # as printed, linear stiffness ratio kn/ks
@@ -69,6 +75,7 @@ materials:
     shear_strength_kN_per_m: 5.0      # bond shear strength
     bending_stiffness_factor: 1.0     # alphaKr: bond moment stiffness relative to kn*R^2
     contact_friction_deg: 30.0        # friction of the chain against sand and aggregate
+    rolling_friction: 0.1             # eta of the chain's contacts with the grains (bonds: elastic bending, no cap)
     density_kg_m3: 1000.0
 
 calibration:                 # §2.2: numerical biaxial tests that set the micro-parameters (yade_scripts/biaxial.py)
@@ -93,7 +100,7 @@ dem:                         # numerical settings of the YADE model (choices, st
   encasement_mass_scale: 10.0  # chain particles' inertia scaled up so they do not set dt (weight kept)
   aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
-  steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000]  # searched by the step calibration
+  steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000, 8000]  # searched in order by the step calibration, up to the first converged pair
   settle_steps: 4000         # minimum equilibration steps after building, before loading
   settle_unbalanced_force: 0.01  # ... and until YADE's unbalanced force ratio is below this
   settle_max_factor: 8       # ... or until settle_steps times this (the ratio is rarely reached: README)
@@ -136,7 +143,7 @@ scales:                      # each overrides only what it must
     load: {cycles: 20}
     calibration: {sample_particles: 1000, max_iterations: 6}
     dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 10, settle_steps: 2000,
-          steps_per_cycle_candidates: [500, 1000, 2000]}
+          steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000]}  # stops at the first converged pair
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
     packing: *smoke_packing  # (make validate-extrapolation; config micro-parameters, steps not calibrated)
     load: {cycles: 1500}

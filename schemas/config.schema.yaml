@@ -85,6 +85,8 @@ $defs:
       contact_normal_stiffness_N_per_m: {type: number, exclusiveMinimum: 0}
       contact_stiffness_ratio: {type: number, exclusiveMinimum: 0, maximum: 10}
       contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
+      rolling_friction: {type: number, minimum: 0, maximum: 2, description: "eta: largest rolling moment = eta min(R1, R2) Fn (0: discs roll freely)"}
+      rolling_stiffness_factor: {type: number, minimum: 0, maximum: 100, description: "alpha: rolling stiffness kr = alpha ks R1 R2"}
       calibration_start:
         type: object
         additionalProperties: false
@@ -104,15 +106,16 @@ $defs:
       tensile_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
       shear_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
       bending_stiffness_factor: {type: number, minimum: 0, maximum: 100}
+      rolling_friction: {type: number, minimum: 0, maximum: 2, description: "eta of the chain's contacts with grains (the bonds carry their bending elastically)"}
       contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
       density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000}
   materials:
     type: object
     additionalProperties: false
     properties:
-      sand: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg]}]}
-      aggregate: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, friction_angle_deg, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg]}]}
-      encasement: {allOf: [{$ref: "#/$defs/encasement_material"}, {required: [tensile_stiffness_kN_per_m, tensile_strength_kN_per_m, shear_strength_kN_per_m, bending_stiffness_factor, contact_friction_deg, density_kg_m3]}]}
+      sand: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg, rolling_friction, rolling_stiffness_factor]}]}
+      aggregate: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, friction_angle_deg, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg, rolling_friction, rolling_stiffness_factor]}]}
+      encasement: {allOf: [{$ref: "#/$defs/encasement_material"}, {required: [tensile_stiffness_kN_per_m, tensile_strength_kN_per_m, shear_strength_kN_per_m, bending_stiffness_factor, rolling_friction, contact_friction_deg, density_kg_m3]}]}
   calibration:
     type: object
     additionalProperties: false

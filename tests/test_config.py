@@ -93,6 +93,8 @@ BAD = [
     ("calibration start outside the search bounds", "materials.aggregate.calibration_start.kn_N_per_m", 1.0e+12,
      "materials.aggregate.calibration_start.kn_N_per_m"),
     ("unknown key of the calibration start", "materials.sand.calibration_start.kn", 1.0e+7, "kn"),
+    ("negative rolling friction", "materials.sand.rolling_friction", -0.1, "materials.sand.rolling_friction"),
+    ("rolling friction missing", "materials.aggregate.rolling_friction", DELETE, "rolling_friction"),
 ]
 
 

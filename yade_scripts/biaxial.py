@@ -4,9 +4,9 @@
         [--config FILE] [--seed 1] [--no-search] [--kn N_PER_M --ks-ratio R --friction-deg DEG]
 
 The sample: a rectangle of 2D-constrained discs of the material's gradation (the same gradation,
-disc masses, out-of-plane thickness t, linear contact law and local damping as the foundation
-model), between four rigid, frictionless platens (frictionless so that the ends do not restrain
-the sample). No gravity.
+disc masses, out-of-plane thickness t, contact law with its rolling resistance, and local damping
+as the foundation model), between four rigid, frictionless platens (frictionless so that the
+ends do not restrain the sample). No gravity.
 
 1. A random cloud in a box that the full-size discs would fill at 86 % (beyond jamming), radii
    grown to full size frictionless, so that the sample jams densely as the foundation's packing
@@ -174,7 +174,11 @@ def build_sample(cfg, material, seed):
     """Cloud, frictionless growth, frictionless isotropic compaction; returns the Sample (state saved)."""
     s = Sample(cfg, material)
     O.reset()
-    mat = dem2d.make_frict_material(material, s.density, 0.0)
+    m = cfg["materials"][material]
+    s.r_ref = 0.5 * (s.rmin + s.rmax)
+    s.rolling = (m["rolling_friction"], m["rolling_stiffness_factor"])
+    mat = dem2d.make_granular_material(material, s.density, 0.0, m["contact_normal_stiffness_N_per_m"],
+                                       m["contact_stiffness_ratio"], s.r_ref, *s.rolling)
     wall_mat = dem2d.make_frict_material("platen", s.density, 0.0)
     sp = pack.SpherePack()
     placed = sp.makeCloud((0, 0, 0), (s.w0, s.h0, 0), rMean=SHRINK * 0.5 * (s.rmin + s.rmax),
@@ -195,7 +199,6 @@ def build_sample(cfg, material, seed):
         "left": dem2d.make_box((-thick / 2, s.h0 / 2, 0), (thick / 2, big, half_z), wall_mat),
         "right": dem2d.make_box((s.w0 + thick / 2, s.h0 / 2, 0), (thick / 2, big, half_z), wall_mat),
     }
-    m = cfg["materials"][material]
     kn = m["contact_normal_stiffness_N_per_m"]
     kn_mm, ks_mm = dem2d.stiffness_matchmakers([], kn, kn * m["contact_stiffness_ratio"])
     eng = dem2d.engines(kn_mm, ks_mm, damping=cfg["dem"]["local_damping"], gravity=0.0, timestep_safety=0.8)
@@ -290,18 +293,28 @@ def consolidate(s, sigma, chunk=2000):
 
 
 def set_micro(s, kn, ks_ratio, friction_deg):
-    """Contact stiffnesses and friction for new contacts (Ip2 MatchMaker, material) and existing ones."""
+    """Contact stiffnesses and friction for new contacts (material, Ip2 MatchMaker) and existing ones.
+
+    kn is the stiffness of a contact of two discs of the mean radius (dem2d.make_granular_material);
+    the rolling resistance is the config's, not searched.
+    """
     loop = [e for e in O.engines if e.label == "interactionLoop"][0]
     ip2 = [f for f in loop.physDispatcher.functors if f.label == "ip2frict"][0]
-    ip2.kn, ip2.ks = dem2d.stiffness_matchmakers([], kn, kn * ks_ratio)
-    O.materials[s.mat].frictionAngle = math.radians(friction_deg)
+    ip2.kn, ip2.ks = dem2d.stiffness_matchmakers([], kn, kn * ks_ratio)      # disc-platen contacts
+    mat = O.materials[s.mat]
+    mat.young, mat.poisson = dem2d.mean_radius_stiffness(kn, s.r_ref), ks_ratio
+    mat.frictionAngle = math.radians(friction_deg)
     tan_phi = math.tan(math.radians(friction_deg))
     for i in O.interactions:
         if not i.isReal:
             continue
-        i.phys.kn = kn
-        i.phys.ks = kn * ks_ratio
-        platen = O.bodies[i.id1].shape.__class__.__name__ == "Box" or O.bodies[i.id2].shape.__class__.__name__ == "Box"
+        b1, b2 = O.bodies[i.id1], O.bodies[i.id2]
+        platen = b1.shape.__class__.__name__ == "Box" or b2.shape.__class__.__name__ == "Box"
+        if platen:
+            i.phys.kn, i.phys.ks = kn, kn * ks_ratio
+        else:
+            dem2d.granular_contact_stiffness(i.phys, b1.shape.radius, b2.shape.radius, mat.young, ks_ratio,
+                                             *s.rolling)
         i.phys.tangensOfFrictionAngle = 0.0 if platen else tan_phi
 
 

@@ -14,7 +14,8 @@ sheet of tensile stiffness J = k_n s / t, so k_n = J t / (2 r_g); ``Ip2_CohFrict
 CohFrictPhys`` gives k_n = E r_g for equal discs, hence E = J t / (2 r_g^2). The bond strength is
 the sheet's T_ult over the thickness: normal adhesion T_ult t (N), shear adhesion S t.
 YADE 2023.02a's cohesive law has a moment stiffness (alphaKr) but no moment capacity: the bonds
-resist bending elastically and never fail in bending, unlike PFC's parallel bond.
+resist bending elastically and never fail in bending, unlike PFC's parallel bond. (The chain's
+unbonded contacts with grains have the grains' rolling resistance, capped at eta R F_n.)
 """
 import math
 
@@ -55,6 +56,7 @@ def encasement_material(cfg):
                       poisson=1.0 / enc["printed_stiffness_ratio"] if enc.get("printed_stiffness_ratio") else 1.0,
                       frictionAngle=math.radians(enc["contact_friction_deg"]), isCohesive=True,
                       momentRotationLaw=True, alphaKr=enc["bending_stiffness_factor"], alphaKtw=0.0,
+                      etaRoll=enc["rolling_friction"],
                       normalCohesion=1e30, shearCohesion=1e30, fragile=True)
     return O.materials.append(mat), kn
 
@@ -231,4 +233,7 @@ def bond_chain(chains, cfg):
         ph = O.interactions[a, b].phys
         ph.normalAdhesion = normal
         ph.shearAdhesion = shear
+        # the material's etaRoll caps the rolling moment of the chain's contacts with grains; a bond
+        # carries its bending elastically (YADE would cap it at eta R |Fn|, zero for a slack bond)
+        ph.maxRollPl = -1.0
     return pairs

@@ -5,10 +5,14 @@ masses are 3D: for a plane model of out-of-plane thickness t every disc gets
 m = rho pi r^2 t and the inertia of a disc, 1/2 m r^2 (about z), so that self-weight, plate
 load and time step are in proportion.
 
-Contacts: sand and aggregate use the linear law (``Law2_ScGeom_FrictPhys_CundallStrack``) with
-radius-independent normal and shear stiffnesses (PFC's linear model), set per pair of
-materials with ``MatchMaker``. The encasement chain uses ``CohFrictMat``; pairs of a chain
-particle with sand or aggregate fall to the linear law (CohFrictMat derives from FrictMat).
+Contacts between discs (sand, aggregate, encasement chain) are linear springs with Coulomb
+friction and rolling resistance (``CohFrictMat`` / ``Law2_ScGeom6D_CohFrictPhys_CohesionMoment``
+with ``always_use_moment_law``; see :func:`make_granular_material`); only the chain's bonds are
+cohesive. Discs that roll freely, as under the plain linear law, let the ground under a held
+plate load creep without end (README, 'Rolling resistance'). The contacts of discs with the
+rigid boxes (walls, plate, platens: ``FrictMat``) use the linear law
+(``Law2_ScGeom_FrictPhys_CundallStrack``) with stiffnesses set per pair of materials by
+``MatchMaker``, and no rolling resistance.
 """
 import math
 import sys
@@ -57,6 +61,43 @@ def make_frict_material(label, density, friction_deg, young=1.0e7, poisson=0.5):
     return O.materials.append(mat)
 
 
+def mean_radius_stiffness(kn, reference_radius):
+    """The YADE "young" of a disc material whose contact at the reference radius has stiffness kn.
+
+    ``Ip2_CohFrictMat_CohFrictMat_CohFrictPhys`` gives a contact of discs of radii R1, R2 the normal
+    stiffness k_n = 2 E R1 R2 / (R1 + R2) (N/m), E R for equal discs: E = kn / R_ref makes a contact of
+    two discs of the gradation's mean radius R_ref as stiff as the configured (calibrated) kn, the
+    contacts of smaller discs softer, of larger ones stiffer (by at most the gradation's
+    r_max / r_min). Between two materials the stiffnesses combine in series (harmonic mean).
+    """
+    return kn / reference_radius
+
+
+def make_granular_material(label, density, friction_deg, kn, ks_ratio, reference_radius, rolling_friction,
+                           rolling_stiffness_factor):
+    """A non-cohesive disc material: linear contact, Coulomb friction, rolling resistance (SI).
+
+    Normal stiffness k_n = 2 E R1 R2 / (R1 + R2) with E from :func:`mean_radius_stiffness`; shear
+    k_s = ``ks_ratio`` k_n (YADE's ``poisson`` of a CohFrictMat is ks/kn); rolling: an elastic
+    moment of stiffness k_r = alpha k_s R1 R2 (N m/rad) up to the plastic limit
+    M_max = eta min(R1, R2) F_n (``etaRoll``); eta = 0 lets the discs roll freely. Between two
+    materials YADE takes the harmonic mean of alpha and the smaller eta R.
+    """
+    mat = CohFrictMat(label=label, density=density, frictionAngle=math.radians(friction_deg),
+                      young=mean_radius_stiffness(kn, reference_radius), poisson=ks_ratio, isCohesive=False,
+                      momentRotationLaw=True, etaRoll=rolling_friction, alphaKr=rolling_stiffness_factor,
+                      alphaKtw=0.0)
+    return O.materials.append(mat)
+
+
+def granular_contact_stiffness(phys, r1, r2, young, ks_ratio, rolling_friction, rolling_stiffness_factor):
+    """Set an existing disc-disc contact of one material as Ip2 would create it (calibration updates)."""
+    phys.kn = 2.0 * young * r1 * r2 / (r1 + r2)
+    phys.ks = ks_ratio * phys.kn
+    phys.kr = rolling_stiffness_factor * phys.ks * r1 * r2
+    phys.maxRollPl = rolling_friction * min(r1, r2)
+
+
 def make_box(center, half_size, mat_id, fixed=True):
     return O.bodies.append(utils.box(center=center, extents=half_size, fixed=fixed, material=mat_id, wire=True))
 
@@ -71,7 +112,9 @@ def stiffness_matchmakers(pairs, default_kn, default_ks):
 def engines(kn, ks, damping, gravity, timestep_safety, verlet=-0.5, target_interval=100):
     """The engine list of every run: collider, contact loop, time stepper, integrator.
 
-    The collider starts with YADE's defaults for the build (grains move a lot);
+    The cohesive-frictional law serves every disc-disc contact (bonded or not) and computes the
+    rolling moment of the unbonded ones too (``always_use_moment_law``). The collider starts with
+    YADE's defaults for the build (grains move a lot);
     :func:`tune_collider_for_loading` switches it for the cycles. ScGeom6D without rotation
     updates is enough for the incremental cohesive law with no twist.
     """
@@ -85,7 +128,7 @@ def engines(kn, ks, damping, gravity, timestep_safety, verlet=-0.5, target_inter
              Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=False, setCohesionOnNewContacts=False,
                                                       label="ip2coh")],
             [Law2_ScGeom_FrictPhys_CundallStrack(),
-             Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True, always_use_moment_law=False,
+             Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True, always_use_moment_law=True,
                                                        label="law2coh")],
             label="interactionLoop"),
         GlobalStiffnessTimeStepper(active=True, timeStepUpdateInterval=1, timestepSafetyCoefficient=timestep_safety,

@@ -148,12 +148,29 @@ class Scene:
         return cls(**json.loads(text))
 
 
+def granular_material(cfg, name, friction_deg=None):
+    """The sand's or the aggregate's disc material (dem2d.make_granular_material) from the config."""
+    m, p = cfg["materials"][name], cfg["packing"]
+    key = "sand" if name == "sand" else "aggregate"
+    r_ref = 0.5 * (p["%s_radius_min_mm" % key] + p["%s_radius_max_mm" % key]) * MM
+    return dem2d.make_granular_material(
+        name, m["density_kg_m3"], m["contact_friction_deg"] if friction_deg is None else friction_deg,
+        m["contact_normal_stiffness_N_per_m"], m["contact_stiffness_ratio"], r_ref, m["rolling_friction"],
+        m["rolling_stiffness_factor"])
+
+
 def materials(cfg):
+    """Material ids, the MatchMaker stiffnesses of the disc-box contacts, the bond kn.
+
+    Disc-disc contacts take their stiffness from the disc materials (dem2d.make_granular_material:
+    kn at the gradation's mean radius, series between materials); the walls and the plate are
+    boxes (FrictMat) whose contacts with discs use the linear law with the disc material's kn.
+    """
     m = cfg["materials"]
     ids = {
-        "sand": dem2d.make_frict_material("sand", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
+        "sand": granular_material(cfg, "sand"),
         # the aggregate starts frictionless while it is grown into the column
-        "aggregate": dem2d.make_frict_material("aggregate", m["aggregate"]["density_kg_m3"], 0.0),
+        "aggregate": granular_material(cfg, "aggregate", friction_deg=0.0),
         "wall": dem2d.make_frict_material("wall", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
         "plate": dem2d.make_frict_material("plate", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
     }
@@ -161,11 +178,7 @@ def materials(cfg):
     kn_s = m["sand"]["contact_normal_stiffness_N_per_m"]
     kn_a = m["aggregate"]["contact_normal_stiffness_N_per_m"]
     ks_s, ks_a = kn_s * m["sand"]["contact_stiffness_ratio"], kn_a * m["aggregate"]["contact_stiffness_ratio"]
-    series = lambda a, b: 2 * a * b / (a + b)
     pairs = [
-        (ids["aggregate"], ids["aggregate"], kn_a, ks_a),
-        (ids["sand"], ids["aggregate"], series(kn_s, kn_a), series(ks_s, ks_a)),
-        (ids["encasement"], ids["aggregate"], kn_a, ks_a),
         (ids["wall"], ids["aggregate"], kn_a, ks_a),
         (ids["plate"], ids["aggregate"], kn_a, ks_a),
     ]
@@ -483,10 +496,15 @@ def save_built(scene, cfg, out):
 
 # ----------------------------------------------------------------------------- step calibration
 def calibrate_steps(cfg, scene):
-    """Smallest steps per cycle whose settlement after a few cycles is within 5 % of twice as many."""
-    cands = list(cfg["dem"]["steps_per_cycle_candidates"])
+    """Smallest steps per cycle whose settlement after a few cycles is within 5 % of twice as many.
+
+    The candidates run in increasing order from the same built model; the search stops at the
+    first count whose double meets the criterion (the larger counts cost the most and decide
+    nothing more). Without such a pair the largest candidate is taken and ``converged`` is false.
+    """
+    cands = sorted(cfg["dem"]["steps_per_cycle_candidates"])
     O.saveTmp("built")
-    results = {}
+    results, chosen = {}, None
     for steps in cands:
         O.loadTmp("built")
         s = Scene.from_json(scene.to_json())
@@ -497,15 +515,15 @@ def calibrate_steps(cfg, scene):
             peaks.append(settlement_mm(s))
             O.run(steps - steps // 2, True)
         results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s)}
-        dem2d.log("step calibration: %d steps/cycle -> peak %.4f mm, residual %.4f mm" % (
-            steps, results[steps]["peak_mm"], results[steps]["residual_mm"]))
-    chosen = None
-    for a, b in zip(cands[:-1], cands[1:]):
-        if b != 2 * a:
-            continue
-        ref = results[b]["peak_mm"]
-        if ref > 0 and abs(results[a]["peak_mm"] - ref) / ref <= CALIBRATION_TOLERANCE:
-            chosen = a
+        half = results.get(steps // 2) if steps % 2 == 0 else None
+        change = (half["peak_mm"] - peaks[-1]) / peaks[-1] if half and peaks[-1] > 0 else None
+        if change is not None:
+            results[steps // 2]["change_against_double"] = change
+        dem2d.log("step calibration: %d steps/cycle -> peak %.4f mm, residual %.4f mm%s" % (
+            steps, results[steps]["peak_mm"], results[steps]["residual_mm"],
+            "" if change is None else ", %d steps/cycle differs by %+.1f %%" % (steps // 2, 100 * change)))
+        if change is not None and abs(change) <= CALIBRATION_TOLERANCE:
+            chosen = steps // 2
             break
     converged = chosen is not None
     if chosen is None:
