@@ -52,7 +52,7 @@ materials:
     rolling_friction: 0.1                     # eta (0.3 arrests the creep faster but gives the sand phi 45 deg: README)
     rolling_stiffness_factor: 0.5             # alpha (2.0 arrests the creep too, at a 1.5x smaller dt: README)
     # warm start of the biaxial search: the quick scale's calibrated values with rolling resistance
-    # (2026-12-15, README); the calibration still runs and checks every target, in fewer iterations
+    # (2026-12-15, session 5, README); the calibration still runs and checks every target
     calibration_start: {kn_N_per_m: 1.58e+7, ks_ratio: 0.42, friction_deg: 26.6}
   aggregate:
     youngs_modulus_MPa: 30.0 # E_a
@@ -64,7 +64,7 @@ materials:
     contact_friction_deg: 40.0                # raised friction: 'mechanical occlusal effect' of §2.1
     rolling_friction: 0.1                     # eta, as for the sand
     rolling_stiffness_factor: 0.5             # alpha
-    calibration_start: {kn_N_per_m: 4.783e+7, ks_ratio: 0.5, friction_deg: 30.0}  # as for the sand
+    calibration_start: {kn_N_per_m: 5.138e+7, ks_ratio: 0.655, friction_deg: 25.0}  # as for the sand
   encasement:                # bonded particle chain (parallel-bond-like)
     printed_linear_modulus: 2.0e+7     # as printed ('2e7 MPa'); read as Pa, see tensile_stiffness
     printed_stiffness_ratio: 1.0      # as printed, linear stiffness ratio kn/ks
@@ -137,13 +137,13 @@ scales:                      # each overrides only what it must
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, settle_max_factor: 3,
           checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2}
-  quick:                     # default: the whole study in about half an hour on 2 cores
+  quick:                     # default: the whole study in about an hour on 2 cores (README)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
-    load: {cycles: 20}
+    load: {cycles: 10}         # 10, not 20, since the cycles are quasi-static at 16,000+ steps (README)
     calibration: {sample_particles: 1000, max_iterations: 6}
-    dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 10, settle_steps: 2000,
-          steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000]}  # stops at the first converged pair
+    dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 5, settle_steps: 2000,
+          steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000]}  # stops at the first converged pair
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
     packing: *smoke_packing  # (make validate-extrapolation; config micro-parameters, steps not calibrated)
     load: {cycles: 1500}
