@@ -101,6 +101,10 @@ def test_physics_sanity(full_run):
     # each column's chain is open at the head: one bond fewer than discs; and only those are bonded
     assert run_["columns"] == 3 and run_["bonds"] == run_["particles"]["encasement"] - run_["columns"]
     assert run_["cohesive_interactions"] == run_["bonds"] - run_["broken_bonds"]
+    # rolling resistance: every unbonded disc contact capped at eta min(R) Fn, every bond uncapped
+    roll = run_["rolling_resistance"]
+    assert roll["unbonded_capped"] > 0 and roll["unbonded_other"] == 0, roll
+    assert roll["bonds_uncapped"] == run_["cohesive_interactions"], roll
 
 
 def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_path):

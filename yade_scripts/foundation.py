@@ -645,6 +645,7 @@ def main(argv):
                       "total": len(scene.sand) + len(scene.aggregate) + chain_count},
         "bonds": len(scene.pairs), "broken_bonds": broken, "max_bond_tension_N": tension,
         "columns": len(scene.column_x), "cohesive_interactions": _cohesive_interactions(),
+        "rolling_resistance": _rolling_resistance(cfg),
         "bond_strength_N": col.bond_strengths(cfg)[0], "bond_kn_N_per_m": scene.bond_kn,
         "interactions": len([i for i in O.interactions if i.isReal]),
         "dt_s": O.dt, "steps_per_cycle": steps, "steps": O.iter, "loading_steps": loading_steps,
@@ -672,6 +673,29 @@ def main(argv):
 def _cohesive_interactions():
     """Interactions that carry a bond (adhesion > 0): must be exactly the chain-neighbour pairs."""
     return sum(1 for i in O.interactions if i.isReal and getattr(i.phys, "normalAdhesion", 0.0) > 0)
+
+
+def _rolling_resistance(cfg):
+    """How the disc-disc contacts resist rolling at the end of a run (checks the contact law).
+
+    ``unbonded_capped``: unbonded contacts with a rolling stiffness whose rolling moment is capped
+    at min(eta1 R1, eta2 R2) F_n, the etas of the config (to 0.1 %); ``unbonded_other``: unbonded
+    disc contacts that are not; ``bonds_uncapped``: bonds whose bending is elastic and uncapped.
+    """
+    eta = {m: cfg["materials"][m]["rolling_friction"] for m in ("sand", "aggregate", "encasement")}
+    capped = other = bonds = 0
+    for i in O.interactions:
+        if not i.isReal or not hasattr(i.phys, "maxRollPl"):
+            continue
+        if getattr(i.phys, "normalAdhesion", 0.0) > 0:
+            bonds += i.phys.maxRollPl < 0
+            continue
+        b1, b2 = O.bodies[i.id1], O.bodies[i.id2]
+        cap = min(eta[b1.material.label] * b1.shape.radius, eta[b2.material.label] * b2.shape.radius)
+        ok = i.phys.kr > 0 and abs(i.phys.maxRollPl - cap) <= 1e-3 * cap
+        capped += ok
+        other += not ok
+    return {"unbonded_capped": capped, "unbonded_other": other, "bonds_uncapped": bonds}
 
 
 def _max_excursion(cfg):
