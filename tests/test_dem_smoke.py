@@ -104,6 +104,7 @@ def test_physics_sanity(full_run):
     # rolling resistance: every unbonded disc contact capped at eta min(R) Fn, every bond uncapped
     roll = run_["rolling_resistance"]
     assert roll["unbonded_capped"] > 0 and roll["unbonded_other"] == 0, roll
+    assert roll["unbonded_with_moment"] > roll["unbonded_capped"] // 2, roll     # the law applies it
     assert roll["bonds_uncapped"] == run_["cohesive_interactions"], roll
 
 

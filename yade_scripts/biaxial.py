@@ -108,12 +108,6 @@ def check_inputs(cfg, args):
         raise ConfigError(problems)
 
 
-def gradation(cfg, material):
-    p = cfg["packing"]
-    key = "sand" if material == "sand" else "aggregate"
-    return p["%s_radius_min_mm" % key] * MM, p["%s_radius_max_mm" % key] * MM
-
-
 # ----------------------------------------------------------------------------- sample
 class Sample:
     """Platen ids and the sample's reference size, kept in Python."""
@@ -122,7 +116,8 @@ class Sample:
         c = cfg["calibration"]
         self.t = cfg["model"]["out_of_plane_thickness_mm"] * MM
         self.density = cfg["materials"][material]["density_kg_m3"]
-        self.rmin, self.rmax = gradation(cfg, material)
+        self.rmin, self.rmax = dem2d.gradation(cfg, material)
+        self.r_ref = dem2d.gradation_mean_radius(cfg, material)
         self.n = int(c["sample_particles"])
         self.aspect = float(c["sample_aspect_ratio"])
         mean_r2 = (self.rmax ** 3 - self.rmin ** 3) / (3 * (self.rmax - self.rmin)) if self.rmax > self.rmin \
@@ -175,10 +170,7 @@ def build_sample(cfg, material, seed):
     s = Sample(cfg, material)
     O.reset()
     m = cfg["materials"][material]
-    s.r_ref = 0.5 * (s.rmin + s.rmax)
-    s.rolling = (m["rolling_friction"], m["rolling_stiffness_factor"])
-    mat = dem2d.make_granular_material(material, s.density, 0.0, m["contact_normal_stiffness_N_per_m"],
-                                       m["contact_stiffness_ratio"], s.r_ref, *s.rolling)
+    mat = dem2d.granular_material(cfg, material, friction_deg=0.0)
     wall_mat = dem2d.make_frict_material("platen", s.density, 0.0)
     sp = pack.SpherePack()
     placed = sp.makeCloud((0, 0, 0), (s.w0, s.h0, 0), rMean=SHRINK * 0.5 * (s.rmin + s.rmax),
@@ -313,8 +305,7 @@ def set_micro(s, kn, ks_ratio, friction_deg):
         if platen:
             i.phys.kn, i.phys.ks = kn, kn * ks_ratio
         else:
-            dem2d.granular_contact_stiffness(i.phys, b1.shape.radius, b2.shape.radius, mat.young, ks_ratio,
-                                             *s.rolling)
+            dem2d.granular_contact_stiffness(i.phys, b1.shape.radius, b2.shape.radius, mat)
         i.phys.tangensOfFrictionAngle = 0.0 if platen else tan_phi
 
 

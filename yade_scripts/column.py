@@ -179,7 +179,9 @@ def grow_aggregate(aggregate_ids, density, thickness):
         b.shape.radius *= 1.0 - overlap
         dem2d.set_disc_mass(b, density, thickness)
     factor *= 1.0 - overlap
-    dem2d.refresh_contacts()
+    # contact stiffness and rolling cap are set from the radii when a contact is created: renew
+    # the aggregate's contacts so that none keeps the values of a radius it no longer has
+    dem2d.renew_contacts(agg)
     O.run(STEPS_PER_STAGE, True)
     for b in held:
         b.state.blockedDOFs = dem2d.BLOCKED_2D

@@ -21,6 +21,8 @@ from yade import *  # noqa: F401,F403  (O, engines, materials, utils)
 from yade import utils
 from yade.minieigenHP import Vector3
 
+from gesc.units import MM
+
 BLOCKED_2D = "zXY"
 
 
@@ -90,12 +92,41 @@ def make_granular_material(label, density, friction_deg, kn, ks_ratio, reference
     return O.materials.append(mat)
 
 
-def granular_contact_stiffness(phys, r1, r2, young, ks_ratio, rolling_friction, rolling_stiffness_factor):
-    """Set an existing disc-disc contact of one material as Ip2 would create it (calibration updates)."""
-    phys.kn = 2.0 * young * r1 * r2 / (r1 + r2)
-    phys.ks = ks_ratio * phys.kn
-    phys.kr = rolling_stiffness_factor * phys.ks * r1 * r2
-    phys.maxRollPl = rolling_friction * min(r1, r2)
+def gradation(cfg, material):
+    """(r_min, r_max) of the sand's or the aggregate's discs at the config's scale (m)."""
+    p = cfg["packing"]
+    key = "sand" if material == "sand" else "aggregate"
+    return p["%s_radius_min_mm" % key] * MM, p["%s_radius_max_mm" % key] * MM
+
+
+def gradation_mean_radius(cfg, material):
+    """The reference radius R_mean of :func:`mean_radius_stiffness`: the mean of the gradation (m)."""
+    rmin, rmax = gradation(cfg, material)
+    return 0.5 * (rmin + rmax)
+
+
+def granular_material(cfg, material, friction_deg=None):
+    """The sand's or the aggregate's disc material (:func:`make_granular_material`) from the config.
+
+    ``friction_deg`` overrides the contact friction (the aggregate is grown in frictionless).
+    """
+    m = cfg["materials"][material]
+    return make_granular_material(
+        material, m["density_kg_m3"], m["contact_friction_deg"] if friction_deg is None else friction_deg,
+        m["contact_normal_stiffness_N_per_m"], m["contact_stiffness_ratio"], gradation_mean_radius(cfg, material),
+        m["rolling_friction"], m["rolling_stiffness_factor"])
+
+
+def granular_contact_stiffness(phys, r1, r2, mat):
+    """Set an existing contact of two discs of material ``mat`` as the Ip2 would create it now.
+
+    For the calibration, which changes the material between tests: k_n = 2 E R1 R2 / (R1 + R2),
+    k_s = (ks/kn) k_n, k_r = alpha k_s R1 R2, cap eta min(R1, R2), all read from the material.
+    """
+    phys.kn = 2.0 * mat.young * r1 * r2 / (r1 + r2)
+    phys.ks = mat.poisson * phys.kn
+    phys.kr = mat.alphaKr * phys.ks * r1 * r2
+    phys.maxRollPl = mat.etaRoll * min(r1, r2)
 
 
 def make_box(center, half_size, mat_id, fixed=True):
@@ -159,6 +190,17 @@ def refresh_contacts():
     without a forced run.
     """
     O.engines[[e.label for e in O.engines].index("collider")].doSort = True
+
+
+def renew_contacts(ids):
+    """Erase the contacts of the given discs so that the next step creates them anew (Ip2 at the
+    current radii) after their radii changed in place; the collider is told to rerun."""
+    ids = set(ids)
+    gone = [(i.id1, i.id2) for i in O.interactions if i.id1 in ids or i.id2 in ids]
+    for a, b in gone:
+        O.interactions.erase(a, b)
+    refresh_contacts()
+    return len(gone)
 
 
 def freeze_timestep(steps=60):

@@ -148,17 +148,6 @@ class Scene:
         return cls(**json.loads(text))
 
 
-def granular_material(cfg, name, friction_deg=None):
-    """The sand's or the aggregate's disc material (dem2d.make_granular_material) from the config."""
-    m, p = cfg["materials"][name], cfg["packing"]
-    key = "sand" if name == "sand" else "aggregate"
-    r_ref = 0.5 * (p["%s_radius_min_mm" % key] + p["%s_radius_max_mm" % key]) * MM
-    return dem2d.make_granular_material(
-        name, m["density_kg_m3"], m["contact_friction_deg"] if friction_deg is None else friction_deg,
-        m["contact_normal_stiffness_N_per_m"], m["contact_stiffness_ratio"], r_ref, m["rolling_friction"],
-        m["rolling_stiffness_factor"])
-
-
 def materials(cfg):
     """Material ids, the MatchMaker stiffnesses of the disc-box contacts, the bond kn.
 
@@ -168,9 +157,9 @@ def materials(cfg):
     """
     m = cfg["materials"]
     ids = {
-        "sand": granular_material(cfg, "sand"),
+        "sand": dem2d.granular_material(cfg, "sand"),
         # the aggregate starts frictionless while it is grown into the column
-        "aggregate": granular_material(cfg, "aggregate", friction_deg=0.0),
+        "aggregate": dem2d.granular_material(cfg, "aggregate", friction_deg=0.0),
         "wall": dem2d.make_frict_material("wall", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
         "plate": dem2d.make_frict_material("plate", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
     }
@@ -680,10 +669,12 @@ def _rolling_resistance(cfg):
 
     ``unbonded_capped``: unbonded contacts with a rolling stiffness whose rolling moment is capped
     at min(eta1 R1, eta2 R2) F_n, the etas of the config (to 0.1 %); ``unbonded_other``: unbonded
-    disc contacts that are not; ``bonds_uncapped``: bonds whose bending is elastic and uncapped.
+    disc contacts that are not; ``unbonded_with_moment``: unbonded contacts that carry a rolling
+    moment (the law computes it: ``always_use_moment_law``); ``bonds_uncapped``: bonds whose
+    bending is elastic and uncapped. Counted once, at the end of a run.
     """
     eta = {m: cfg["materials"][m]["rolling_friction"] for m in ("sand", "aggregate", "encasement")}
-    capped = other = bonds = 0
+    capped = other = bonds = moment = 0
     for i in O.interactions:
         if not i.isReal or not hasattr(i.phys, "maxRollPl"):
             continue
@@ -695,7 +686,9 @@ def _rolling_resistance(cfg):
         ok = i.phys.kr > 0 and abs(i.phys.maxRollPl - cap) <= 1e-3 * cap
         capped += ok
         other += not ok
-    return {"unbonded_capped": capped, "unbonded_other": other, "bonds_uncapped": bonds}
+        moment += i.phys.moment_bending.norm() > 0
+    return {"unbonded_capped": capped, "unbonded_other": other, "unbonded_with_moment": moment,
+            "bonds_uncapped": bonds}
 
 
 def _max_excursion(cfg):
