@@ -57,6 +57,8 @@ test: venv
 # scale they take hours. Micro-parameters: the scale's own calibration, else the quick study's.
 BENCH_SCALE := $(or $(SCALE),paper)
 BENCH := results/$(BENCH_SCALE)
+# threads of the benchmark scene's build (the benchmark itself runs one thread)
+BUILD_THREADS ?= 1
 BENCH_CALIBRATION ?= $(patsubst %/aggregate.json,%,$(firstword $(wildcard \
   $(BENCH)/calibration/aggregate.json results/quick/calibration/aggregate.json)))
 bench-dem: $(BENCH)/dem/D/seed1/built.yade.gz
@@ -70,7 +72,7 @@ $(BENCH)/packing/seed1.txt: | venv
 $(BENCH)/dem/D/seed1/built.yade.gz: $(BENCH)/packing/seed1.txt
 	@[ -n "$(BENCH_CALIBRATION)" ] || { echo "bench-dem: no calibration (run make study, or set BENCH_CALIBRATION=DIR)"; exit 2; }
 	mkdir -p $(BENCH)/dem/D/seed1 $(BENCH)/logs
-	yade -n -x -j1 yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --packing $< \
+	yade -n -x -j$(BUILD_THREADS) yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --packing $< \
 	  --calibration $(BENCH_CALIBRATION) --build-only --out $(BENCH)/dem/D/seed1 > $(BENCH)/logs/build_D_seed1.log 2>&1
 
 # the power-law extrapolation to 1500 cycles checked on runs that simulate all 1500 cycles

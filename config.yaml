@@ -106,6 +106,7 @@ dem:                         # numerical settings of the YADE model (choices, st
   settle_max_factor: 8       # ... or until settle_steps times this (the ratio is rarely reached: README)
   zero_load_drift_limit_mm: 0.02  # allowed plate drift under zero load per check window after equilibration
   zero_load_drift_max_windows: 30 # check windows (settle_steps/2 each) before loading starts anyway (flagged)
+  stress_band_mm: 25.0       # column-head stresses: averaged over this band below the head (README)
   checkpoint_every_cycles: 50
   threads: 1                 # OpenMP threads per case (cases run in parallel, one thread each)
   fine_record_cycles: [1, 2]  # cycles recorded step by step (Fig 7 inset)
@@ -154,4 +155,5 @@ scales:                      # each overrides only what it must
   paper:                     # the paper's model: 22,286 particles, 1500 cycles
     packing: {particle_count: 22286}
     load: {cycles: 1500}
-    dem: {steps_per_cycle: 4000, checkpoint_every_cycles: 25}
+    dem: {steps_per_cycle: 4000, checkpoint_every_cycles: 25,
+          steps_per_cycle_candidates: [16000, 32000, 64000]}  # finer grains than quick (converged at 16,000): not fewer

@@ -31,6 +31,7 @@ def summarise(cfg, case_name, run_dir):
         "w_residual_mm": float(hist["settlement_residual_mm"].iloc[-1]),
         "w_first_peak_mm": settlement.first_peak_settlement(hist),
         "n_limit": n, "n_limit_sd_over_cycles": n_sd, "n_limit_cycles": n_cycles,
+        "encasement_load_share": stress_ratio.encasement_load_share(hist),
         "broken_bonds": run["broken_bonds"], "bonds": run["bonds"], "steps_per_cycle": run["steps_per_cycle"],
         "wall_s": run["build_wall_s"] + run["loading_wall_s"], "zero_load_drift_mm": run["zero_load_drift_mm"],
     }

@@ -17,3 +17,17 @@ def limit_stress_ratio(history, fraction=PLATEAU_FRACTION):
     if tail.size == 0:
         return float("nan"), float("nan"), k
     return float(np.mean(tail)), float(np.std(tail, ddof=1)) if tail.size > 1 else 0.0, k
+
+
+def encasement_load_share(history, fraction=PLATEAU_FRACTION):
+    """Fraction of the columns' vertical load carried by contacts of the encasement discs.
+
+    The same cycles as ``limit_stress_ratio``: the mean of ``encasement_load_share`` over the last
+    ``fraction`` of the cycles. A geotextile carries hoop tension, not vertical compression; in
+    the 2D model the bonded chain is also a strut, and this is how much it carries that way.
+    """
+    share = history["encasement_load_share"].to_numpy(dtype=float)
+    k = max(1, int(round(fraction * len(share))))
+    tail = share[-k:]
+    tail = tail[np.isfinite(tail)]
+    return float(np.mean(tail)) if tail.size else float("nan")

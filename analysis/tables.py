@@ -19,7 +19,7 @@ from gesc.units import MM
 from theory import case_from_config, cyclic_ratio_fit, cyclic_ratio_from_control, settlement_terms, total_settlement
 from theory.paper_data import TABLE2, TABLE3
 
-TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper"]
+TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper", "encasement_load_share"]
 TABLE3_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "w_dem_mm", "w_theory_mm", "err_pct", "w_dem_paper_mm",
                   "w_theory_paper_mm", "reduction_vs_A_pct", "w_dem_sd_mm", "re_sd_mm", "n_dem", "w_theory_closed_mm",
                   "err_closed_pct", "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m",
@@ -35,7 +35,8 @@ def table2(cfg, ens):
     rows = []
     for _, r in ens.iterrows():
         rows.append({"case": r["case"], "r_mm": r["r_mm"], "l_mm": r["l_mm"], "n_dem": r["n_limit"],
-                     "n_dem_sd": r["n_limit_sd"], "n_paper": TABLE2.get(r["case"], float("nan"))})
+                     "n_dem_sd": r["n_limit_sd"], "n_paper": TABLE2.get(r["case"], float("nan")),
+                     "encasement_load_share": r.get("encasement_load_share", float("nan"))})
     return pd.DataFrame(rows, columns=TABLE2_COLUMNS)
 
 

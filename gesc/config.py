@@ -208,6 +208,11 @@ def cross_field_errors(config, eff):
             problems.append("config key `cases.%s.column_radius_mm` = %g: the column must be wider than one aggregate"
                             " particle (`packing.aggregate_radius_max_mm` = %g)" % (name, r, p["aggregate_radius_max_mm"]))
 
+    lengths = [c["column_length_mm"] for c in eff["cases"].values() if c.get("column_length_mm") is not None]
+    band = eff["dem"]["stress_band_mm"]
+    if lengths and band > min(lengths):
+        problems.append("config key `dem.stress_band_mm` = %g: the band the column-head stresses are averaged over"
+                        " must lie within the shortest column (%g mm)" % (band, min(lengths)))
     cycles = eff["load"]["cycles"]
     for k in eff["dem"]["fine_record_cycles"]:
         if k > cycles:

@@ -66,6 +66,13 @@ def test_limit_stress_ratio_is_the_plateau():
     assert n == pytest.approx(5.0, abs=0.01) and sd < 0.01
 
 
+def test_encasement_load_share_is_the_plateau_mean():
+    h = history()
+    h["encasement_load_share"] = np.where(h["cycle"] > 40, 0.3, 0.9)
+    h.loc[h.index[-1], "encasement_load_share"] = np.nan      # a cycle without a column force
+    assert stress_ratio.encasement_load_share(h) == pytest.approx(0.3)
+
+
 def test_power_law_fit_and_extrapolation():
     w1, b, cov = settlement.power_law_fit(history())
     assert w1 == pytest.approx(0.5, rel=1e-9) and b == pytest.approx(0.3, rel=1e-9)

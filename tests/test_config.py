@@ -95,6 +95,8 @@ BAD = [
     ("unknown key of the calibration start", "materials.sand.calibration_start.kn", 1.0e+7, "kn"),
     ("negative rolling friction", "materials.sand.rolling_friction", -0.1, "materials.sand.rolling_friction"),
     ("rolling friction missing", "materials.aggregate.rolling_friction", DELETE, "rolling_friction"),
+    ("stress band longer than the shortest column", "dem.stress_band_mm", 200.0, "dem.stress_band_mm"),
+    ("stress band of zero height", "dem.stress_band_mm", 0.0, "dem.stress_band_mm"),
 ]
 
 

@@ -11,7 +11,7 @@ from tests.conftest import REPO, run
 SCRIPT = os.path.join(REPO, "yade_scripts", "foundation.py")
 # the issue's column lists, written out here so that a change to gesc.dem_files fails this test
 HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
-           "soil_stress_kPa", "stress_ratio", "broken_bonds", "elapsed_s"]
+           "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s"]
 ENCASEMENT = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
 
 
@@ -140,3 +140,20 @@ def test_bad_case_is_refused_before_building(smoke_packing, nominal_config, tmp_
                "--out", str(tmp_path))
     assert res.returncode == 2
     assert "--case 'Z'" in res.stderr and not os.listdir(tmp_path)
+
+
+def test_column_head_stresses_of_known_contact_forces(tmp_path):
+    """The band average of head_stresses on two disc stacks of known force (tests/yade/stress_band_check.py).
+
+    A stack transmits its contact force F across every level: sigma = F / (footprint width x t),
+    compression positive; a stack beyond the plate counts for neither; the encasement's share is
+    the fraction of the column's force in contacts that touch an encasement disc.
+    """
+    out = str(tmp_path / "stresses.json")
+    res = yade(os.path.join(REPO, "tests", "yade", "stress_band_check.py"), out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    r = json.load(open(out))
+    assert r["sigma_column"] == pytest.approx(r["expected_column"], rel=1e-9)
+    assert r["sigma_soil"] == pytest.approx(r["expected_soil"], rel=1e-9)
+    assert r["expected_column"] > 0 and r["expected_soil"] > 0          # compression positive
+    assert r["encasement_share"] == pytest.approx(0.5, rel=1e-9) and r["share_without_encasement"] == 0.0

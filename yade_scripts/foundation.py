@@ -249,6 +249,8 @@ def build(cfg, case_name, packing_file, seed):
         y0 = pb.state.pos[1]
         O.run(window, True)
         drift = y0 - pb.state.pos[1]
+        dem2d.log("build: zero-load drift window %d of at most %d: %.4f mm over %d steps (limit %.4f mm)"
+                  % (attempt + 1, d["zero_load_drift_max_windows"], drift / MM, window, limit / MM))
         if abs(drift) < limit:
             break
     dem2d.log("build: zero-load drift %.4f mm over the last %d steps (limit %.4f mm) after %d windows"
@@ -416,22 +418,30 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
 
 
 def stress_geometry(cfg, scene):
-    """Where the stresses at the load peak are read: (column-head level y, footprint centres, footprint
-    radius, plate width, out-of-plane thickness), SI; the control case uses the widest column's footprint."""
+    """Where the stresses at the load peak are read, SI: (column-head level y, band height below it,
+    footprint centres, footprint half-width, plate width, out-of-plane thickness, encasement disc ids).
+
+    The footprint of a column is the encased column, aggregate and encasement: |x - x_c| <= r + 2 r_g.
+    The control case has no column: it reads the same footprints as the widest column's cases (the
+    same centres and width), so that its ratio shows what those places carry in plain sand.
+    """
     m = cfg["model"]
+    rg = cfg["packing"]["encasement_radius_mm"] * MM
     radius = scene.column_radius or reference_radius(cfg)
-    xs = scene.column_x or ([scene.plate_x] if radius else [])
-    return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, xs, radius, cfg["plate"]["width_mm"] * MM,
-            m["out_of_plane_thickness_mm"] * MM)
+    xs = scene.column_x or (col.column_centres(cfg) if radius else [])
+    chain = [i for _, _, ids in scene.chains for i in ids]
+    return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, cfg["dem"]["stress_band_mm"] * MM, xs,
+            radius + 2 * rg, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM, chain)
 
 
 def peak_record(scene, geometry):
     """The history.csv entries read at the load peak (settlement, force, stresses, their ratio)."""
-    y_h, xs, radius, D, t = geometry
-    sc, ss = rec.horizon_stresses(y_h, xs, radius, scene.plate_x, D, t) if radius else (float("nan"), float("nan"))
+    y_h, band, xs, half_width, D, t, chain = geometry
+    sc, ss, share = (rec.head_stresses(y_h, band, xs, half_width, scene.plate_x, D, t, chain) if xs
+                     else (float("nan"),) * 3)
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,
-            "stress_ratio": sc / ss if ss and ss > 0 else float("nan")}
+            "stress_ratio": sc / ss if ss and ss > 0 else float("nan"), "encasement_load_share": share}
 
 
 def _vtk(out, k):
@@ -498,11 +508,15 @@ def calibrate_steps(cfg, scene):
         O.loadTmp("built")
         s = Scene.from_json(scene.to_json())
         install_load(cfg, s, steps)
-        peaks = []
+        peaks, t_wall = [], time.time()
         for k in range(CALIBRATION_CYCLES):
             O.run(steps // 2, True)
             peaks.append(settlement_mm(s))
             O.run(steps - steps // 2, True)
+            wall = time.time() - t_wall
+            dem2d.log("step calibration: %d steps/cycle, cycle %d of %d, peak %.4f mm, elapsed %.0f s, ETA %.0f s,"
+                      " %.0f steps/s" % (steps, k + 1, CALIBRATION_CYCLES, peaks[-1], wall,
+                                         wall * (CALIBRATION_CYCLES - k - 1) / (k + 1), (k + 1) * steps / wall))
         results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s)}
         half = results.get(steps // 2) if steps % 2 == 0 else None
         change = (half["peak_mm"] - peaks[-1]) / peaks[-1] if half and peaks[-1] > 0 else None

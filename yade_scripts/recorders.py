@@ -48,35 +48,45 @@ def _fmt(v):
     return v
 
 
-def horizon_stresses(y_horizon, column_x, column_radius, plate_x, plate_width, thickness):
-    """Vertical stresses (Pa) across the horizontal line y = y_horizon, split by footprint.
+def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, plate_width, thickness,
+                  encasement_ids=()):
+    """Vertical stresses (Pa) in the band of ``band_height`` below the column-head level, split by footprint.
 
-    Every sphere-sphere contact whose two centres lie on opposite sides of the line carries its
-    vertical force across it. Contacts whose point lies within a column footprint
-    (|x - x_c| <= r) count for the column, the others under the plate for the soil. Stress =
-    force / (footprint width x thickness). Returns (sigma_column, sigma_soil).
+    Love-Weber average, as PFC's measurement circles: sigma_yy = (1/V) sum f_y l_y over the
+    sphere-sphere contacts whose contact point lies in the region (f the contact force on body 2,
+    l the branch vector from body 1 to body 2; compression positive), V = width x band x thickness.
+    Regions: the columns, |x - x_c| <= column_half_width (the encased column: aggregate and
+    encasement), and the soil, the rest under the plate. A band averages over several grain
+    layers; a single line through a few grains measures the force chains that happen to cross it.
+    Returns (sigma_column, sigma_soil, encasement_share): the last is the fraction of the columns'
+    vertical force carried by contacts that involve an encasement disc.
     """
-    f_col = f_soil = 0.0
+    y_lo = y_head - band_height
+    chain = set(encasement_ids)
+    f_col = f_soil = f_enc = 0.0
     half = 0.5 * plate_width
     for i in O.interactions:
         if not i.isReal:
             continue
-        b1, b2 = O.bodies[i.id1], O.bodies[i.id2]
-        if (b1.state.pos[1] - y_horizon) * (b2.state.pos[1] - y_horizon) >= 0:
+        cp = i.geom.contactPoint
+        if not y_lo <= cp[1] <= y_head or abs(cp[0] - plate_x) > half:
             continue
+        b1, b2 = O.bodies[i.id1], O.bodies[i.id2]
         if b1.shape.__class__.__name__ != "Sphere" or b2.shape.__class__.__name__ != "Sphere":
             continue
-        x = i.geom.contactPoint[0]
-        fy = abs((i.phys.normalForce + i.phys.shearForce)[1])
-        if any(abs(x - xc) <= column_radius for xc in column_x):
-            f_col += fy
-        elif abs(x - plate_x) <= half:
-            f_soil += fy
-    w_col = len(column_x) * 2 * column_radius
+        fl = (i.phys.normalForce + i.phys.shearForce)[1] * (b2.state.pos[1] - b1.state.pos[1])
+        if any(abs(cp[0] - xc) <= column_half_width for xc in column_x):
+            f_col += fl
+            if i.id1 in chain or i.id2 in chain:
+                f_enc += fl
+        else:
+            f_soil += fl
+    w_col = len(column_x) * 2 * column_half_width
     w_soil = plate_width - w_col
-    sigma_c = f_col / (w_col * thickness) if w_col > 0 else float("nan")
-    sigma_s = f_soil / (w_soil * thickness) if w_soil > 0 else float("nan")
-    return sigma_c, sigma_s
+    sigma_c = f_col / (w_col * band_height * thickness) if w_col > 0 else float("nan")
+    sigma_s = f_soil / (w_soil * band_height * thickness) if w_soil > 0 else float("nan")
+    share = f_enc / f_col if f_col > 0 else float("nan")
+    return sigma_c, sigma_s, share
 
 
 def encasement_rows(cycle, chains):
