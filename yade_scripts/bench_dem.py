@@ -21,6 +21,7 @@ It prints steps/s, dt, the physical time simulated per wall second, the recorder
 (goal <= 5 %), seconds per cycle at the calibrated steps per cycle, and the projected wall time
 of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
 """
+import glob
 import json
 import os
 import statistics
@@ -198,6 +199,16 @@ def main(argv):
         "projected_1500_cycles_h_at": {str(k): 1500 * k / full_rate / 3600.0
                                        for k in sorted(set(cfg["dem"]["steps_per_cycle_candidates"] + [spc]))},
     }
+    # the step counts other scales calibrated (a finer scale needs at least as many: more grain layers)
+    others = {}
+    for path in sorted(glob.glob(os.path.join(REPO, "results", "*", "calibration", "steps.json"))):
+        sc = os.path.basename(os.path.dirname(os.path.dirname(path)))
+        if sc != a.scale:
+            with open(path) as fh:
+                st = json.load(fh)
+            others[sc] = {"steps_per_cycle": st["steps_per_cycle"], "converged": st.get("converged"),
+                          "projected_1500_cycles_h": 1500 * st["steps_per_cycle"] / full_rate / 3600.0}
+    report["steps_per_cycle_of_other_scales"] = others
     lines = [
         "DEM benchmark, %s scale, case %s: %d discs, %d interactions, %d thread(s), %d steps each,"
         " micro-parameters from %s" % (a.scale, a.case, particles, report["interactions"], O.numThreads, n,
@@ -218,7 +229,8 @@ def main(argv):
             spc, spc_source, per_cycle, report["projected_1500_cycles_h"]),
         "  1500 cycles at other steps per cycle: " + ", ".join(
             "%s -> %.1f h" % kv for kv in report["projected_1500_cycles_h_at"].items()),
-    ]
+    ] + ["  steps per cycle calibrated at the %s scale: %d (converged: %s) -> 1500 cycles here %.1f h per case"
+         % (sc, o["steps_per_cycle"], o["converged"], o["projected_1500_cycles_h"]) for sc, o in others.items()]
     sys.stderr.write("\n".join(lines) + "\n")
     if a.out:
         with open(a.out, "w") as fh:
