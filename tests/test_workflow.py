@@ -9,7 +9,7 @@ import yaml
 
 from tests.conftest import copy_workflow, run, snakemake_exe
 
-TABLE2 = "case,r_mm,l_mm,n_dem,n_dem_sd,n_paper".split(",")
+TABLE2 = "case,r_mm,l_mm,n_dem,n_dem_sd,n_paper,encasement_load_share".split(",")
 TABLE3 = ("case,r_mm,re_mm,l_mm,w_dem_mm,w_theory_mm,err_pct,w_dem_paper_mm,w_theory_paper_mm,"
           "reduction_vs_A_pct").split(",")
 
@@ -40,6 +40,9 @@ def rows(path):
 def test_every_output_exists_and_parses(smoke_study):
     r = os.path.join(smoke_study, "results", "smoke")
     assert header(os.path.join(r, "table2.csv")) == TABLE2
+    t2 = rows(os.path.join(r, "table2.csv"))
+    assert not float(t2[0]["encasement_load_share"]) > 0                    # A: no encasement
+    assert all(0.0 <= float(x["encasement_load_share"]) <= 1.0 for x in t2[1:]), t2
     trends = rows(os.path.join(r, "trends.csv"))
     assert list(trends[0].keys()) == ["trend", "holds", "evidence"] and len(trends) == 6
     assert {t["holds"] for t in trends} <= {"True", "False"}
