@@ -19,7 +19,7 @@ SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
 CONFIGFILES ?=
 SCALE_ARG += $(if $(CONFIGFILES),--configfile config.yaml $(CONFIGFILES),)
 
-.PHONY: study test system-deps venv dry-run bench-dem bench clean-results validate-extrapolation
+.PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation
 
 system-deps:
 	@missing=""; \
@@ -74,6 +74,16 @@ $(BENCH)/dem/D/seed1/built.yade.gz: $(BENCH)/packing/seed1.txt
 	mkdir -p $(BENCH)/dem/D/seed1 $(BENCH)/logs
 	yade -n -x -j$(BUILD_THREADS) yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --packing $< \
 	  --calibration $(BENCH_CALIBRATION) --build-only --out $(BENCH)/dem/D/seed1 > $(BENCH)/logs/build_D_seed1.log 2>&1
+
+# the step calibration of the benchmark scene: at the paper scale 3 cycles of 16,000, 32,000 (and
+# 64,000) steps from the build above, hours on one core; bench-dem then projects with its count
+bench-steps: $(BENCH)/calibration/steps.json
+$(BENCH)/calibration/steps.json: $(BENCH)/dem/D/seed1/built.yade.gz
+	mkdir -p $(BENCH)/calibration/steps_run $(BENCH)/logs
+	yade -n -x -j1 yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --from-built $< \
+	  --calibration $(BENCH_CALIBRATION) --out $(BENCH)/calibration/steps_run --calibrate-steps \
+	  > $(BENCH)/logs/calibrate_steps.log 2>&1
+	mv $(BENCH)/calibration/steps_run/steps.json $@
 
 # the power-law extrapolation to 1500 cycles checked on runs that simulate all 1500 cycles
 # (scale `long`: the smoke model; `make -j2 validate-extrapolation` runs the cases side by side)
