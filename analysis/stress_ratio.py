@@ -4,16 +4,21 @@ import numpy as np
 PLATEAU_FRACTION = 0.2
 
 
+def _plateau(series, fraction):
+    """The finite values of the last ``fraction`` of the cycles (at least one), and that count."""
+    values = series.to_numpy(dtype=float)
+    k = max(1, int(round(fraction * len(values))))
+    tail = values[-k:]
+    return tail[np.isfinite(tail)], k
+
+
 def limit_stress_ratio(history, fraction=PLATEAU_FRACTION):
     """The limit value the paper describes (n rises quickly, then tends to a limit).
 
     Taken as the mean of n over the last ``fraction`` of the cycles (at least one cycle), with
     the standard deviation over those cycles as its scatter. Returns (n, sd, cycles used).
     """
-    n = history["stress_ratio"].to_numpy(dtype=float)
-    k = max(1, int(round(fraction * len(n))))
-    tail = n[-k:]
-    tail = tail[np.isfinite(tail)]
+    tail, k = _plateau(history["stress_ratio"], fraction)
     if tail.size == 0:
         return float("nan"), float("nan"), k
     return float(np.mean(tail)), float(np.std(tail, ddof=1)) if tail.size > 1 else 0.0, k
@@ -26,8 +31,5 @@ def encasement_load_share(history, fraction=PLATEAU_FRACTION):
     ``fraction`` of the cycles. A geotextile carries hoop tension, not vertical compression; in
     the 2D model the bonded chain is also a strut, and this is how much it carries that way.
     """
-    share = history["encasement_load_share"].to_numpy(dtype=float)
-    k = max(1, int(round(fraction * len(share))))
-    tail = share[-k:]
-    tail = tail[np.isfinite(tail)]
+    tail, _ = _plateau(history["encasement_load_share"], fraction)
     return float(np.mean(tail)) if tail.size else float("nan")

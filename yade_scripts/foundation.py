@@ -429,7 +429,7 @@ def stress_geometry(cfg, scene):
     rg = cfg["packing"]["encasement_radius_mm"] * MM
     radius = scene.column_radius or reference_radius(cfg)
     xs = scene.column_x or (col.column_centres(cfg) if radius else [])
-    chain = [i for _, _, ids in scene.chains for i in ids]
+    chain = frozenset(i for _, _, ids in scene.chains for i in ids)
     return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, cfg["dem"]["stress_band_mm"] * MM, xs,
             radius + 2 * rg, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM, chain)
 

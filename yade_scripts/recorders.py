@@ -62,7 +62,7 @@ def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, pla
     vertical force carried by contacts that involve an encasement disc.
     """
     y_lo = y_head - band_height
-    chain = set(encasement_ids)
+    chain = frozenset(encasement_ids)        # the same object when the caller passes a frozenset
     f_col = f_soil = f_enc = 0.0
     half = 0.5 * plate_width
     for i in O.interactions:
