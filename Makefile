@@ -95,11 +95,19 @@ $(LONG)/packing/seed1.txt: | venv
 	mkdir -p $(LONG)/packing
 	yade -n -x -j1 yade_scripts/packing.py --scale long --seed 1 --out $@ > $(LONG)/packing/seed1.log 2>&1
 
-$(LONG)/extrapolation_%.json: $(LONG)/packing/seed1.txt
+# each case's own step calibration (the control's dt is 3x the column cases': the chain discs)
+$(LONG)/calibration/steps_%.json: $(LONG)/packing/seed1.txt
+	mkdir -p $(LONG)/calibration/steps_$*
+	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --packing $< \
+	  --out $(LONG)/calibration/steps_$* --calibrate-steps > $(LONG)/calibration/steps_$*/log.txt 2>&1
+	mv $(LONG)/calibration/steps_$*/steps.json $@
+
+$(LONG)/extrapolation_%.json: $(LONG)/packing/seed1.txt $(LONG)/calibration/steps_%.json
 	mkdir -p $(LONG)/dem/$*/seed1
 	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --packing $< \
-	  --out $(LONG)/dem/$*/seed1 --resume > $(LONG)/dem/$*/seed1/log.txt 2>&1
-	$(VPY) -m analysis.extrapolation_check --run $(LONG)/dem/$*/seed1 --fit-cycles 20 50 150 --target 1500 \
+	  --steps-file $(LONG)/calibration/steps_$*.json --out $(LONG)/dem/$*/seed1 --resume \
+	  > $(LONG)/dem/$*/seed1/log.txt 2>&1
+	$(VPY) -m analysis.extrapolation_check --run $(LONG)/dem/$*/seed1 --fit-cycles 10 20 50 150 --target 1500 \
 	  --out $@ --figure $(LONG)/figures/extrapolation_$*.png
 
 # wall time of each stage of the study (Snakemake's benchmark files)

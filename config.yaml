@@ -149,8 +149,8 @@ scales:                      # each overrides only what it must
     packing: *smoke_packing  # (make validate-extrapolation; config micro-parameters, steps not calibrated)
     load: {cycles: 1500}
     calibration: {micro_parameters: config}
-    dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, checkpoint_every_cycles: 100,
-          fine_record_cycles: [1], zero_load_drift_max_windows: 2}
+    dem: {steps_per_cycle: 500, checkpoint_every_cycles: 25, fine_record_cycles: [1],
+          steps_per_cycle_candidates: [1000, 2000, 4000, 8000, 16000, 32000]}  # full settle and drift check
     cases: [A, D]
   paper:                     # the paper's model: 22,286 particles, 1500 cycles
     packing: {particle_count: 22286}

@@ -34,6 +34,21 @@ def read_history(run_dir):
     return df
 
 
+def read_history_so_far(run_dir):
+    """history.csv of a run that may still be going (or was stopped): the cycles recorded so far.
+
+    For looking at a long run before it ends (``extrapolation_check --so-far``); the study's
+    steps use :func:`read_history`, which refuses such a run.
+    """
+    df = pd.read_csv(os.path.join(run_dir, "history.csv"))
+    missing = [c for c in HISTORY_COLUMNS if c not in df.columns]
+    if missing:
+        raise IncompleteRun("%s/history.csv lacks columns %s" % (run_dir, missing))
+    if list(df["cycle"]) != list(range(1, len(df) + 1)):
+        raise IncompleteRun("%s/history.csv: the cycles are not 1, 2, ... %d" % (run_dir, len(df)))
+    return df
+
+
 def read_encasement(run_dir):
     read_run(run_dir)
     df = pd.read_csv(os.path.join(run_dir, "encasement.csv"))

@@ -7,7 +7,7 @@ check takes a run in which all cycles were simulated (``make validate-extrapolat
 smoke model, 1500 cycles), fits the law to its first ``fit_cycles`` cycles only, as the study
 does, and compares the extrapolation with what the run then measured.
 
-    python -m analysis.extrapolation_check --run results/long/dem/A/seed1 --fit-cycles 20 50 150 \
+    python -m analysis.extrapolation_check --run results/long/dem/A/seed1 --fit-cycles 10 20 50 150 \
         --target 1500 --out results/long/extrapolation_A.json --figure results/long/figures/extrapolation_A.png
 """
 import argparse
@@ -18,7 +18,7 @@ import sys
 import numpy as np
 
 from analysis import settlement
-from analysis.dem_io import read_history
+from analysis.dem_io import read_history, read_history_so_far
 
 
 def check(history, fit_cycles, target):
@@ -74,27 +74,33 @@ def figure(history, rows, path, title):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m analysis.extrapolation_check")
     ap.add_argument("--run", required=True, help="DEM run directory with history.csv")
-    ap.add_argument("--fit-cycles", type=int, nargs="+", default=[20, 50, 150])
-    ap.add_argument("--target", type=int, default=1500)
+    ap.add_argument("--fit-cycles", type=int, nargs="+", default=[10, 20, 50, 150])
+    ap.add_argument("--target", type=int, default=None,
+                    help="the cycle predicted (default 1500; with --so-far the last cycle recorded)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--figure", default=None)
+    ap.add_argument("--so-far", action="store_true",
+                    help="a run still going (or stopped): check against the last cycle recorded so far; the"
+                         " JSON then says complete_run: false")
     a = ap.parse_args(argv)
-    history = read_history(a.run)
+    history = read_history_so_far(a.run) if a.so_far else read_history(a.run)
+    target = a.target or (int(history["cycle"].max()) if a.so_far else 1500)
     try:
-        rows = check(history, a.fit_cycles, a.target)
+        rows = check(history, a.fit_cycles, target)
     except ValueError as err:
         sys.stderr.write("extrapolation check: %s\n" % err)
         return 2
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     with open(a.out, "w") as fh:
-        json.dump({"run": a.run, "rows": rows}, fh, indent=1)
+        json.dump({"run": a.run, "complete_run": not a.so_far, "cycles_recorded": int(history["cycle"].max()),
+                   "rows": rows}, fh, indent=1)
     for r in rows:
         print("fit to cycles 2-%d: power law %.3f mm (1 sd %.3f-%.3f; %+.1f %%), a + c ln N %.3f mm (%+.1f %%);"
               " measured at %d: %.3f mm" % (r["fit_cycles"], r["power_law_mm"], r["power_law_lo_mm"],
                                             r["power_law_hi_mm"], r["power_law_error_pct"], r["log_law_mm"],
                                             r["log_law_error_pct"], r["target_cycles"], r["measured_mm"]))
     if a.figure:
-        figure(history, rows, a.figure, a.run)
+        figure(history, rows, a.figure, a.run + (" (cycles 1-%d so far)" % history["cycle"].max() if a.so_far else ""))
     return 0
 
 

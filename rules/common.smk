@@ -49,9 +49,27 @@ THEORY_CONFIG = write_if_changed(f"{RESULTS}/config/theory.json", stage_config()
 DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude=THEORY_SECTIONS))
 
 
+# What only the loading run reads (how long it runs, what it records, how often it checkpoints):
+# the packing, the builds and the step calibration never do, so these keys are left out of their
+# fingerprints, and changing one reruns the loading runs only.
+LOADING_RUN_KEYS = {
+    "load": ("cycles",),
+    "dem": ("steps_per_cycle", "stress_band_mm", "fine_record_cycles", "vtk", "checkpoint_every_cycles"),
+}
+
+
+def without_loading_run_keys(data):
+    """``data`` without the LOADING_RUN_KEYS: the fingerprint of a stage that does not run the cycles."""
+    data = dict(data)
+    for section, keys in LOADING_RUN_KEYS.items():
+        if section in data:
+            data[section] = {k: v for k, v in data[section].items() if k not in keys}
+    return data
+
+
 # the sand packing depends on the DEM config without the cases and the calibration settings
-PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json",
-                                  stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"), per_seed=True))
+PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", without_loading_run_keys(
+    stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"), per_seed=True)))
 
 
 def widest_case():
@@ -79,6 +97,9 @@ def case_config(case):
 
 
 CASE_CONFIG = {c: write_if_changed(f"{RESULTS}/config/case_{c}.json", case_config(c)) for c in STUDY["cases"]}
+# what a case's build (and the step calibration on it) depends on: its config without LOADING_RUN_KEYS
+BUILD_FINGERPRINT = {c: write_if_changed(f"{RESULTS}/config/build_{c}.json", without_loading_run_keys(case_config(c)))
+                     for c in STUDY["cases"]}
 
 
 def study_targets():

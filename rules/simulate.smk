@@ -40,13 +40,15 @@ rule packing:
 
 rule build_case:
     input:
-        config=lambda w: CASE_CONFIG[w.case],
+        fingerprint=lambda w: BUILD_FINGERPRINT[w.case],
         packing=f"{RESULTS}/packing/seed{{seed}}.txt",
         materials=lambda w: calibration_inputs(w.case),
     output:
         built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
         report=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.json",
     params:
+        # the case's full config is read, but only what the fingerprint holds matters
+        config=lambda w: CASE_CONFIG[w.case],
         out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
     # the step calibration waits for its case's model: build that one first
     priority: lambda w: 10 if w.case == calibration_case() else 0
@@ -59,14 +61,14 @@ rule build_case:
         mem_mb=3000,
         runtime=240,
     shell:
-        "{YADE} -j1 yade_scripts/foundation.py --config {input.config} --case {wildcards.case}"
+        "{YADE} -j1 yade_scripts/foundation.py --config {params.config} --case {wildcards.case}"
         " --seed {wildcards.seed} --packing {input.packing} --calibration {RESULTS}/calibration"
         " --out {params.out} --build-only > {log} 2>&1"
 
 
 rule calibrate_steps_per_cycle:
     input:
-        config=CASE_CONFIG[calibration_case()],
+        fingerprint=BUILD_FINGERPRINT[calibration_case()],
         built=f"{RESULTS}/dem/{calibration_case()}/seed{STUDY['seeds'][0]}/built.yade.gz",
         materials=calibration_inputs(),
     output:
@@ -74,6 +76,7 @@ rule calibrate_steps_per_cycle:
     # every run waits for it: ahead of the remaining builds
     priority: 10
     params:
+        config=CASE_CONFIG[calibration_case()],
         case=calibration_case(),
         out=f"{RESULTS}/calibration/steps_run",
     log:
@@ -85,7 +88,7 @@ rule calibrate_steps_per_cycle:
         mem_mb=2000,
         runtime=240,
     shell:
-        "{YADE} -j1 yade_scripts/foundation.py --config {input.config} --case {params.case}"
+        "{YADE} -j1 yade_scripts/foundation.py --config {params.config} --case {params.case}"
         " --seed {STUDY[seeds][0]} --from-built {input.built} --calibration {RESULTS}/calibration"
         " --out {params.out} --calibrate-steps > {log} 2>&1"
         " && mv {params.out}/steps.json {output.steps}"

@@ -139,6 +139,21 @@ def test_extrapolation_check_refuses_a_short_run():
         check(_long_history(lambda n: 0.5 * n ** 0.3), [2], 1500)
 
 
+def test_a_run_still_going_is_read_only_on_request(tmp_path):
+    from analysis.dem_io import IncompleteRun, read_history, read_history_so_far
+    from gesc.dem_files import HISTORY_COLUMNS
+    rows = pd.DataFrame({c: [1.0, 2.0, 3.0] for c in HISTORY_COLUMNS})
+    rows["cycle"] = [1, 2, 3]
+    rows.to_csv(tmp_path / "history.csv", index=False)
+    with pytest.raises(IncompleteRun, match="no run.json"):
+        read_history(str(tmp_path))                  # the study's reader refuses a run without run.json
+    assert list(read_history_so_far(str(tmp_path))["cycle"]) == [1, 2, 3]
+    rows["cycle"] = [1, 2, 4]                        # a gap: not a run's own record
+    rows.to_csv(tmp_path / "history.csv", index=False)
+    with pytest.raises(IncompleteRun, match="not 1, 2"):
+        read_history_so_far(str(tmp_path))
+
+
 def _paper_cases():
     """cases.csv as the paper's own DEM numbers would fill it (A: more than every column case)."""
     from theory.paper_data import TABLE2, TABLE3

@@ -192,6 +192,25 @@ def test_a_new_seed_runs_alone(smoke_study):
             fh.write(original)
 
 
+def test_a_recording_change_reruns_the_loading_runs_only(smoke_study):
+    # the band of the column-head stresses is read by the loading runs, not by the packing, the
+    # builds or the step calibration (rules/common.smk: LOADING_RUN_KEYS)
+    path = os.path.join(smoke_study, "config.yaml")
+    with open(path) as fh:
+        original = fh.read()
+    cfg = yaml.safe_load(original)
+    cfg["dem"]["stress_band_mm"] = 20.0
+    try:
+        with open(path, "w") as fh:
+            yaml.safe_dump(cfg, fh)
+        jobs, out = _dry_run_jobs(smoke_study)
+        assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
+        assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
+    finally:
+        with open(path, "w") as fh:
+            fh.write(original)
+
+
 def test_a_material_change_recalibrates_that_material_only(smoke_study):
     # (last: rewriting the config and back leaves newer config files behind, which Snakemake's
     # mtime trigger then takes for changes)
