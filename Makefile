@@ -96,6 +96,7 @@ $(LONG)/packing/seed1.txt: | venv
 	yade -n -x -j1 yade_scripts/packing.py --scale long --seed 1 --out $@ > $(LONG)/packing/seed1.log 2>&1
 
 # each case's own step calibration (the control's dt is 3x the column cases': the chain discs)
+.PRECIOUS: $(LONG)/calibration/steps_%.json   # (kept: make would delete it as an intermediate file)
 $(LONG)/calibration/steps_%.json: $(LONG)/packing/seed1.txt
 	mkdir -p $(LONG)/calibration/steps_$*
 	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --packing $< \

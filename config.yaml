@@ -146,10 +146,10 @@ scales:                      # each overrides only what it must
     dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 5, settle_steps: 2000,
           steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000]}  # stops at the first converged pair
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
-    packing: *smoke_packing  # (make validate-extrapolation; config micro-parameters, steps not calibrated)
+    packing: *smoke_packing  # (make validate-extrapolation; config micro-parameters, each case's steps calibrated)
     load: {cycles: 1500}
     calibration: {micro_parameters: config}
-    dem: {steps_per_cycle: 500, checkpoint_every_cycles: 25, fine_record_cycles: [1],
+    dem: {checkpoint_every_cycles: 25, fine_record_cycles: [1],  # steps: the Makefile passes each case's calibration
           steps_per_cycle_candidates: [1000, 2000, 4000, 8000, 16000, 32000]}  # full settle and drift check
     cases: [A, D]
   paper:                     # the paper's model: 22,286 particles, 1500 cycles
