@@ -23,12 +23,18 @@ def read_run(run_dir):
     return run
 
 
-def read_history(run_dir):
-    run = read_run(run_dir)
+def _history_csv(run_dir):
+    """history.csv with every documented column (raises :class:`IncompleteRun` otherwise)."""
     df = pd.read_csv(os.path.join(run_dir, "history.csv"))
     missing = [c for c in HISTORY_COLUMNS if c not in df.columns]
     if missing:
         raise IncompleteRun("%s/history.csv lacks columns %s" % (run_dir, missing))
+    return df
+
+
+def read_history(run_dir):
+    run = read_run(run_dir)
+    df = _history_csv(run_dir)
     if len(df) != run["cycles"] or list(df["cycle"]) != list(range(1, run["cycles"] + 1)):
         raise IncompleteRun("%s/history.csv has %d rows for %d cycles" % (run_dir, len(df), run["cycles"]))
     return df
@@ -40,10 +46,7 @@ def read_history_so_far(run_dir):
     For looking at a long run before it ends (``extrapolation_check --so-far``); the study's
     steps use :func:`read_history`, which refuses such a run.
     """
-    df = pd.read_csv(os.path.join(run_dir, "history.csv"))
-    missing = [c for c in HISTORY_COLUMNS if c not in df.columns]
-    if missing:
-        raise IncompleteRun("%s/history.csv lacks columns %s" % (run_dir, missing))
+    df = _history_csv(run_dir)
     if list(df["cycle"]) != list(range(1, len(df) + 1)):
         raise IncompleteRun("%s/history.csv: the cycles are not 1, 2, ... %d" % (run_dir, len(df)))
     return df
