@@ -95,17 +95,25 @@ $(LONG)/packing/seed1.txt: | venv
 	mkdir -p $(LONG)/packing
 	yade -n -x -j1 yade_scripts/packing.py --scale long --seed 1 --out $@ > $(LONG)/packing/seed1.log 2>&1
 
-# each case's own step calibration (the control's dt is 3x the column cases': the chain discs)
-.PRECIOUS: $(LONG)/calibration/steps_%.json   # (kept: make would delete it as an intermediate file)
-$(LONG)/calibration/steps_%.json: $(LONG)/packing/seed1.txt
-	mkdir -p $(LONG)/calibration/steps_$*
+# each case built once (as the workflow does), then its own step calibration (the control's dt
+# is 3x the column cases': the chain discs) and its 1500 cycles both start from that build. The
+# build has a directory of its own: a fresh --build-only clears the run files of its --out
+# directory, and must never touch a 1500-cycle run's history and checkpoint.
+.PRECIOUS: $(LONG)/build/%/built.yade.gz $(LONG)/calibration/steps_%.json   # (not intermediate files)
+$(LONG)/build/%/built.yade.gz: $(LONG)/packing/seed1.txt
+	mkdir -p $(LONG)/build/$*
 	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --packing $< \
+	  --build-only --out $(LONG)/build/$* > $(LONG)/build/$*/log.txt 2>&1
+
+$(LONG)/calibration/steps_%.json: $(LONG)/build/%/built.yade.gz
+	mkdir -p $(LONG)/calibration/steps_$*
+	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --from-built $< \
 	  --out $(LONG)/calibration/steps_$* --calibrate-steps > $(LONG)/calibration/steps_$*/log.txt 2>&1
 	mv $(LONG)/calibration/steps_$*/steps.json $@
 
-$(LONG)/extrapolation_%.json: $(LONG)/packing/seed1.txt $(LONG)/calibration/steps_%.json
+$(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/calibration/steps_%.json
 	mkdir -p $(LONG)/dem/$*/seed1
-	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --packing $< \
+	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --from-built $< \
 	  --steps-file $(LONG)/calibration/steps_$*.json --out $(LONG)/dem/$*/seed1 --resume \
 	  > $(LONG)/dem/$*/seed1/log.txt 2>&1
 	$(VPY) -m analysis.extrapolation_check --run $(LONG)/dem/$*/seed1 --fit-cycles 10 20 50 150 --target 1500 \

@@ -47,6 +47,8 @@ def read_history_so_far(run_dir):
     steps use :func:`read_history`, which refuses such a run.
     """
     df = _history_csv(run_dir)
+    if df.empty:
+        raise IncompleteRun("%s/history.csv has no cycle yet" % run_dir)
     if list(df["cycle"]) != list(range(1, len(df) + 1)):
         raise IncompleteRun("%s/history.csv: the cycles are not 1, 2, ... %d" % (run_dir, len(df)))
     return df

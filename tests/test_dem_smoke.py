@@ -157,3 +157,17 @@ def test_column_head_stresses_of_known_contact_forces(tmp_path):
     assert r["sigma_soil"] == pytest.approx(r["expected_soil"], rel=1e-9)
     assert r["expected_column"] > 0 and r["expected_soil"] > 0          # compression positive
     assert r["encasement_share"] == pytest.approx(0.5, rel=1e-9) and r["share_without_encasement"] == 0.0
+
+
+def test_this_yade_has_a_bond_soft_in_compression(tmp_path):
+    """The README's claim about InelastCohFrictMat (tests/yade/compression_soft_bond_check.py):
+    normal stiffness E_T r in extension, E_C r in compression, each pulling the discs back."""
+    out = str(tmp_path / "bond.json")
+    res = yade(os.path.join(REPO, "tests", "yade", "compression_soft_bond_check.py"), out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    r = json.load(open(out))
+    assert r["knT"] == pytest.approx(r["E_T"] * r["radius_m"], rel=1e-9)
+    assert r["knC"] == pytest.approx(r["E_C"] * r["radius_m"], rel=1e-9)
+    pulled, pushed = r["rows"]
+    assert pulled["force_on_b_x_N"] == pytest.approx(-r["knT"] * pulled["extension_m"], rel=1e-6)
+    assert pushed["force_on_b_x_N"] == pytest.approx(-r["knC"] * pushed["extension_m"], rel=1e-6)

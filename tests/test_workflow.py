@@ -192,7 +192,7 @@ def test_a_new_seed_runs_alone(smoke_study):
             fh.write(original)
 
 
-def test_a_recording_change_reruns_the_loading_runs_only(smoke_study):
+def test_a_loading_run_setting_reruns_the_loading_runs_only(smoke_study):
     # the band of the column-head stresses is read by the loading runs, not by the packing, the
     # builds or the step calibration (rules/common.smk: LOADING_RUN_KEYS)
     path = os.path.join(smoke_study, "config.yaml")
