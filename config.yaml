@@ -101,6 +101,9 @@ dem:                         # numerical settings of the YADE model (choices, st
   aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000, 8000]  # searched in order by the step calibration, up to the first converged pair
+  step_calibration:          # a count passes when, against twice as many steps, both the peak after
+    cycles: 10               #   this many cycles and the settlement accumulated from the peak of
+    accumulation_from_cycle: 2  # this cycle to it are within 5 % (3 cycles were not enough: README)
   settle_steps: 4000         # minimum equilibration steps after building, before loading
   settle_unbalanced_force: 0.01  # ... and until YADE's unbalanced force ratio is below this
   settle_max_factor: 8       # ... or until settle_steps times this (the ratio is rarely reached: README)
@@ -137,7 +140,8 @@ scales:                      # each overrides only what it must
     calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 1.0e-3, max_axial_strain: 0.03}  # pipeline check only
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, settle_max_factor: 3,
           checkpoint_every_cycles: 2,
-          fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2}
+          fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2,
+          step_calibration: {cycles: 3, accumulation_from_cycle: 1}}  # pipeline check only
   quick:                     # default: the whole study in about an hour on 2 cores (README)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}

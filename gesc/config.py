@@ -222,6 +222,10 @@ def cross_field_errors(config, eff):
     cands = eff["dem"]["steps_per_cycle_candidates"]
     if list(cands) != sorted(set(cands)):
         problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
+    sc = eff["dem"]["step_calibration"]
+    if not 1 <= sc["accumulation_from_cycle"] < sc["cycles"]:
+        problems.append("config key `dem.step_calibration.accumulation_from_cycle` = %d: must be at least 1 and less"
+                        " than `dem.step_calibration.cycles` = %d" % (sc["accumulation_from_cycle"], sc["cycles"]))
     cal = eff["calibration"]
     sig = cal["confining_stresses_kPa"]
     if not min(sig) <= cal["reference_confining_kPa"] <= max(sig):

@@ -56,20 +56,27 @@ LOADING_RUN_KEYS = {
     "load": ("cycles",),
     "dem": ("steps_per_cycle", "stress_band_mm", "fine_record_cycles", "vtk", "checkpoint_every_cycles"),
 }
+# What only the step calibration reads (its candidates and criterion): the packing and the builds
+# leave these out too; a change reruns the step calibration and, through steps.json, the runs.
+STEP_CALIBRATION_KEYS = {
+    "dem": ("steps_per_cycle_candidates", "step_calibration"),
+}
 
 
-def without_loading_run_keys(data):
-    """``data`` without the LOADING_RUN_KEYS: the fingerprint of a stage that does not run the cycles."""
+def without_keys(data, *key_sets):
+    """``data`` without the keys of ``key_sets`` (section -> key names): a stage's fingerprint."""
     data = dict(data)
-    for section, keys in LOADING_RUN_KEYS.items():
-        if section in data:
-            data[section] = {k: v for k, v in data[section].items() if k not in keys}
+    for keys in key_sets:
+        for section, names in keys.items():
+            if section in data:
+                data[section] = {k: v for k, v in data[section].items() if k not in names}
     return data
 
 
 # the sand packing depends on the DEM config without the cases and the calibration settings
-PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", without_loading_run_keys(
-    stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"), per_seed=True)))
+PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", without_keys(
+    stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"), per_seed=True),
+    LOADING_RUN_KEYS, STEP_CALIBRATION_KEYS))
 
 
 def widest_case():
@@ -97,9 +104,16 @@ def case_config(case):
 
 
 CASE_CONFIG = {c: write_if_changed(f"{RESULTS}/config/case_{c}.json", case_config(c)) for c in STUDY["cases"]}
-# what a case's build (and the step calibration on it) depends on: its config without LOADING_RUN_KEYS
-BUILD_FINGERPRINT = {c: write_if_changed(f"{RESULTS}/config/build_{c}.json", without_loading_run_keys(case_config(c)))
+# what a case's build depends on: its config without LOADING_RUN_KEYS and STEP_CALIBRATION_KEYS;
+# the step calibration on a build: the build's and its own keys
+BUILD_FINGERPRINT = {c: write_if_changed(f"{RESULTS}/config/build_{c}.json",
+                                         without_keys(case_config(c), LOADING_RUN_KEYS, STEP_CALIBRATION_KEYS))
                      for c in STUDY["cases"]}
+
+
+def step_calibration_fingerprint(case):
+    """What the step calibration on ``case``'s build depends on (written when the workflow loads)."""
+    return write_if_changed(f"{RESULTS}/config/step_calibration.json", without_keys(case_config(case), LOADING_RUN_KEYS))
 
 
 def study_targets():

@@ -68,7 +68,8 @@ rule build_case:
 
 rule calibrate_steps_per_cycle:
     input:
-        fingerprint=BUILD_FINGERPRINT[calibration_case()],
+        fingerprint=step_calibration_fingerprint(calibration_case()),
+        build_fingerprint=BUILD_FINGERPRINT[calibration_case()],
         built=f"{RESULTS}/dem/{calibration_case()}/seed{STUDY['seeds'][0]}/built.yade.gz",
         materials=calibration_inputs(),
     output:

@@ -22,7 +22,8 @@ properties:
   materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}]}
   calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}]}
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm]}]}
-  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_candidates, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]}]}
+  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_candidates, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
+       {properties: {step_calibration: {required: [cycles, accumulation_from_cycle]}}}]}
   theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}]}
   cases:
     type: object
@@ -160,6 +161,12 @@ $defs:
         type: array
         minItems: 2
         items: {type: integer, minimum: 20, maximum: 1000000}
+      step_calibration:
+        type: object
+        additionalProperties: false
+        properties:
+          cycles: {type: integer, minimum: 2, maximum: 1000, description: "cycles run at each candidate count"}
+          accumulation_from_cycle: {type: integer, minimum: 1, maximum: 999, description: "the accumulated settlement is counted from this cycle's peak; less than cycles"}
       settle_steps: {type: integer, minimum: 0, maximum: 10000000}
       settle_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1}
       settle_max_factor: {type: integer, minimum: 1, maximum: 100, description: "a settle stops after this many times settle_steps"}

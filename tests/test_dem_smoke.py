@@ -135,6 +135,32 @@ def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_pa
     assert json.load(open(os.path.join(out, "run.json")))["resumed_from_cycles"] == [2]
 
 
+def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal_config, tmp_path):
+    # the calibration tries each count from an in-memory copy of the built model (O.saveTmp /
+    # O.loadTmp); what a saved scene does not hold (the permanent forces that keep the mass-scaled
+    # chain and aggregate discs at their physical weight) must be set again, or the calibration
+    # loads heavier columns than the run it calibrates
+    built, cal, runs = (str(tmp_path / d) for d in ("built", "cal", "run"))
+    common = ["--config", nominal_config, "--scale", "smoke", "--case", "D"]
+    res = yade(SCRIPT, *common, "--packing", smoke_packing, "--out", built, "--build-only")
+    assert res.returncode == 0, res.stderr[-3000:]
+    scene = os.path.join(built, "built.yade.gz")
+    res = yade(SCRIPT, *common, "--from-built", scene, "--out", cal, "--calibrate-steps")
+    assert res.returncode == 0, res.stderr[-3000:]
+    steps = json.load(open(os.path.join(cal, "steps.json")))
+    first = min(steps["results"], key=int)
+    peaks = steps["results"][first]["peaks_mm"]
+    res = yade(SCRIPT, *common, "--from-built", scene, "--out", runs, "--steps-per-cycle", first,
+               "--cycles", str(len(peaks)))
+    assert res.returncode == 0, res.stderr[-3000:]
+    hist = [float(r["settlement_peak_mm"]) for r in read_csv(os.path.join(runs, "history.csv"))]
+    assert len(hist) == len(peaks)
+    # both start from the same file on one thread: the same numbers (history.csv keeps 9 digits)
+    for k, (w_cal, w_run) in enumerate(zip(peaks, hist)):
+        assert abs(w_cal - w_run) <= 1e-6 + 1e-8 * abs(w_run), \
+            "cycle %d at %s steps: calibration %.6f mm, run %.6f mm" % (k + 1, first, w_cal, w_run)
+
+
 def test_bad_case_is_refused_before_building(smoke_packing, nominal_config, tmp_path):
     res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing,
                "--out", str(tmp_path))

@@ -211,6 +211,25 @@ def test_a_loading_run_setting_reruns_the_loading_runs_only(smoke_study):
             fh.write(original)
 
 
+def test_a_step_calibration_setting_reruns_it_and_the_runs_but_no_build(smoke_study):
+    # the candidates and the criterion of the step calibration are read by it alone; its
+    # steps.json feeds every loading run (rules/common.smk: STEP_CALIBRATION_KEYS)
+    path = os.path.join(smoke_study, "config.yaml")
+    with open(path) as fh:
+        original = fh.read()
+    cfg = yaml.safe_load(original)
+    cfg["scales"]["smoke"]["dem"]["step_calibration"]["cycles"] += 1
+    try:
+        with open(path, "w") as fh:
+            yaml.safe_dump(cfg, fh)
+        jobs, out = _dry_run_jobs(smoke_study)
+        assert {"calibrate_steps_per_cycle", "simulate_case", "case_summary"} <= jobs, out[-3000:]
+        assert not jobs & {"packing", "build_case", "calibrate_material"}, jobs
+    finally:
+        with open(path, "w") as fh:
+            fh.write(original)
+
+
 def test_a_material_change_recalibrates_that_material_only(smoke_study):
     # (last: rewriting the config and back leaves newer config files behind, which Snakemake's
     # mtime trigger then takes for changes)

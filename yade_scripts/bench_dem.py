@@ -148,6 +148,7 @@ def main(argv):
     def bare_run():
         nonlocal bare_collider
         O.loadTmp("bench")
+        f["restore_weight_compensation"](cfg, scene)   # (a saved scene holds no permanent forces)
         coll = O.engines[[e.label for e in O.engines].index("collider")]
         runs_before = coll.numAction
         scene.cycle, scene.loading_wall_s = 0, 0.0
@@ -160,6 +161,7 @@ def main(argv):
 
     def full_run():
         O.loadTmp("bench")
+        f["restore_weight_compensation"](cfg, scene)   # (a saved scene holds no permanent forces)
         scene.cycle, scene.loading_wall_s = 0, 0.0
         t_start, c_start = time.time(), time.process_time()
         f["run_cycles"](run_cfg, scene, spc, cycles, tempfile.mkdtemp(prefix="bench_"))

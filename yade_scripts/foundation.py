@@ -51,8 +51,7 @@ from gesc.units import KPA, MM  # noqa: E402
 FORCE_TABLE_POINTS = 64
 CREEP_RECORD_EVERY = 500     # steps between the rows of creep.csv
 FINE_CHUNKS = 32
-CALIBRATION_CYCLES = 3
-CALIBRATION_TOLERANCE = 0.05
+CALIBRATION_TOLERANCE = 0.05   # the issue's 5 %
 BUILD_DAMPING = 0.9
 
 
@@ -495,46 +494,69 @@ def save_built(scene, cfg, out):
 
 # ----------------------------------------------------------------------------- step calibration
 def calibrate_steps(cfg, scene):
-    """Smallest steps per cycle whose settlement after a few cycles is within 5 % of twice as many.
+    """Smallest steps per cycle whose settlement is within 5 % of the count twice as large.
 
-    The candidates run in increasing order from the same built model; the search stops at the
-    first count whose double meets the criterion (the larger counts cost the most and decide
-    nothing more). Without such a pair the largest candidate is taken and ``converged`` is false.
+    Two quantities must agree with the double count, both within 5 %: the peak settlement after
+    ``dem.step_calibration.cycles`` cycles, and the settlement accumulated from the peak of cycle
+    ``dem.step_calibration.accumulation_from_cycle`` to that last peak. The second is what 1500
+    cycles are made of: a count can match the first after 3 cycles and still ratchet faster over
+    hundreds (README, "the step criterion"). The candidates run in increasing order from the same
+    built model; the search stops at the first count whose double meets both (the larger counts
+    cost the most and decide nothing more). Without such a pair the largest candidate is taken and
+    ``converged`` is false.
     """
+    sc = cfg["dem"]["step_calibration"]
+    n_cycles, k0 = sc["cycles"], sc["accumulation_from_cycle"]
     cands = sorted(cfg["dem"]["steps_per_cycle_candidates"])
     O.saveTmp("built")
     results, chosen = {}, None
     for steps in cands:
         O.loadTmp("built")
         s = Scene.from_json(scene.to_json())
+        restore_weight_compensation(cfg, s)       # (a saved scene holds no permanent forces)
         install_load(cfg, s, steps)
         peaks, t_wall = [], time.time()
-        for k in range(CALIBRATION_CYCLES):
+        for k in range(n_cycles):
             O.run(steps // 2, True)
             peaks.append(settlement_mm(s))
             O.run(steps - steps // 2, True)
             wall = time.time() - t_wall
             dem2d.log("step calibration: %d steps/cycle, cycle %d of %d, peak %.4f mm, elapsed %.0f s, ETA %.0f s,"
-                      " %.0f steps/s" % (steps, k + 1, CALIBRATION_CYCLES, peaks[-1], wall,
-                                         wall * (CALIBRATION_CYCLES - k - 1) / (k + 1), (k + 1) * steps / wall))
-        results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s)}
+                      " %.0f steps/s" % (steps, k + 1, n_cycles, peaks[-1], wall,
+                                         wall * (n_cycles - k - 1) / (k + 1), (k + 1) * steps / wall))
+        results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s),
+                          "accumulated_mm": peaks[-1] - peaks[k0 - 1], "peaks_mm": peaks}
         half = results.get(steps // 2) if steps % 2 == 0 else None
-        change = (half["peak_mm"] - peaks[-1]) / peaks[-1] if half and peaks[-1] > 0 else None
-        if change is not None:
-            results[steps // 2]["change_against_double"] = change
-        dem2d.log("step calibration: %d steps/cycle -> peak %.4f mm, residual %.4f mm%s" % (
-            steps, results[steps]["peak_mm"], results[steps]["residual_mm"],
-            "" if change is None else ", %d steps/cycle differs by %+.1f %%" % (steps // 2, 100 * change)))
-        if change is not None and abs(change) <= CALIBRATION_TOLERANCE:
+        change = None
+        if half:
+            change = {"peak": relative_change(half["peak_mm"], peaks[-1]),
+                      "accumulated": relative_change(half["accumulated_mm"], results[steps]["accumulated_mm"])}
+            half["change_against_double"] = change["peak"]
+            half["accumulated_change_against_double"] = change["accumulated"]
+        dem2d.log("step calibration: %d steps/cycle -> peak %.4f mm, accumulated from cycle %d %.4f mm, residual"
+                  " %.4f mm%s" % (steps, peaks[-1], k0, results[steps]["accumulated_mm"], results[steps]["residual_mm"],
+                                  "" if change is None else ", %d steps/cycle differs by %s (peak), %s (accumulated)"
+                                  % (steps // 2, percent(change["peak"]), percent(change["accumulated"]))))
+        if change is not None and all(c is not None and abs(c) <= CALIBRATION_TOLERANCE for c in change.values()):
             chosen = steps // 2
             break
     converged = chosen is not None
     if chosen is None:
         chosen = cands[-1]
-    return {"steps_per_cycle": chosen, "converged": converged, "criterion": "peak settlement after %d cycles within"
-            " %g %% of the count twice as large" % (CALIBRATION_CYCLES, 100 * CALIBRATION_TOLERANCE),
-            "cycles": CALIBRATION_CYCLES, "case": scene.case, "results": {str(k): v for k, v in results.items()},
-            "dt_s": O.dt}
+    return {"steps_per_cycle": chosen, "converged": converged,
+            "criterion": "peak settlement after %d cycles and the settlement accumulated from the peak of cycle %d"
+                         " to it both within %g %% of the count twice as large" % (n_cycles, k0, 100 * CALIBRATION_TOLERANCE),
+            "cycles": n_cycles, "accumulation_from_cycle": k0, "case": scene.case,
+            "results": {str(k): v for k, v in results.items()}, "dt_s": O.dt}
+
+
+def relative_change(value, reference):
+    """(value - reference) / reference, or None where the reference is not positive."""
+    return (value - reference) / reference if reference > 0 else None
+
+
+def percent(change):
+    return "n/a" if change is None else "%+.1f %%" % (100 * change)
 
 
 # ----------------------------------------------------------------------------- creep test
