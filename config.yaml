@@ -145,7 +145,7 @@ scales:                      # each overrides only what it must
   quick:                     # default: the whole study in about an hour on 2 cores (README)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
-    load: {cycles: 10}         # 10, not 20, since the cycles are quasi-static at 16,000+ steps (README)
+    load: {cycles: 10}         # 10, not 20: a cycle costs 16,000-32,000 steps (README)
     calibration: {sample_particles: 1000, max_iterations: 6}
     dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 5, settle_steps: 2000,
           steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000]}  # stops at the first converged pair
@@ -160,4 +160,4 @@ scales:                      # each overrides only what it must
     packing: {particle_count: 22286}
     load: {cycles: 1500}
     dem: {steps_per_cycle: 4000, checkpoint_every_cycles: 25,
-          steps_per_cycle_candidates: [16000, 32000, 64000]}  # finer grains than quick (converged at 16,000): not fewer
+          steps_per_cycle_candidates: [16000, 32000, 64000]}  # finer grains than quick (not converged at 32,000, README): not fewer
