@@ -147,8 +147,7 @@ def main(argv):
     bare_rates, full_rates, bare_cpu, full_cpu, bare_collider = [], [], [], [], None
     def bare_run():
         nonlocal bare_collider
-        O.loadTmp("bench")
-        f["restore_weight_compensation"](cfg, scene)   # (a saved scene holds no permanent forces)
+        f["load_tmp"]("bench", cfg, scene)
         coll = O.engines[[e.label for e in O.engines].index("collider")]
         runs_before = coll.numAction
         scene.cycle, scene.loading_wall_s = 0, 0.0
@@ -160,8 +159,7 @@ def main(argv):
             bare_collider = coll.numAction - runs_before
 
     def full_run():
-        O.loadTmp("bench")
-        f["restore_weight_compensation"](cfg, scene)   # (a saved scene holds no permanent forces)
+        f["load_tmp"]("bench", cfg, scene)
         scene.cycle, scene.loading_wall_s = 0, 0.0
         t_start, c_start = time.time(), time.process_time()
         f["run_cycles"](run_cfg, scene, spc, cycles, tempfile.mkdtemp(prefix="bench_"))

@@ -470,6 +470,16 @@ def load_scene(path, cfg):
     return scene
 
 
+def load_tmp(name, cfg, scene):
+    """O.loadTmp(name) with the permanent forces set again: like a file, a saved scene holds none.
+
+    Every in-memory reload (the step calibration's candidates, the benchmark's repeats) goes
+    through here, so none of them loads the mass-scaled discs at their scaled weight.
+    """
+    O.loadTmp(name)
+    restore_weight_compensation(cfg, scene)
+
+
 def resume(out, cfg):
     path = os.path.join(out, "checkpoint.yade.gz")
     if not os.path.exists(path):
@@ -511,9 +521,8 @@ def calibrate_steps(cfg, scene):
     O.saveTmp("built")
     results, chosen = {}, None
     for steps in cands:
-        O.loadTmp("built")
         s = Scene.from_json(scene.to_json())
-        restore_weight_compensation(cfg, s)       # (a saved scene holds no permanent forces)
+        load_tmp("built", cfg, s)
         install_load(cfg, s, steps)
         peaks, t_wall = [], time.time()
         for k in range(n_cycles):
