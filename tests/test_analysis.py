@@ -200,6 +200,29 @@ def test_creep_power_law_recovers_the_exponent_and_refuses_no_creep():
         creep_power_law(s, np.full_like(s, 2.0))       # a ground that has stopped
 
 
+def test_settlement_profile_splits_the_ground_under_the_plate_by_layer_and_zone():
+    from analysis.creep import settlement_profile
+    geometry = {"surface_y_mm": 330.0, "plate_x_mm": 300.0, "plate_width_mm": 290.0,
+                "column_x_mm": [250.0, 350.0], "column_half_width_mm": 14.3}
+    field = pd.DataFrame({
+        "x_mm":       [250.0, 352.0, 300.0, 200.0, 300.0, 250.0, 500.0],
+        "y_mm":       [325.0, 315.0, 325.0, 301.0, 255.0, 255.0, 325.0],
+        "dy_load_mm": [-1.0, -1.0, -2.0, -4.0, -0.5, -0.2, -9.0],
+        "dy_hold_mm": [-0.1, -0.3, -0.4, -0.6, 0.0, -0.05, -9.0]})
+    prof = settlement_profile(field, geometry, bin_mm=10.0)
+    got = {(r.depth_top_mm, r.zone): (r.discs, r.load_mm, r.hold_mm) for r in prof.itertuples()}
+    # the disc at x = 500 mm is outside the plate and left out
+    assert got == {(0.0, "column"): (1, 1.0, 0.1), (0.0, "soil"): (1, 2.0, 0.4),
+                   (10.0, "column"): (1, 1.0, 0.3), (20.0, "soil"): (1, 4.0, 0.6),
+                   (70.0, "column"): (1, 0.2, 0.05), (70.0, "soil"): (1, 0.5, 0.0)}
+    # the control case: no footprints, everything under the plate is soil
+    plain = settlement_profile(field, dict(geometry, column_x_mm=[], column_half_width_mm=None), bin_mm=100.0)
+    assert list(plain.zone) == ["soil"] and int(plain.discs.iloc[0]) == 6
+    assert plain.hold_mm.iloc[0] == pytest.approx((0.1 + 0.3 + 0.4 + 0.6 + 0.0 + 0.05) / 6)
+    with pytest.raises(ValueError, match="bin_mm"):
+        settlement_profile(field, geometry, bin_mm=0.0)
+
+
 def test_logarithmic_law_is_recovered_from_cycles_two_on():
     n = np.arange(1, 41)
     w = 1.5 + 0.8 * np.log(n)

@@ -3,6 +3,7 @@ import csv
 import os
 import re
 import shutil
+import sys
 
 import pytest
 import yaml
@@ -119,7 +120,23 @@ def test_creep_test_holds_the_peak_load_from_the_built_model(smoke_study):
     for x in creep:                      # the load is held at its peak over the whole hold
         assert float(x["plate_force_N"]) == pytest.approx(peak, rel=1e-6)
         assert float(x["settlement_mm"]) > 0
-    assert yaml.safe_load(open(os.path.join(out, "creep.json")))["complete"] is True
+    info = yaml.safe_load(open(os.path.join(out, "creep.json")))
+    assert info["complete"] is True
+    assert info["settlement_rise_mm"] > 0
+    assert info["settlement_rise_mm"] + info["settlement_hold_mm"] == pytest.approx(
+        float(creep[-1]["settlement_mm"]), rel=1e-9)
+    # where it settles: every disc's displacement, and the profile with depth from it
+    field = rows(os.path.join(out, "creep_field.csv"))
+    built = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "built.json")))
+    assert len(field) == sum(built["particles"].values())
+    assert {x["material"] for x in field} == {"sand", "aggregate", "encasement"}
+    res = run([sys.executable, "-m", "analysis.creep", os.path.join(out, "creep.csv"), "--field",
+               "--csv", os.path.join(out, "profile.csv")], cwd=smoke_study, timeout=120)
+    assert res.returncode == 0, res.stderr[-3000:]
+    profile = rows(os.path.join(out, "profile.csv"))
+    assert {x["zone"] for x in profile} == {"column", "soil"}
+    top = [x for x in profile if float(x["depth_top_mm"]) == 0.0]
+    assert top and all(float(x["load_mm"]) > 0 for x in top)     # the plate pushes the surface down
 
 
 def _dry_run_jobs(work, extra=()):

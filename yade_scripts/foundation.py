@@ -23,7 +23,9 @@ the step calibration and the run of a case load the very same scene.
 ``--creep-test HOLD_STEPS`` (with ``--from-built``) is a diagnostic: the plate force rises to its
 peak in half a cycle's steps and is held for HOLD_STEPS; ``creep.csv`` (``hold_steps,
 hold_time_s, plate_force_N, settlement_mm, unbalanced_force``) shows whether the built ground
-stops settling under a constant load (``python -m analysis.creep`` fits it).
+stops settling under a constant load (``python -m analysis.creep`` fits it); ``creep_field.csv``
+(each disc's displacement during the rise of the load and during the hold) shows where it
+settles (``python -m analysis.creep --field``: the settlement profile with depth).
 """
 import csv
 import json
@@ -575,13 +577,17 @@ def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
     The force rises over ``ramp_steps`` as the first quarter of the load cycle's sine, then stays at
     ``load.peak_load_N`` for ``hold_steps``. A ground in equilibrium under the load stops
     settling; one that creeps keeps going, and then no number of steps per cycle is quasi-static.
-    Returns one row per ``every`` steps of the hold.
+    Returns one row per ``every`` steps of the hold, the discs' positions before the load, at
+    the peak and after the hold (:func:`disc_positions`), and the settlement at the peak (mm).
     """
     every = every or CREEP_RECORD_EVERY
     F, t0 = cfg["load"]["peak_load_N"], O.time
     times, mags = sine_table(t0, ramp_steps * O.dt, F, 0.5)       # the rise of a cycle's hump ...
     install_plate_force(scene, times + [t0 + (ramp_steps + hold_steps + every) * O.dt], mags + [F], wrap=False)
+    positions = [disc_positions(scene)]
     O.run(ramp_steps, True)                                         # ... then the peak, held
+    positions.append(disc_positions(scene))
+    rise = settlement_mm(scene)
     rows, done, t_start = [], 0, time.time()
     while done < hold_steps:
         O.run(every, True)
@@ -592,10 +598,47 @@ def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
             wall = time.time() - t_start
             dem2d.log("creep test: %d of %d steps held, settlement %.4f mm, elapsed %.0f s, ETA %.0f s" % (
                 done, hold_steps, rows[-1]["settlement_mm"], wall, wall * (hold_steps - done) / done))
-    return rows
+    positions.append(disc_positions(scene))
+    return rows, positions, rise
 
 
-def write_creep(out, rows, scene, ramp_steps):
+def disc_positions(scene):
+    """{id: (x, y)} of every sand, aggregate and encasement disc, m."""
+    ids = list(scene.sand) + list(scene.aggregate) + [i for _, _, chain in scene.chains for i in chain]
+    return {i: (O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) for i in ids}
+
+
+def creep_geometry(cfg, scene):
+    """Where the creep test's displacement field is read, mm: plate, column footprints, column head."""
+    y_h, _, xs, half_width, D, _, _ = stress_geometry(cfg, scene)
+    return {"surface_y_mm": cfg["model"]["height_mm"], "column_head_y_mm": y_h / MM,
+            "plate_x_mm": scene.plate_x / MM, "plate_width_mm": D / MM,
+            "column_x_mm": [x / MM for x in xs] if scene.column_x else [],
+            "column_half_width_mm": half_width / MM if scene.column_x else None,
+            "column_bottom_y_mm": col.column_extent(cfg, cfg["cases"][scene.case])[0] / MM
+            if scene.column_x else None}
+
+
+def write_creep_field(out, scene, positions):
+    """creep_field.csv: each disc's position before the load and its displacement during the rise
+    of the load and during the hold, mm (``positions``: before, at the peak, after the hold)."""
+    before, loaded, held = positions
+    kind = dict([(i, "sand") for i in scene.sand] + [(i, "aggregate") for i in scene.aggregate]
+                + [(i, "encasement") for _, _, chain in scene.chains for i in chain])
+    path = os.path.join(out, "creep_field.csv")
+    with open(path + ".tmp", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["id", "material", "x_mm", "y_mm", "dx_load_mm", "dy_load_mm", "dx_hold_mm", "dy_hold_mm"])
+        for i in sorted(before):
+            (x0, y0), (x1, y1), (x2, y2) = before[i], loaded[i], held[i]
+            w.writerow([i, kind[i], "%.6f" % (x0 / MM), "%.6f" % (y0 / MM), "%.6f" % ((x1 - x0) / MM),
+                        "%.6f" % ((y1 - y0) / MM), "%.6f" % ((x2 - x1) / MM), "%.6f" % ((y2 - y1) / MM)])
+    os.replace(path + ".tmp", path)
+
+
+def write_creep(out, test, scene, ramp_steps, cfg):
+    rows, positions, rise = test
+    write_creep_field(out, scene, positions)
     path = os.path.join(out, "creep.csv")
     with open(path + ".tmp", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -603,7 +646,10 @@ def write_creep(out, rows, scene, ramp_steps):
         w.writerows(rows)
     os.replace(path + ".tmp", path)
     write_json(os.path.join(out, "creep.json"), {"case": scene.case, "ramp_steps": ramp_steps, "dt_s": O.dt,
-                                                 "hold_steps": rows[-1]["hold_steps"], "complete": True})
+                                                 "hold_steps": rows[-1]["hold_steps"],
+                                                 "settlement_rise_mm": rise,
+                                                 "settlement_hold_mm": rows[-1]["settlement_mm"] - rise,
+                                                 "geometry": creep_geometry(cfg, scene), "complete": True})
 
 
 # ----------------------------------------------------------------------------- main
@@ -664,7 +710,7 @@ def main(argv):
             write_json(os.path.join(out, "steps.json"), calibrate_steps(cfg, scene))
             return
         if args.creep_test:
-            write_creep(out, creep_test(cfg, scene, steps // 2, args.creep_test), scene, steps // 2)
+            write_creep(out, creep_test(cfg, scene, steps // 2, args.creep_test), scene, steps // 2, cfg)
             return
         install_load(cfg, scene, steps)
     finished = run_cycles(cfg, scene, steps, n_cycles, out, bare=args.bare, stop_after=args.stop_after_cycle)
