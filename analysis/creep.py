@@ -63,6 +63,7 @@ def settlement_profile(field, geometry, bin_mm=10.0):
         in_column |= np.abs(x - xc) <= geometry["column_half_width_mm"]
     depth = geometry["surface_y_mm"] - y
     layer = np.floor(np.clip(depth, 0.0, None) / bin_mm).astype(int)
+    down_load, down_hold = -field["dy_load_mm"].to_numpy(float), -field["dy_hold_mm"].to_numpy(float)
     rows = []
     for k in np.unique(layer[under]):
         for zone, mask in (("column", in_column), ("soil", ~in_column)):
@@ -70,8 +71,7 @@ def settlement_profile(field, geometry, bin_mm=10.0):
             if pick.any():
                 rows.append({"depth_top_mm": k * bin_mm, "depth_bottom_mm": (k + 1) * bin_mm, "zone": zone,
                              "discs": int(pick.sum()),
-                             "load_mm": float(-field["dy_load_mm"].to_numpy(float)[pick].mean()),
-                             "hold_mm": float(-field["dy_hold_mm"].to_numpy(float)[pick].mean())})
+                             "load_mm": float(down_load[pick].mean()), "hold_mm": float(down_hold[pick].mean())})
     return pd.DataFrame(rows, columns=["depth_top_mm", "depth_bottom_mm", "zone", "discs", "load_mm", "hold_mm"])
 
 
@@ -87,14 +87,15 @@ def main(argv=None):
         ap.error("--bin-mm %r: must be > 0" % a.bin_mm)
     df = pd.read_csv(a.creep_csv)
     steps, w = df["hold_steps"].to_numpy(), df["settlement_mm"].to_numpy()
+    status = 0
     try:
         amp, b, dw = creep_power_law(steps, w)
-    except ValueError as err:
+        print(json.dumps({"rows": len(df), "hold_steps": int(steps[-1]), "settlement_start_mm": float(w[0]),
+                          "settlement_end_mm": float(w[-1]), "increment_mm": dw, "power_law_a": amp,
+                          "power_law_b": b, "mm_per_decade_last": creep_rate_per_decade(steps, w)}, indent=1))
+    except ValueError as err:             # a ground that stopped: no fit, but the profile still tells where
         sys.stderr.write("%s: %s\n" % (a.creep_csv, err))
-        return 2
-    print(json.dumps({"rows": len(df), "hold_steps": int(steps[-1]), "settlement_start_mm": float(w[0]),
-                      "settlement_end_mm": float(w[-1]), "increment_mm": dw, "power_law_a": amp,
-                      "power_law_b": b, "mm_per_decade_last": creep_rate_per_decade(steps, w)}, indent=1))
+        status = 2
     if a.field:
         here = os.path.dirname(os.path.abspath(a.creep_csv))
         with open(os.path.join(here, "creep.json")) as fh:
@@ -105,6 +106,7 @@ def main(argv=None):
         print("settlement under the plate by layer (mm; plate: %.4f during the rise, %.4f during the hold)"
               % (info["settlement_rise_mm"], info["settlement_hold_mm"]))
         print(profile.to_string(index=False, float_format=lambda v: "%.4f" % v))
+    return status
 
 
 if __name__ == "__main__":

@@ -223,6 +223,24 @@ def test_settlement_profile_splits_the_ground_under_the_plate_by_layer_and_zone(
         settlement_profile(field, geometry, bin_mm=0.0)
 
 
+def test_creep_cli_of_a_ground_that_stopped_reports_no_fit_but_the_profile(tmp_path, capsys):
+    import json
+    from analysis.creep import main
+    pd.DataFrame({"hold_steps": [500, 1000, 1500, 2000], "settlement_mm": [1.9] * 4}).to_csv(
+        tmp_path / "creep.csv", index=False)
+    pd.DataFrame({"id": [1, 2], "material": ["sand", "sand"], "x_mm": [300.0, 310.0], "y_mm": [320.0, 200.0],
+                  "dx_load_mm": [0.0, 0.0], "dy_load_mm": [-0.5, -0.1], "dx_hold_mm": [0.0, 0.0],
+                  "dy_hold_mm": [0.0, 0.0]}).to_csv(tmp_path / "creep_field.csv", index=False)
+    (tmp_path / "creep.json").write_text(json.dumps({
+        "settlement_rise_mm": 1.9, "settlement_hold_mm": 0.0,
+        "geometry": {"surface_y_mm": 330.0, "plate_x_mm": 300.0, "plate_width_mm": 290.0,
+                     "column_x_mm": [], "column_half_width_mm": None}}))
+    assert main([str(tmp_path / "creep.csv"), "--field", "--bin-mm", "100", "--csv", str(tmp_path / "p.csv")]) == 2
+    assert "positive settlement increment" in capsys.readouterr().err
+    prof = pd.read_csv(tmp_path / "p.csv")
+    assert list(prof.depth_top_mm) == [0.0, 100.0] and list(prof.load_mm) == [0.5, 0.1]
+
+
 def test_logarithmic_law_is_recovered_from_cycles_two_on():
     n = np.arange(1, 41)
     w = 1.5 + 0.8 * np.log(n)
