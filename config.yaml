@@ -142,7 +142,7 @@ scales:                      # each overrides only what it must
           checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2,
           step_calibration: {cycles: 3, accumulation_from_cycle: 1}}  # pipeline check only
-  quick:                     # default: the whole study in about an hour on 2 cores (README)
+  quick:                     # default: on 2 cores an estimated 3 h from nothing, 92 min with the calibrations kept (README)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
     load: {cycles: 10}         # 10, not 20: a cycle costs 16,000-32,000 steps (README)
