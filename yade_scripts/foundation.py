@@ -277,10 +277,15 @@ def set_aggregate_friction(aggregate, phi, mat_id):
             inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
 
 
+def encasement_ids(chains):
+    """Ids of every encasement disc, from the (column, side, ids) chains of a scene."""
+    return [i for _, _, ids in chains for i in ids]
+
+
 def mass_scaled_groups(cfg, chains, aggregate):
     """[(ids, factor)]: the chain and the aggregate discs with their ``dem.*_mass_scale``."""
-    chain = [i for _, _, ids in chains for i in ids]
-    return [(chain, cfg["dem"]["encasement_mass_scale"]), (aggregate, cfg["dem"]["aggregate_mass_scale"])]
+    return [(encasement_ids(chains), cfg["dem"]["encasement_mass_scale"]),
+            (aggregate, cfg["dem"]["aggregate_mass_scale"])]
 
 
 def apply_mass_scaling(cfg, chains, aggregate):
@@ -430,7 +435,7 @@ def stress_geometry(cfg, scene):
     rg = cfg["packing"]["encasement_radius_mm"] * MM
     radius = scene.column_radius or reference_radius(cfg)
     xs = scene.column_x or (col.column_centres(cfg) if radius else [])
-    chain = frozenset(i for _, _, ids in scene.chains for i in ids)
+    chain = frozenset(encasement_ids(scene.chains))
     return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, cfg["dem"]["stress_band_mm"] * MM, xs,
             radius + 2 * rg, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM, chain)
 
@@ -602,29 +607,31 @@ def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
     return rows, positions, rise
 
 
+def disc_materials(scene):
+    """{id: 'sand' | 'aggregate' | 'encasement'} of every disc of the scene (not the plate, not the walls)."""
+    groups = (("sand", scene.sand), ("aggregate", scene.aggregate), ("encasement", encasement_ids(scene.chains)))
+    return {i: name for name, ids in groups for i in ids}
+
+
 def disc_positions(scene):
-    """{id: (x, y)} of every sand, aggregate and encasement disc, m."""
-    ids = list(scene.sand) + list(scene.aggregate) + [i for _, _, chain in scene.chains for i in chain]
-    return {i: (O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) for i in ids}
+    """{id: (x, y)} of every disc of :func:`disc_materials`, m."""
+    return {i: (O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) for i in disc_materials(scene)}
 
 
 def creep_geometry(cfg, scene):
-    """Where the creep test's displacement field is read, mm: plate, column footprints, column head."""
-    y_h, _, xs, half_width, D, _, _ = stress_geometry(cfg, scene)
-    return {"surface_y_mm": cfg["model"]["height_mm"], "column_head_y_mm": y_h / MM,
-            "plate_x_mm": scene.plate_x / MM, "plate_width_mm": D / MM,
+    """Where the creep test's displacement field is read, mm: the surface, the plate, the column
+    footprints (the stress records' own, :func:`stress_geometry`; none in the control)."""
+    _, _, xs, half_width, D, _, _ = stress_geometry(cfg, scene)
+    return {"surface_y_mm": cfg["model"]["height_mm"], "plate_x_mm": scene.plate_x / MM, "plate_width_mm": D / MM,
             "column_x_mm": [x / MM for x in xs] if scene.column_x else [],
-            "column_half_width_mm": half_width / MM if scene.column_x else None,
-            "column_bottom_y_mm": col.column_extent(cfg, cfg["cases"][scene.case])[0] / MM
-            if scene.column_x else None}
+            "column_half_width_mm": half_width / MM if scene.column_x else None}
 
 
 def write_creep_field(out, scene, positions):
     """creep_field.csv: each disc's position before the load and its displacement during the rise
     of the load and during the hold, mm (``positions``: before, at the peak, after the hold)."""
     before, loaded, held = positions
-    kind = dict([(i, "sand") for i in scene.sand] + [(i, "aggregate") for i in scene.aggregate]
-                + [(i, "encasement") for _, _, chain in scene.chains for i in chain])
+    kind = disc_materials(scene)
     path = os.path.join(out, "creep_field.csv")
     with open(path + ".tmp", "w", newline="") as fh:
         w = csv.writer(fh)
