@@ -101,6 +101,16 @@ dem:                         # numerical settings of the YADE model (choices, st
   aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000, 8000]  # searched in order by the step calibration, up to the first converged pair
+  # continuous: each cycle's half-sine in steps_per_cycle steps (the step calibration's count);
+  # staged: the half-sine as force levels, each held until the plate is at rest (README, 'The staged cycle')
+  loading_protocol: continuous
+  staged_loading:
+    levels_per_half_cycle: 4   # m: levels F_peak sin(pi j / 2m), j = 1..2m (the peak is level m, the last is zero)
+    ramp_steps: 1000           # steps from one level to the next (linear in time)
+    window_steps: 1000         # the rest check: the plate moves at most rest_settlement_mm over this many steps ...
+    rest_settlement_mm: 0.001  # ... (either way) ...
+    max_unbalanced_force: 0.01 # ... and YADE's unbalanced force ratio is at most this
+    max_steps_per_level: 64000 # a level not at rest by then ends anyway (counted: stages.csv, run.json)
   step_calibration:          # a count passes when, against twice as many steps, both the peak after
     cycles: 10               #   this many cycles and the settlement accumulated from the peak of
     accumulation_from_cycle: 2  # this cycle to it are within 5 % (3 cycles were not enough: README)

@@ -222,6 +222,10 @@ def cross_field_errors(config, eff):
     cands = eff["dem"]["steps_per_cycle_candidates"]
     if list(cands) != sorted(set(cands)):
         problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
+    st = eff["dem"]["staged_loading"]
+    if st["max_steps_per_level"] < st["window_steps"]:
+        problems.append("config key `dem.staged_loading.max_steps_per_level` = %d: must be at least"
+                        " `dem.staged_loading.window_steps` = %d" % (st["max_steps_per_level"], st["window_steps"]))
     sc = eff["dem"]["step_calibration"]
     if not 1 <= sc["accumulation_from_cycle"] < sc["cycles"]:
         problems.append("config key `dem.step_calibration.accumulation_from_cycle` = %d: must be at least 1 and less"

@@ -4,3 +4,5 @@ HISTORY_COLUMNS = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "pla
                    "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s"]
 FINE_COLUMNS = ["cycle", "step_in_cycle", "phase", "plate_force_N", "settlement_mm"]
 ENCASEMENT_COLUMNS = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
+STAGE_COLUMNS = ["cycle", "level", "phase", "plate_force_N", "settlement_mm", "level_steps", "cycle_steps", "at_rest",
+                 "unbalanced_force"]

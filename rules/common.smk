@@ -54,8 +54,11 @@ DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude
 # fingerprints, and changing one reruns the loading runs only.
 LOADING_RUN_KEYS = {
     "load": ("cycles",),
-    "dem": ("steps_per_cycle", "stress_band_mm", "fine_record_cycles", "vtk", "checkpoint_every_cycles"),
+    "dem": ("steps_per_cycle", "stress_band_mm", "fine_record_cycles", "vtk", "checkpoint_every_cycles",
+            "loading_protocol", "staged_loading"),
 }
+# staged cycles (dem.loading_protocol): the runs need no step calibration (README, 'The staged cycle')
+STAGED = STUDY["dem"]["loading_protocol"] == "staged"
 # What only the step calibration reads (its candidates and criterion): the packing and the builds
 # leave these out too; a change reruns the step calibration and, through steps.json, the runs.
 STEP_CALIBRATION_KEYS = {
@@ -96,6 +99,10 @@ def case_config(case):
     file, and the run, alone.
     """
     data = stage_config(exclude=THEORY_SECTIONS, per_seed=True)
+    if not STAGED:
+        # continuous cycles read none of the staged settings (editing them reruns nothing), and
+        # are what every run did before the protocol could be chosen (their runs stay valid)
+        data["dem"] = {k: v for k, v in data["dem"].items() if k not in ("staged_loading", "loading_protocol")}
     keep = {case}
     if STUDY["cases"][case]["column_radius_mm"] is None and widest_case():
         keep.add(widest_case())

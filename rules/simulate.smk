@@ -99,7 +99,8 @@ rule simulate_case:
     input:
         config=lambda w: CASE_CONFIG[w.case],
         built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
-        steps=f"{RESULTS}/calibration/steps.json",
+        # continuous cycles: the step calibration's count; staged cycles hold each level to rest
+        steps=[] if STAGED else f"{RESULTS}/calibration/steps.json",
         materials=lambda w: calibration_inputs(w.case),
     output:
         history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
@@ -108,6 +109,7 @@ rule simulate_case:
         run=f"{RESULTS}/dem/{{case}}/seed{{seed}}/run.json",
     params:
         out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
+        steps="" if STAGED else f" --steps-file {RESULTS}/calibration/steps.json",
     log:
         f"{RESULTS}/logs/simulate_{{case}}_seed{{seed}}.log",
     benchmark:
@@ -119,6 +121,6 @@ rule simulate_case:
     shell:
         # --resume continues from the last checkpoint if an earlier attempt was interrupted
         "{YADE} -j{threads} yade_scripts/foundation.py --config {input.config} --case {wildcards.case}"
-        " --seed {wildcards.seed} --from-built {input.built} --steps-file {input.steps}"
+        " --seed {wildcards.seed} --from-built {input.built}{params.steps}"
         " --calibration {RESULTS}/calibration --out {params.out}"
         " --resume > {log} 2>&1"

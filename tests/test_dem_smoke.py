@@ -197,3 +197,116 @@ def test_this_yade_has_a_bond_soft_in_compression(tmp_path):
     pulled, pushed = r["rows"]
     assert pulled["force_on_b_x_N"] == pytest.approx(-r["knT"] * pulled["extension_m"], rel=1e-6)
     assert pushed["force_on_b_x_N"] == pytest.approx(-r["knC"] * pushed["extension_m"], rel=1e-6)
+
+
+# ----------------------------------------------------------------------------- staged cycles
+STAGES = ["cycle", "level", "phase", "plate_force_N", "settlement_mm", "level_steps", "cycle_steps", "at_rest",
+          "unbalanced_force"]
+
+
+def staged_config(nominal_config, path, **staged):
+    """nominal_config with dem.loading_protocol = staged and these staged_loading settings."""
+    import yaml
+    cfg = yaml.safe_load(open(nominal_config))
+    cfg["dem"]["loading_protocol"] = "staged"
+    cfg["dem"]["staged_loading"].update(staged)
+    path.write_text(yaml.safe_dump(cfg))
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def built_D(smoke_packing, nominal_config, tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("builtD"))
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--out", out, "--build-only")
+    assert res.returncode == 0, res.stderr[-3000:]
+    return os.path.join(out, "built.yade.gz")
+
+
+# few, short levels: the tests check the protocol, not the physics
+RAMP, WINDOW, MAX_HELD = 200, 200, 600
+
+
+@pytest.fixture(scope="module")
+def staged_run(built_D, nominal_config, tmp_path_factory):
+    d = tmp_path_factory.mktemp("staged")
+    cfg = staged_config(nominal_config, d / "config.yaml", levels_per_half_cycle=2, ramp_steps=RAMP,
+                        window_steps=WINDOW, rest_settlement_mm=1.0, max_unbalanced_force=1.0,
+                        max_steps_per_level=MAX_HELD)
+    out = str(d / "run")
+    res = yade(SCRIPT, "--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
+               "--cycles", "2")
+    assert res.returncode == 0, res.stderr[-4000:]
+    return cfg, out
+
+
+def test_staged_cycles_go_through_the_levels_and_record_each(staged_run):
+    cfg, out = staged_run
+    stages = read_csv(os.path.join(out, "stages.csv"))
+    with open(os.path.join(out, "stages.csv")) as fh:
+        assert fh.readline().strip().split(",") == STAGES
+    assert [(int(r["cycle"]), int(r["level"])) for r in stages] == [(k, j) for k in (1, 2) for j in (1, 2, 3, 4)]
+    peak = 1500.0
+    expected = [peak * 2 ** -0.5, peak, peak * 2 ** -0.5, 0.0]     # F_peak sin(pi j / 4)
+    for r in stages:
+        assert float(r["plate_force_N"]) == pytest.approx(expected[int(r["level"]) - 1], rel=1e-8, abs=1e-9)
+        held = int(r["level_steps"]) - RAMP
+        assert held % WINDOW == 0 and WINDOW <= held <= MAX_HELD
+        if r["at_rest"] == "0":          # only the limit ends a level that is not at rest
+            assert held == MAX_HELD
+    assert any(r["at_rest"] == "1" for r in stages), "the rest criterion never ended a level"
+    hist = read_csv(os.path.join(out, "history.csv"))
+    for k, h in enumerate(hist, start=1):
+        rows = [r for r in stages if int(r["cycle"]) == k]
+        # history.csv reads the peak at rest at the peak level, the residual at the zero level
+        assert h["settlement_peak_mm"] == rows[1]["settlement_mm"]
+        assert h["settlement_residual_mm"] == rows[-1]["settlement_mm"]
+        assert float(h["plate_force_N"]) == pytest.approx(peak)
+        assert int(rows[-1]["cycle_steps"]) == sum(int(r["level_steps"]) for r in rows)
+    run_ = json.load(open(os.path.join(out, "run.json")))
+    assert run_["loading_protocol"] == "staged"
+    assert run_["loading_steps"] == sum(int(r["level_steps"]) for r in stages)
+    assert run_["staged_loading"]["levels_not_at_rest"] == sum(r["at_rest"] == "0" for r in stages)
+    fine = read_csv(os.path.join(out, "fine.csv"))       # the staged cycle's fine record: its levels
+    assert [r["settlement_mm"] for r in fine] == [r["settlement_mm"] for r in stages if r["cycle"] == "1"]
+
+
+def test_a_level_that_does_not_come_to_rest_ends_at_the_limit_and_is_counted(built_D, nominal_config, tmp_path):
+    cfg = staged_config(nominal_config, tmp_path / "config.yaml", levels_per_half_cycle=1, ramp_steps=RAMP,
+                        window_steps=WINDOW, rest_settlement_mm=1e-9, max_unbalanced_force=1e-9,
+                        max_steps_per_level=2 * WINDOW)
+    out = str(tmp_path / "run")
+    res = yade(SCRIPT, "--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
+               "--cycles", "1")
+    assert res.returncode == 0, res.stderr[-3000:]
+    stages = read_csv(os.path.join(out, "stages.csv"))
+    assert [r["at_rest"] for r in stages] == ["0", "0"]
+    assert [int(r["level_steps"]) for r in stages] == [RAMP + 2 * WINDOW] * 2
+    assert json.load(open(os.path.join(out, "run.json")))["staged_loading"]["levels_not_at_rest"] == 2
+    assert "not at rest (max_steps_per_level)" in res.stderr
+
+
+def test_a_staged_run_resumed_matches(staged_run, built_D, tmp_path):
+    cfg, full = staged_run
+    out = str(tmp_path)
+    common = ["--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
+              "--cycles", "2"]
+    res = yade(SCRIPT, *common, "--stop-after-cycle", "1")
+    assert res.returncode == 0, res.stderr[-3000:]
+    res = yade(SCRIPT, *common, "--resume")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "resumed from the checkpoint after cycle 1" in res.stderr
+    a, b = read_csv(os.path.join(full, "stages.csv")), read_csv(os.path.join(out, "stages.csv"))
+    assert [(r["cycle"], r["level"]) for r in b] == [(r["cycle"], r["level"]) for r in a]
+    assert [r["settlement_mm"] for r in b[:4]] == [r["settlement_mm"] for r in a[:4]]     # before: exact
+    ha, hb = read_csv(os.path.join(full, "history.csv")), read_csv(os.path.join(out, "history.csv"))
+    wa, wb = float(ha[1]["settlement_peak_mm"]), float(hb[1]["settlement_peak_mm"])
+    incr = wa - float(ha[0]["settlement_peak_mm"])
+    assert abs(wb - wa) <= 0.1 * abs(incr) + 1e-3, "resumed %.4f vs uninterrupted %.4f mm" % (wb, wa)
+
+
+def test_bare_is_refused_for_staged_cycles(built_D, nominal_config, tmp_path):
+    cfg = staged_config(nominal_config, tmp_path / "config.yaml")
+    res = yade(SCRIPT, "--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--out", str(tmp_path / "run"), "--bare")
+    assert res.returncode == 2 and "--bare" in res.stderr

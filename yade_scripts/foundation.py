@@ -46,6 +46,7 @@ from yade import pack, utils  # noqa: E402
 import column as col  # noqa: E402
 import dem2d  # noqa: E402
 import recorders as rec  # noqa: E402
+from gesc import staged_loading  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
 from gesc.units import KPA, MM  # noqa: E402
@@ -130,6 +131,9 @@ def check_inputs(cfg, args, steps):
         problems.append("--from-built %r: no such file (build it with --build-only)" % args.from_built)
     if args.creep_test is not None and not CREEP_RECORD_EVERY <= args.creep_test <= 10 ** 8:
         problems.append("--creep-test %r: must be in [%d, 1e8] steps" % (args.creep_test, CREEP_RECORD_EVERY))
+    if args.bare and cfg["dem"]["loading_protocol"] == "staged":
+        problems.append("--bare: runs continuous cycles only (the benchmark's baseline), not"
+                        " dem.loading_protocol = staged")
     if problems:
         raise ConfigError(problems)
 
@@ -336,10 +340,14 @@ def sine_table(t0, duration, peak, phase_span):
 
 
 def install_plate_force(scene, times, magnitudes, wrap):
-    """The plate's downward force as a table in time, in C++ (before the integrator)."""
+    """The plate's downward force as a table in time, in C++ (before the integrator).
+
+    Replaces the plate force engine if there is one: there is only ever one plate force.
+    """
     eng = InterpolatingDirectedForceEngine(ids=[scene.plate], times=times, magnitudes=magnitudes,
                                            direction=(0, -1, 0), wrap=wrap, label="plateLoad")
-    O.engines = O.engines[:-1] + [eng] + [O.engines[-1]]
+    others = [e for e in O.engines if e.label != "plateLoad"]
+    O.engines = others[:-1] + [eng] + [others[-1]]
 
 
 def install_load(cfg, scene, steps):
@@ -347,6 +355,66 @@ def install_load(cfg, scene, steps):
     t0 = O.time
     install_plate_force(scene, *sine_table(t0, steps * O.dt, cfg["load"]["peak_load_N"], 1.0), wrap=True)
     scene.load_start_iter, scene.load_start_time = O.iter, t0
+
+
+def start_loading(cfg, scene, steps):
+    """The continuous protocol's force table, or (staged) zero force until the first level."""
+    if staged(cfg):
+        install_plate_force(scene, [O.time], [0.0], wrap=False)
+        scene.load_start_iter, scene.load_start_time = O.iter, O.time
+    else:
+        install_load(cfg, scene, steps)
+
+
+def staged(cfg):
+    """True when the cycles are staged (dem.loading_protocol: staged; gesc/staged_loading.py)."""
+    return cfg["dem"]["loading_protocol"] == "staged"
+
+
+def hold_until_rest(scene, st):
+    """Run check windows at the present force until the plate is at rest (staged cycle).
+
+    Returns (steps held, at rest): at most ``max_steps_per_level``; a level ended by that limit
+    is not at rest and is counted in stages.csv and run.json.
+    """
+    held, w = 0, settlement_mm(scene)
+    while True:
+        O.run(st["window_steps"], True)
+        held += st["window_steps"]
+        w_now = settlement_mm(scene)
+        if staged_loading.at_rest(w_now - w, utils.unbalancedForce(), st["rest_settlement_mm"],
+                                  st["max_unbalanced_force"]):
+            return held, True
+        if held >= st["max_steps_per_level"]:
+            return held, False
+        w = w_now
+
+
+def run_staged_cycle(cfg, scene, geometry, k):
+    """Cycle ``k`` as force levels of the half-sine, each ramped to in ``ramp_steps`` and held to rest.
+
+    Returns (the peak record of history.csv, read at rest at the peak level; one stages.csv row
+    per level; the cycle's steps).
+    """
+    st = cfg["dem"]["staged_loading"]
+    levels = staged_loading.cycle_levels(cfg["load"]["peak_load_N"], st["levels_per_half_cycle"])
+    peak_at = staged_loading.peak_level_index(st["levels_per_half_cycle"])
+    rows, steps, previous, peak = [], 0, 0.0, None
+    for j, force in enumerate(levels):
+        install_plate_force(scene, [O.time, O.time + st["ramp_steps"] * O.dt], [previous, force], wrap=False)
+        O.run(st["ramp_steps"], True)
+        held, rest = hold_until_rest(scene, st)
+        steps += st["ramp_steps"] + held
+        rows.append({"cycle": k, "level": j + 1, "phase": (j + 1) / len(levels), "plate_force_N": applied_force(),
+                     "settlement_mm": settlement_mm(scene), "level_steps": st["ramp_steps"] + held,
+                     "cycle_steps": steps, "at_rest": int(rest), "unbalanced_force": utils.unbalancedForce()})
+        dem2d.log("cycle %d, level %d of %d: %.0f N, settlement %.4f mm, %d steps%s" % (
+            k, j + 1, len(levels), force, rows[-1]["settlement_mm"], rows[-1]["level_steps"],
+            "" if rest else ", not at rest (max_steps_per_level)"))
+        if j == peak_at:
+            peak = peak_record(scene, geometry)
+        previous = force
+    return peak, rows, steps
 
 
 def settlement_mm(scene):
@@ -374,6 +442,9 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             log_.truncate_after_cycle(scene.cycle)
         if scene.cycle == 0:
             enc_log.append(rec.encasement_rows(0, scene.chains))
+        if staged(cfg):
+            stage_log = rec.CsvLog(os.path.join(out, "stages.csv"), rec.STAGE_COLUMNS)
+            stage_log.truncate_after_cycle(scene.cycle)
     t_wall = time.time()
     wall_before = scene.loading_wall_s     # loading time of earlier attempts (resumes)
     first = scene.cycle + 1
@@ -383,7 +454,15 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             O.run(steps, True)
             scene.cycle = k
             continue
-        if k in fine:
+        if staged(cfg):
+            peak, rows, cycle_steps = run_staged_cycle(cfg, scene, geometry, k)
+            stage_log.append(rows)
+            if k in fine:
+                fine_log.append([{"cycle": k, "step_in_cycle": r["cycle_steps"], "phase": r["phase"],
+                                  "plate_force_N": r["plate_force_N"], "settlement_mm": r["settlement_mm"]}
+                                 for r in rows])
+            scene.levels_not_at_rest = getattr(scene, "levels_not_at_rest", 0) + sum(1 - r["at_rest"] for r in rows)
+        elif k in fine:
             rows, done_steps = [], 0
             marks = sorted(set([int(round(steps * j / FINE_CHUNKS)) for j in range(1, FINE_CHUNKS + 1)] + [half]))
             for mark in marks:
@@ -404,9 +483,12 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
         history.append([dict(peak, cycle=k, settlement_residual_mm=settlement_mm(scene), broken_bonds=broken,
                              elapsed_s=elapsed)])
         rate = (O.iter - it0) / max(1e-9, time.time() - t_wall)
-        eta = (n_cycles - k) * steps / max(rate, 1e-9)
-        dem2d.log("cycle %d of %d  settlement %.3f mm  n %.2f  elapsed %.0f s  ETA %.0f s  %.0f steps/s" % (
-            k, n_cycles, peak["settlement_peak_mm"], peak["stress_ratio"], elapsed, eta, rate))
+        per_cycle = (O.iter - it0) / (k - first + 1) if staged(cfg) else steps   # staged: the mean so far
+        eta = (n_cycles - k) * per_cycle / max(rate, 1e-9)
+        dem2d.log("cycle %d of %d  settlement %.3f mm  n %.2f  elapsed %.0f s  ETA %.0f s  %.0f steps/s%s" % (
+            k, n_cycles, peak["settlement_peak_mm"], peak["stress_ratio"], elapsed, eta, rate,
+            "  %d steps in the cycle, %d levels not at rest so far" % (cycle_steps, scene.levels_not_at_rest)
+            if staged(cfg) else ""))
         if k % d["checkpoint_every_cycles"] == 0 or k == n_cycles:
             enc_log.append(rec.encasement_rows(k, scene.chains))
             if d.get("vtk"):
@@ -693,7 +775,7 @@ def main(argv):
     scene = resume(out, cfg) if args.resume else None
     if scene is None:
         # a fresh start: files of an earlier run must not be appended to
-        for f in ("history.csv", "fine.csv", "encasement.csv", "run.json", "checkpoint.yade.gz"):
+        for f in ("history.csv", "fine.csv", "encasement.csv", "stages.csv", "run.json", "checkpoint.yade.gz"):
             if os.path.exists(os.path.join(out, f)):
                 os.remove(os.path.join(out, f))
         if args.from_built:
@@ -719,7 +801,7 @@ def main(argv):
         if args.creep_test:
             write_creep(out, creep_test(cfg, scene, steps // 2, args.creep_test), scene, steps // 2, cfg)
             return
-        install_load(cfg, scene, steps)
+        start_loading(cfg, scene, steps)
     finished = run_cycles(cfg, scene, steps, n_cycles, out, bare=args.bare, stop_after=args.stop_after_cycle)
     if not finished:
         return
@@ -735,7 +817,12 @@ def main(argv):
         "rolling_resistance": _rolling_resistance(cfg),
         "bond_strength_N": col.bond_strengths(cfg)[0], "bond_kn_N_per_m": scene.bond_kn,
         "interactions": len([i for i in O.interactions if i.isReal]),
-        "dt_s": O.dt, "steps_per_cycle": steps, "steps": O.iter, "loading_steps": loading_steps,
+        "dt_s": O.dt, "steps": O.iter, "loading_steps": loading_steps,
+        "loading_protocol": cfg["dem"]["loading_protocol"],
+        # staged: the steps per cycle are the levels' own (stages.csv); this is their mean
+        "steps_per_cycle": loading_steps / n_cycles if staged(cfg) else steps,
+        "staged_loading": dict(cfg["dem"]["staged_loading"], levels_not_at_rest=scene.levels_not_at_rest)
+        if staged(cfg) else None,
         "build_wall_s": scene.build_wall_s, "loading_wall_s": scene.loading_wall_s,
         "steps_per_s": loading_steps / max(scene.loading_wall_s, 1e-9),
         "seconds_per_cycle": scene.loading_wall_s / max(1, n_cycles),

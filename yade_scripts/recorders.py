@@ -4,6 +4,7 @@ Files (all SI inside, mm/N/kPa in the columns, documented in the README):
 - history.csv   one row per cycle
 - fine.csv      step-by-step rows within the cycles of ``dem.fine_record_cycles``
 - encasement.csv every chain particle at cycle 0 (after equilibration) and at snapshot cycles
+- stages.csv    (staged cycles only) one row per force level, at rest
 The Python loops here run a few times per cycle, never per step.
 """
 import csv
@@ -12,7 +13,7 @@ import os
 
 from yade import *  # noqa: F401,F403
 
-from gesc.dem_files import ENCASEMENT_COLUMNS, FINE_COLUMNS, HISTORY_COLUMNS  # noqa: F401
+from gesc.dem_files import ENCASEMENT_COLUMNS, FINE_COLUMNS, HISTORY_COLUMNS, STAGE_COLUMNS  # noqa: F401
 from gesc.units import MM
 
 

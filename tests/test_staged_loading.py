@@ -1,0 +1,58 @@
+"""The staged load cycle's schedule and rest criterion (gesc/staged_loading.py), without YADE."""
+import math
+import os
+
+import pytest
+
+from gesc import staged_loading as sl
+from gesc.config import ConfigError, load_config
+from tests.conftest import REPO
+
+
+def test_levels_sample_the_half_sine_and_end_at_zero():
+    levels = sl.cycle_levels(1500.0, 4)
+    assert len(levels) == 8
+    for j, f in enumerate(levels, start=1):
+        assert f == pytest.approx(1500.0 * math.sin(math.pi * j / 8), abs=1e-9)
+    assert levels[sl.peak_level_index(4)] == 1500.0 and max(levels) == 1500.0
+    assert levels[-1] == 0.0
+    assert sl.cycle_levels(1000.0, 1) == [1000.0, 0.0]
+
+
+def test_levels_refuse_a_count_below_one():
+    with pytest.raises(ValueError, match="levels_per_half_cycle"):
+        sl.cycle_levels(1500.0, 0)
+
+
+def test_at_rest_needs_both_a_still_plate_and_a_small_unbalanced_force():
+    assert sl.at_rest(0.0005, 0.005, 0.001, 0.01)
+    assert sl.at_rest(-0.0005, 0.005, 0.001, 0.01)        # a rebound counts like a settlement
+    assert not sl.at_rest(0.002, 0.005, 0.001, 0.01)
+    assert not sl.at_rest(-0.002, 0.005, 0.001, 0.01)
+    assert not sl.at_rest(0.0005, 0.02, 0.001, 0.01)
+
+
+def _with_dem(tmp_path, **dem):
+    import yaml
+    cfg = yaml.safe_load(open(os.path.join(REPO, "config.yaml")))
+    for k, v in dem.items():
+        if isinstance(v, dict):
+            cfg["dem"][k].update(v)
+        else:
+            cfg["dem"][k] = v
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return str(path)
+
+
+def test_bad_staged_settings_are_refused_by_name(tmp_path):
+    with pytest.raises(ConfigError, match="loading_protocol"):
+        load_config(_with_dem(tmp_path, loading_protocol="stepwise"), "smoke")
+    with pytest.raises(ConfigError, match="levels_per_half_cycle"):
+        load_config(_with_dem(tmp_path, staged_loading={"levels_per_half_cycle": 0}), "smoke")
+    with pytest.raises(ConfigError, match="max_steps_per_level"):
+        load_config(_with_dem(tmp_path, staged_loading={"window_steps": 5000, "max_steps_per_level": 1000}), "smoke")
+
+
+def test_the_default_protocol_is_continuous():
+    assert load_config(None, "quick")["dem"]["loading_protocol"] == "continuous"
