@@ -284,12 +284,46 @@ def validate_config(config, scale=None):
     return eff
 
 
-def load_config(path=None, scale=None, overrides=None):
+def parse_settings(settings):
+    """``KEY=VALUE`` strings (dotted key, YAML value) as a nested dict: ``dem.loading_protocol=staged``."""
+    out, problems = {}, []
+    for item in settings:
+        key, sep, value = item.partition("=")
+        parts = key.strip().split(".")
+        if not sep or not all(parts):
+            problems.append("--set %r: must be KEY=VALUE with a dotted key, e.g. dem.loading_protocol=staged" % item)
+            continue
+        node = out
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                problems.append("--set %r: %s is set twice, once as a value" % (item, part))
+                break
+        else:
+            node[parts[-1]] = yaml.safe_load(value)
+    if problems:
+        raise ConfigError(problems)
+    return out
+
+
+def load_config(path=None, scale=None, overrides=None, settings=()):
     """Read ``path`` (default: the repository's config.yaml), merge ``overrides``, validate.
+
+    ``settings`` (``KEY=VALUE`` strings, :func:`parse_settings`) have the last word: they are
+    merged into the chosen scale's overrides, so a key the scale sets is overridden too. They
+    are validated like the file.
 
     Returns the effective config of ``scale`` (default: the config's own ``scale``).
     """
     raw = read_yaml(path or DEFAULT_CONFIG)
     if overrides:
         raw = deep_merge(raw, overrides)
+    if settings:
+        name = scale or raw.get("scale")
+        scales = dict(raw.get("scales") or {})
+        if name in scales:
+            scales[name] = deep_merge(scales[name] or {}, parse_settings(settings))
+            raw = dict(raw, scales=scales)
+        else:
+            raw = deep_merge(raw, parse_settings(settings))    # validate_config names the bad scale
     return validate_config(raw, scale)

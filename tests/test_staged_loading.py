@@ -56,3 +56,19 @@ def test_bad_staged_settings_are_refused_by_name(tmp_path):
 
 def test_the_default_protocol_is_continuous():
     assert load_config(None, "quick")["dem"]["loading_protocol"] == "continuous"
+
+
+def test_settings_on_the_command_line_have_the_last_word_and_are_validated():
+    cfg = load_config(None, "smoke", settings=["dem.loading_protocol=staged",
+                                               "dem.staged_loading.rest_settlement_mm=0.002",
+                                               "dem.steps_per_cycle=800"])     # a key the scale sets itself
+    assert cfg["dem"]["loading_protocol"] == "staged"
+    assert cfg["dem"]["staged_loading"]["rest_settlement_mm"] == 0.002
+    assert cfg["dem"]["staged_loading"]["levels_per_half_cycle"] == 4        # the rest of the block stays
+    assert cfg["dem"]["steps_per_cycle"] == 800
+    with pytest.raises(ConfigError, match="rest_settlement_mm"):
+        load_config(None, "smoke", settings=["dem.staged_loading.rest_settlement_mm=-1"])
+    with pytest.raises(ConfigError, match="KEY=VALUE"):
+        load_config(None, "smoke", settings=["dem.loading_protocol"])
+    with pytest.raises(ConfigError, match="KEY=VALUE"):
+        load_config(None, "smoke", settings=["dem..x=1"])

@@ -2,7 +2,7 @@
 
     yade -n -x -j1 yade_scripts/foundation.py --case D --scale quick --out results/quick/dem/D/seed1 \
         [--config FILE] [--seed 1] [--packing FILE] [--steps-per-cycle N | --steps-file FILE] \
-        [--cycles N] [--resume] [--bare] [--build-only | --from-built FILE]
+        [--cycles N] [--resume] [--bare] [--build-only | --from-built FILE] [--set KEY=VALUE ...]
     yade-batch yade_scripts/cases.table yade_scripts/foundation.py      (one job per table row)
 
 Stages: load the cached sand packing -> insert the columns (sand removed, encasement chain,
@@ -84,6 +84,9 @@ def parse(argv):
     ap.add_argument("--creep-test", type=int, default=None, metavar="HOLD_STEPS",
                     help="diagnostic: raise the plate load to its peak over a quarter of a cycle, hold it this many"
                          " steps, write --out/creep.csv (settlement against steps) and stop")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a config key for this run (dotted key, YAML value; validated like the file),"
+                         " e.g. --set dem.loading_protocol=staged --set dem.staged_loading.rest_settlement_mm=0.002")
     ap.add_argument("--stop-after-cycle", type=int, default=None, help="exit after this cycle (tests of resume)")
     args = ap.parse_args(argv)
     if os.environ.get("PARAM_TABLE"):        # run by yade-batch: the table row sets the parameters
@@ -751,7 +754,7 @@ def write_json(path, data):
 
 def main(argv):
     args = parse(argv)
-    cfg = load_config(args.config, args.scale)
+    cfg = load_config(args.config, args.scale, settings=args.set)
     steps = steps_per_cycle(cfg, args)
     check_inputs(cfg, args, steps)
     # the contact micro-parameters: from the biaxial calibration (or the config's, as configured)
