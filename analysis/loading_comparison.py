@@ -1,0 +1,116 @@
+"""Runs of one case under different loading settings, side by side: does the answer converge?
+
+    python -m analysis.loading_comparison RUN_DIR ... [--labels L ...] [--from-cycle 1] [--cycles N] [--csv FILE]
+
+For each finished run: the peak settlement per cycle, the settlement accumulated from the peak
+of ``--from-cycle`` to the last peak, the residual settlement, the steps per cycle, and each
+against the run before it in the list (order the runs from the coarsest setting to the finest).
+A staged run's steps per cycle are its levels' (stages.csv), a continuous run's its count.
+This is how the README's "The staged cycle" numbers are made.
+"""
+import argparse
+import os
+import sys
+
+import pandas as pd
+
+from analysis.dem_io import IncompleteRun, read_history, read_run
+
+
+def accumulated_settlement(peaks, from_cycle):
+    """Settlement accumulated from the peak of cycle ``from_cycle`` to the last peak (mm).
+
+    ``peaks`` is the peak settlement of cycles 1, 2, ... (mm). The accumulation is what the
+    cycles add after the first loading, the quantity 1500 cycles are made of.
+    """
+    if not 1 <= from_cycle < len(peaks):
+        raise ValueError("--from-cycle %d: must be at least 1 and less than the %d cycles run" % (
+            from_cycle, len(peaks)))
+    return peaks[-1] - peaks[from_cycle - 1]
+
+
+def relative_change(value, reference):
+    """(value - reference) / reference in per cent, or None where the reference is not positive."""
+    return 100.0 * (value - reference) / reference if reference > 0 else None
+
+
+def cycle_costs(run_dir, run):
+    """Per cycle: (steps, levels not at rest). Staged runs: stages.csv's totals; continuous: the
+    run's count and no levels (None)."""
+    path = os.path.join(run_dir, "stages.csv")
+    if run.get("loading_protocol") == "staged":
+        if not os.path.exists(path):
+            raise IncompleteRun("%s: a staged run without stages.csv" % run_dir)
+        by_cycle = pd.read_csv(path).groupby("cycle")
+        return ([int(v) for v in by_cycle["level_steps"].sum()],
+                [int((g["at_rest"] == 0).sum()) for _, g in by_cycle])
+    return [int(run["steps_per_cycle"])] * int(run["cycles"]), None
+
+
+def compare(run_dirs, labels, from_cycle, cycles=None):
+    """One row per run: peaks, accumulation, changes against the row before.
+
+    Every run must have the same number of cycles, or at least ``cycles`` (its first ``cycles``
+    are compared).
+    """
+    rows = []
+    for run_dir, label in zip(run_dirs, labels):
+        run, hist = read_run(run_dir), read_history(run_dir)
+        if cycles is not None:
+            if len(hist) < cycles:
+                raise ValueError("%s has %d cycles: fewer than --cycles %d" % (run_dir, len(hist), cycles))
+            hist = hist.iloc[:cycles]
+        peaks = [float(v) for v in hist["settlement_peak_mm"]]
+        steps, not_at_rest = cycle_costs(run_dir, run)
+        steps = steps[:len(peaks)]
+        row = {"label": label, "run": run_dir, "protocol": run.get("loading_protocol", "continuous"),
+               "cycles": len(peaks), "first_peak_mm": peaks[0], "last_peak_mm": peaks[-1],
+               "accumulated_mm": accumulated_settlement(peaks, from_cycle),
+               "last_residual_mm": float(hist["settlement_residual_mm"].iloc[-1]),
+               "first_cycle_steps": steps[0], "mean_steps_per_cycle": sum(steps) / len(steps),
+               "levels_not_at_rest": None if not_at_rest is None else sum(not_at_rest[:len(peaks)]),
+               "peaks_mm": peaks}
+        if rows:
+            before = rows[-1]
+            if before["cycles"] != row["cycles"]:
+                raise ValueError("%s has %d cycles, %s %d: compare runs of the same length (or use"
+                                 " --cycles)" % (run_dir, row["cycles"], before["run"], before["cycles"]))
+            for key in ("first_peak_mm", "last_peak_mm", "accumulated_mm"):
+                row[key.replace("_mm", "_change_pct")] = relative_change(row[key], before[key])
+        rows.append(row)
+    return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.loading_comparison", description=__doc__.split("\n")[0])
+    ap.add_argument("runs", nargs="+", help="finished run directories of one case, coarsest setting first")
+    ap.add_argument("--labels", nargs="+", default=None, help="a name for each run (default: the directory)")
+    ap.add_argument("--from-cycle", type=int, default=1, help="accumulation from this cycle's peak (default 1)")
+    ap.add_argument("--cycles", type=int, default=None, help="compare the first this many cycles of each run")
+    ap.add_argument("--csv", default=None, help="write the table here too")
+    a = ap.parse_args(argv)
+    labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
+    if len(labels) != len(a.runs):
+        sys.stderr.write("--labels: %d names for %d runs\n" % (len(labels), len(a.runs)))
+        return 2
+    try:
+        rows = compare(a.runs, labels, a.from_cycle, a.cycles)
+    except (IncompleteRun, ValueError) as err:
+        sys.stderr.write("loading comparison: %s\n" % err)
+        return 2
+    pct = lambda v: "" if v is None else " (%+.1f %%)" % v   # noqa: E731
+    for r in rows:
+        print("%s [%s]: peaks %s mm; accumulated from cycle %d %.3f mm%s; first peak %.3f%s, last %.3f%s;"
+              " residual %.3f mm; steps per cycle %d first, %.0f mean%s" % (
+                  r["label"], r["protocol"], " ".join("%.3f" % p for p in r["peaks_mm"]), a.from_cycle,
+                  r["accumulated_mm"], pct(r.get("accumulated_change_pct")), r["first_peak_mm"],
+                  pct(r.get("first_peak_change_pct")), r["last_peak_mm"], pct(r.get("last_peak_change_pct")),
+                  r["last_residual_mm"], r["first_cycle_steps"], r["mean_steps_per_cycle"],
+                  "" if r["levels_not_at_rest"] is None else ", %d levels not at rest" % r["levels_not_at_rest"]))
+    if a.csv:
+        pd.DataFrame([{k: v for k, v in r.items() if k != "peaks_mm"} for r in rows]).to_csv(a.csv, index=False)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

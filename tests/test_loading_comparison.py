@@ -1,0 +1,65 @@
+"""analysis/loading_comparison.py on synthetic runs: peaks, accumulation, costs, refusals."""
+import json
+
+import pandas as pd
+import pytest
+
+from analysis import loading_comparison as lc
+from gesc.dem_files import HISTORY_COLUMNS, STAGE_COLUMNS
+
+
+def fake_run(path, peaks, protocol="continuous", steps=1000, stages=None):
+    path.mkdir()
+    rows = [{c: 0.0 for c in HISTORY_COLUMNS} for _ in peaks]
+    for k, (r, w) in enumerate(zip(rows, peaks), start=1):
+        r.update(cycle=k, settlement_peak_mm=w, settlement_residual_mm=w - 0.5)
+    pd.DataFrame(rows, columns=HISTORY_COLUMNS).to_csv(path / "history.csv", index=False)
+    run = {"complete": True, "cycles": len(peaks), "steps_per_cycle": steps, "loading_protocol": protocol}
+    (path / "run.json").write_text(json.dumps(run))
+    if stages is not None:
+        pd.DataFrame([dict({c: 0 for c in STAGE_COLUMNS}, cycle=c, level=j, level_steps=s, at_rest=r)
+                      for c, j, s, r in stages], columns=STAGE_COLUMNS).to_csv(path / "stages.csv", index=False)
+    return str(path)
+
+
+def test_accumulation_and_changes_against_the_run_before(tmp_path):
+    a = fake_run(tmp_path / "a", [2.0, 2.2, 2.3])
+    b = fake_run(tmp_path / "b", [2.0, 2.3, 2.5, 9.9], protocol="staged",
+                 stages=[(1, 1, 500, 1), (1, 2, 700, 0), (2, 1, 300, 1), (2, 2, 300, 1), (3, 1, 100, 1),
+                         (3, 2, 100, 1), (4, 1, 100, 0), (4, 2, 100, 0)])
+    rows = lc.compare([a, b], ["a", "b"], from_cycle=1, cycles=3)
+    assert rows[0]["accumulated_mm"] == pytest.approx(0.3)
+    assert rows[1]["accumulated_mm"] == pytest.approx(0.5)
+    assert rows[1]["accumulated_change_pct"] == pytest.approx(100 * 0.2 / 0.3)
+    assert rows[1]["first_peak_change_pct"] == pytest.approx(0.0)
+    assert rows[1]["last_peak_mm"] == 2.5                    # cycle 4 is not compared
+    assert rows[1]["first_cycle_steps"] == 1200 and rows[1]["mean_steps_per_cycle"] == pytest.approx((1200 + 600 + 200) / 3)
+    assert rows[1]["levels_not_at_rest"] == 1                # cycle 4's two are not counted
+    assert rows[0]["levels_not_at_rest"] is None and rows[0]["mean_steps_per_cycle"] == 1000
+    assert lc.accumulated_settlement([1.0, 1.5, 1.7], 2) == pytest.approx(0.2)
+
+
+def test_runs_of_other_lengths_and_unfinished_runs_are_refused(tmp_path):
+    a = fake_run(tmp_path / "a", [2.0, 2.2, 2.3])
+    b = fake_run(tmp_path / "b", [2.0, 2.3])
+    with pytest.raises(ValueError, match="same length"):
+        lc.compare([a, b], ["a", "b"], 1)
+    with pytest.raises(ValueError, match="fewer than --cycles"):
+        lc.compare([a, b], ["a", "b"], 1, cycles=3)
+    with pytest.raises(ValueError, match="--from-cycle"):
+        lc.compare([a], ["a"], 3)
+    (tmp_path / "a" / "run.json").unlink()
+    assert lc.main([a, "--labels", "a"]) == 2
+    c = fake_run(tmp_path / "c", [2.0, 2.2], protocol="staged")     # staged without its stages.csv
+    assert lc.main([c]) == 2
+
+
+def test_the_command_line_writes_the_table(tmp_path, capsys):
+    a = fake_run(tmp_path / "a", [2.0, 2.2, 2.3])
+    b = fake_run(tmp_path / "b", [2.1, 2.4, 2.6])
+    out = tmp_path / "t.csv"
+    assert lc.main([a, b, "--labels", "coarse", "fine", "--csv", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "coarse [continuous]" in text and "(+66.7 %)" in text     # 0.5 against 0.3 mm
+    table = pd.read_csv(out)
+    assert list(table["label"]) == ["coarse", "fine"]
