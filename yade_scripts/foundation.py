@@ -823,9 +823,9 @@ def main(argv):
         "dt_s": O.dt, "steps": O.iter, "loading_steps": loading_steps,
         "loading_protocol": cfg["dem"]["loading_protocol"],
         # staged: the steps per cycle are the levels' own (stages.csv); this is their mean
-        "steps_per_cycle": loading_steps / n_cycles if staged(cfg) else steps,
-        "staged_loading": dict(cfg["dem"]["staged_loading"], levels_not_at_rest=scene.levels_not_at_rest)
-        if staged(cfg) else None,
+        "steps_per_cycle": int(round(loading_steps / n_cycles)) if staged(cfg) else steps,
+        "staged_loading": dict(cfg["dem"]["staged_loading"],
+                               levels_not_at_rest=getattr(scene, "levels_not_at_rest", 0)) if staged(cfg) else None,
         "build_wall_s": scene.build_wall_s, "loading_wall_s": scene.loading_wall_s,
         "steps_per_s": loading_steps / max(scene.loading_wall_s, 1e-9),
         "seconds_per_cycle": scene.loading_wall_s / max(1, n_cycles),
