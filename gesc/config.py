@@ -222,7 +222,10 @@ def cross_field_errors(config, eff):
     cands = eff["dem"]["steps_per_cycle_candidates"]
     if list(cands) != sorted(set(cands)):
         problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
-    st = eff["dem"]["staged_loading"]
+    dem = eff.get("dem") or {}
+    if dem.get("loading_protocol") == "staged" and "staged_loading" not in dem:
+        problems.append("config key `dem.loading_protocol` = 'staged': needs the `dem.staged_loading` block")
+    st = dem.get("staged_loading") or {"max_steps_per_level": 1, "window_steps": 1}
     if st["max_steps_per_level"] < st["window_steps"]:
         problems.append("config key `dem.staged_loading.max_steps_per_level` = %d: must be at least"
                         " `dem.staged_loading.window_steps` = %d" % (st["max_steps_per_level"], st["window_steps"]))
@@ -277,6 +280,10 @@ def validate_config(config, scale=None):
     if scale not in config["scales"]:
         raise ConfigError(["config key `scale` = %r: must be one of %s" % (scale, scale_names(config))])
     eff = effective_config(config, scale)
+    if isinstance(eff.get("dem"), dict):
+        # without the key: continuous cycles, what every run did before the protocol could be
+        # chosen (the workflow's stage configs of continuous runs leave it out: rules/common.smk)
+        eff["dem"].setdefault("loading_protocol", "continuous")
     problems = schema_errors(dict(eff, scales=config["scales"]), optional)
     problems += cross_field_errors(config, eff)
     if problems:

@@ -72,3 +72,16 @@ def test_settings_on_the_command_line_have_the_last_word_and_are_validated():
         load_config(None, "smoke", settings=["dem.loading_protocol"])
     with pytest.raises(ConfigError, match="KEY=VALUE"):
         load_config(None, "smoke", settings=["dem..x=1"])
+
+
+def test_a_config_without_the_protocol_runs_continuous_cycles_and_staged_needs_its_block(tmp_path):
+    import yaml
+    cfg = yaml.safe_load(open(os.path.join(REPO, "config.yaml")))
+    del cfg["dem"]["loading_protocol"], cfg["dem"]["staged_loading"]
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    assert load_config(str(path), "smoke")["dem"]["loading_protocol"] == "continuous"
+    cfg["dem"]["loading_protocol"] = "staged"
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(ConfigError, match="needs the `dem.staged_loading` block"):
+        load_config(str(path), "smoke")
