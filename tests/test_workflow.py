@@ -247,6 +247,29 @@ def test_a_step_calibration_setting_reruns_it_and_the_runs_but_no_build(smoke_st
             fh.write(original)
 
 
+def test_staged_cycles_rerun_the_loading_runs_without_a_step_calibration(smoke_study):
+    # staged cycles hold each force level to rest: the runs read no steps.json, and the builds
+    # do not depend on the protocol (rules/common.smk: STAGED, LOADING_RUN_KEYS)
+    path = os.path.join(smoke_study, "config.yaml")
+    with open(path) as fh:
+        original = fh.read()
+    cfg = yaml.safe_load(original)
+    cfg["dem"]["loading_protocol"] = "staged"
+    steps = os.path.join(smoke_study, "results", "smoke", "calibration", "steps.json")
+    os.rename(steps, steps + ".away")       # a staged study needs none
+    try:
+        with open(path, "w") as fh:
+            yaml.safe_dump(cfg, fh)
+        jobs, out = _dry_run_jobs(smoke_study)
+        assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
+        assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
+        assert "--from-built" in out and "--steps-file" not in out, out[-3000:]   # the runs, without a count
+    finally:
+        with open(path, "w") as fh:
+            fh.write(original)
+        os.rename(steps + ".away", steps)
+
+
 def test_a_material_change_recalibrates_that_material_only(smoke_study):
     # (last: rewriting the config and back leaves newer config files behind, which Snakemake's
     # mtime trigger then takes for changes)

@@ -134,7 +134,7 @@ def check_inputs(cfg, args, steps):
         problems.append("--from-built %r: no such file (build it with --build-only)" % args.from_built)
     if args.creep_test is not None and not CREEP_RECORD_EVERY <= args.creep_test <= 10 ** 8:
         problems.append("--creep-test %r: must be in [%d, 1e8] steps" % (args.creep_test, CREEP_RECORD_EVERY))
-    if args.bare and cfg["dem"]["loading_protocol"] == "staged":
+    if args.bare and staged(cfg):
         problems.append("--bare: runs continuous cycles only (the benchmark's baseline), not"
                         " dem.loading_protocol = staged")
     if problems:
