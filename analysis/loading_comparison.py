@@ -15,23 +15,13 @@ import sys
 import pandas as pd
 
 from analysis.dem_io import IncompleteRun, read_history, read_run
+from gesc.convergence import accumulated_settlement, relative_change
 
 
-def accumulated_settlement(peaks, from_cycle):
-    """Settlement accumulated from the peak of cycle ``from_cycle`` to the last peak (mm).
-
-    ``peaks`` is the peak settlement of cycles 1, 2, ... (mm). The accumulation is what the
-    cycles add after the first loading, the quantity 1500 cycles are made of.
-    """
-    if not 1 <= from_cycle < len(peaks):
-        raise ValueError("--from-cycle %d: must be at least 1 and less than the %d cycles run" % (
-            from_cycle, len(peaks)))
-    return peaks[-1] - peaks[from_cycle - 1]
-
-
-def relative_change(value, reference):
-    """(value - reference) / reference in per cent, or None where the reference is not positive."""
-    return 100.0 * (value - reference) / reference if reference > 0 else None
+def change_pct(value, reference):
+    """:func:`gesc.convergence.relative_change` in per cent (None where it is undefined)."""
+    change = relative_change(value, reference)
+    return None if change is None else 100.0 * change
 
 
 def cycle_costs(run_dir, run):
@@ -76,7 +66,7 @@ def compare(run_dirs, labels, from_cycle, cycles=None):
                 raise ValueError("%s has %d cycles, %s %d: compare runs of the same length (or use"
                                  " --cycles)" % (run_dir, row["cycles"], before["run"], before["cycles"]))
             for key in ("first_peak_mm", "last_peak_mm", "accumulated_mm"):
-                row[key.replace("_mm", "_change_pct")] = relative_change(row[key], before[key])
+                row[key.replace("_mm", "_change_pct")] = change_pct(row[key], before[key])
         rows.append(row)
     return rows
 

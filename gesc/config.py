@@ -222,11 +222,10 @@ def cross_field_errors(config, eff):
     cands = eff["dem"]["steps_per_cycle_candidates"]
     if list(cands) != sorted(set(cands)):
         problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
-    dem = eff.get("dem") or {}
-    if dem.get("loading_protocol") == "staged" and "staged_loading" not in dem:
+    st = eff["dem"].get("staged_loading")     # a continuous run's stage config leaves it out
+    if eff["dem"]["loading_protocol"] == "staged" and st is None:
         problems.append("config key `dem.loading_protocol` = 'staged': needs the `dem.staged_loading` block")
-    st = dem.get("staged_loading") or {"max_steps_per_level": 1, "window_steps": 1}
-    if st["max_steps_per_level"] < st["window_steps"]:
+    if st and st["max_steps_per_level"] < st["window_steps"]:
         problems.append("config key `dem.staged_loading.max_steps_per_level` = %d: must be at least"
                         " `dem.staged_loading.window_steps` = %d" % (st["max_steps_per_level"], st["window_steps"]))
     sc = eff["dem"]["step_calibration"]
@@ -280,15 +279,22 @@ def validate_config(config, scale=None):
     if scale not in config["scales"]:
         raise ConfigError(["config key `scale` = %r: must be one of %s" % (scale, scale_names(config))])
     eff = effective_config(config, scale)
-    if isinstance(eff.get("dem"), dict):
-        # without the key: continuous cycles, what every run did before the protocol could be
-        # chosen (the workflow's stage configs of continuous runs leave it out: rules/common.smk)
-        eff["dem"].setdefault("loading_protocol", "continuous")
     problems = schema_errors(dict(eff, scales=config["scales"]), optional)
     problems += cross_field_errors(config, eff)
     if problems:
         raise ConfigError(problems)
     return eff
+
+
+def _setting_value(text):
+    """A ``--set`` value as YAML reads it, except that ``1e-9`` is a number (YAML 1.1 wants ``1.0e-9``)."""
+    value = yaml.safe_load(text)
+    if isinstance(value, str):
+        try:
+            return float(value)
+        except ValueError:
+            pass
+    return value
 
 
 def parse_settings(settings):
@@ -307,7 +313,7 @@ def parse_settings(settings):
                 problems.append("--set %r: %s is set twice, once as a value" % (item, part))
                 break
         else:
-            node[parts[-1]] = yaml.safe_load(value)
+            node[parts[-1]] = _setting_value(value)
     if problems:
         raise ConfigError(problems)
     return out
@@ -325,12 +331,7 @@ def load_config(path=None, scale=None, overrides=None, settings=()):
     raw = read_yaml(path or DEFAULT_CONFIG)
     if overrides:
         raw = deep_merge(raw, overrides)
-    if settings:
-        name = scale or raw.get("scale")
-        scales = dict(raw.get("scales") or {})
-        if name in scales:
-            scales[name] = deep_merge(scales[name] or {}, parse_settings(settings))
-            raw = dict(raw, scales=scales)
-        else:
-            raw = deep_merge(raw, parse_settings(settings))    # validate_config names the bad scale
+    scales, name = raw.get("scales") or {}, scale or raw.get("scale")
+    if settings and name in scales:          # (an unknown scale: validate_config names it)
+        raw = dict(raw, scales=dict(scales, **{name: deep_merge(scales[name] or {}, parse_settings(settings))}))
     return validate_config(raw, scale)

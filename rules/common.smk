@@ -92,17 +92,16 @@ def widest_case():
 
 
 def case_config(case):
-    """The DEM config of one case: every DEM section, but of `cases` only what this run reads.
+    """The DEM config of one case: every DEM section, but of `cases` (and of the staged
+    settings) only what this run reads.
 
     A foundation run reads its own case, and the control case also the widest column (its
     stresses are measured in that footprint). So adding or editing another case leaves this
     file, and the run, alone.
     """
     data = stage_config(exclude=THEORY_SECTIONS, per_seed=True)
-    if not STAGED:
-        # continuous cycles read none of the staged settings (editing them reruns nothing), and
-        # are what every run did before the protocol could be chosen (their runs stay valid)
-        data["dem"] = {k: v for k, v in data["dem"].items() if k not in ("staged_loading", "loading_protocol")}
+    if not STAGED:      # continuous cycles read none of the staged settings: editing them reruns no run
+        data["dem"] = {k: v for k, v in data["dem"].items() if k != "staged_loading"}
     keep = {case}
     if STUDY["cases"][case]["column_radius_mm"] is None and widest_case():
         keep.add(widest_case())

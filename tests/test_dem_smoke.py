@@ -204,14 +204,13 @@ STAGES = ["cycle", "level", "phase", "plate_force_N", "settlement_mm", "level_st
           "unbalanced_force"]
 
 
-def staged_config(nominal_config, path, **staged):
-    """nominal_config with dem.loading_protocol = staged and these staged_loading settings."""
-    import yaml
-    cfg = yaml.safe_load(open(nominal_config))
-    cfg["dem"]["loading_protocol"] = "staged"
-    cfg["dem"]["staged_loading"].update(staged)
-    path.write_text(yaml.safe_dump(cfg))
-    return str(path)
+def staged(**settings):
+    """--set arguments for staged cycles with these dem.staged_loading settings (the command line's
+    own override, validated like the file)."""
+    args = ["--set", "dem.loading_protocol=staged"]
+    for key, value in settings.items():
+        args += ["--set", "dem.staged_loading.%s=%r" % (key, value)]
+    return args
 
 
 @pytest.fixture(scope="module")
@@ -229,19 +228,18 @@ RAMP, WINDOW, MAX_HELD = 200, 200, 600
 
 @pytest.fixture(scope="module")
 def staged_run(built_D, nominal_config, tmp_path_factory):
-    d = tmp_path_factory.mktemp("staged")
-    cfg = staged_config(nominal_config, d / "config.yaml", levels_per_half_cycle=2, ramp_steps=RAMP,
-                        window_steps=WINDOW, rest_settlement_mm=1.0, max_unbalanced_force=1.0,
-                        max_steps_per_level=MAX_HELD)
-    out = str(d / "run")
-    res = yade(SCRIPT, "--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
+    args = ["--config", nominal_config] + staged(levels_per_half_cycle=2, ramp_steps=RAMP, window_steps=WINDOW,
+                                                 rest_settlement_mm=1.0, max_unbalanced_force=1.0,
+                                                 max_steps_per_level=MAX_HELD)
+    out = str(tmp_path_factory.mktemp("staged"))
+    res = yade(SCRIPT, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
                "--cycles", "2")
     assert res.returncode == 0, res.stderr[-4000:]
-    return cfg, out
+    return args, out
 
 
 def test_staged_cycles_go_through_the_levels_and_record_each(staged_run):
-    cfg, out = staged_run
+    _, out = staged_run
     stages = read_csv(os.path.join(out, "stages.csv"))
     with open(os.path.join(out, "stages.csv")) as fh:
         assert fh.readline().strip().split(",") == STAGES
@@ -272,12 +270,11 @@ def test_staged_cycles_go_through_the_levels_and_record_each(staged_run):
 
 
 def test_a_level_that_does_not_come_to_rest_ends_at_the_limit_and_is_counted(built_D, nominal_config, tmp_path):
-    cfg = staged_config(nominal_config, tmp_path / "config.yaml", levels_per_half_cycle=1, ramp_steps=RAMP,
-                        window_steps=WINDOW, rest_settlement_mm=1e-9, max_unbalanced_force=1e-9,
-                        max_steps_per_level=2 * WINDOW)
+    args = staged(levels_per_half_cycle=1, ramp_steps=RAMP, window_steps=WINDOW, rest_settlement_mm=1e-9,
+                  max_unbalanced_force=1e-9, max_steps_per_level=2 * WINDOW)
     out = str(tmp_path / "run")
-    res = yade(SCRIPT, "--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
-               "--cycles", "1")
+    res = yade(SCRIPT, "--config", nominal_config, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--out", out, "--cycles", "1")
     assert res.returncode == 0, res.stderr[-3000:]
     stages = read_csv(os.path.join(out, "stages.csv"))
     assert [r["at_rest"] for r in stages] == ["0", "0"]
@@ -287,10 +284,9 @@ def test_a_level_that_does_not_come_to_rest_ends_at_the_limit_and_is_counted(bui
 
 
 def test_a_staged_run_resumed_matches(staged_run, built_D, tmp_path):
-    cfg, full = staged_run
+    args, full = staged_run
     out = str(tmp_path)
-    common = ["--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
-              "--cycles", "2"]
+    common = args + ["--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out, "--cycles", "2"]
     res = yade(SCRIPT, *common, "--stop-after-cycle", "1")
     assert res.returncode == 0, res.stderr[-3000:]
     res = yade(SCRIPT, *common, "--resume")
@@ -305,8 +301,11 @@ def test_a_staged_run_resumed_matches(staged_run, built_D, tmp_path):
     assert abs(wb - wa) <= 0.1 * abs(incr) + 1e-3, "resumed %.4f vs uninterrupted %.4f mm" % (wb, wa)
 
 
-def test_bare_is_refused_for_staged_cycles(built_D, nominal_config, tmp_path):
-    cfg = staged_config(nominal_config, tmp_path / "config.yaml")
-    res = yade(SCRIPT, "--config", cfg, "--scale", "smoke", "--case", "D", "--from-built", built_D,
-               "--out", str(tmp_path / "run"), "--bare")
+def test_bare_and_a_bad_setting_are_refused_for_staged_cycles(built_D, nominal_config, tmp_path):
+    res = yade(SCRIPT, "--config", nominal_config, *staged(), "--scale", "smoke", "--case", "D", "--from-built",
+               built_D, "--out", str(tmp_path / "run"), "--bare")
     assert res.returncode == 2 and "--bare" in res.stderr
+    # and a bad --set is refused by name before anything runs
+    res = yade(SCRIPT, "--config", nominal_config, *staged(window_steps=0), "--scale", "smoke", "--case", "D",
+               "--from-built", built_D, "--out", str(tmp_path / "run2"))
+    assert res.returncode == 2 and "window_steps" in res.stderr and not os.path.exists(tmp_path / "run2")

@@ -36,7 +36,8 @@ def test_accumulation_and_changes_against_the_run_before(tmp_path):
     assert rows[1]["first_cycle_steps"] == 1200 and rows[1]["mean_steps_per_cycle"] == pytest.approx((1200 + 600 + 200) / 3)
     assert rows[1]["levels_not_at_rest"] == 1                # cycle 4's two are not counted
     assert rows[0]["levels_not_at_rest"] is None and rows[0]["mean_steps_per_cycle"] == 1000
-    assert lc.accumulated_settlement([1.0, 1.5, 1.7], 2) == pytest.approx(0.2)
+    assert lc.accumulated_settlement([1.0, 1.5, 1.7], 2) == pytest.approx(0.2)     # gesc.convergence's
+    assert lc.change_pct(1.0, 0.0) is None
 
 
 def test_runs_of_other_lengths_and_unfinished_runs_are_refused(tmp_path):
@@ -46,7 +47,7 @@ def test_runs_of_other_lengths_and_unfinished_runs_are_refused(tmp_path):
         lc.compare([a, b], ["a", "b"], 1)
     with pytest.raises(ValueError, match="fewer than --cycles"):
         lc.compare([a, b], ["a", "b"], 1, cycles=3)
-    with pytest.raises(ValueError, match="--from-cycle"):
+    with pytest.raises(ValueError, match="from_cycle"):
         lc.compare([a], ["a"], 3)
     (tmp_path / "a" / "run.json").unlink()
     assert lc.main([a, "--labels", "a"]) == 2

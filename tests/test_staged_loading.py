@@ -68,20 +68,29 @@ def test_settings_on_the_command_line_have_the_last_word_and_are_validated():
     assert cfg["dem"]["steps_per_cycle"] == 800
     with pytest.raises(ConfigError, match="rest_settlement_mm"):
         load_config(None, "smoke", settings=["dem.staged_loading.rest_settlement_mm=-1"])
+    # 1e-9 is a number on the command line (plain YAML 1.1 would read a string); words stay words
+    assert load_config(None, "smoke", settings=["dem.staged_loading.rest_settlement_mm=1e-9"])[
+        "dem"]["staged_loading"]["rest_settlement_mm"] == 1e-9
+    with pytest.raises(ConfigError, match="loading_protocol"):
+        load_config(None, "smoke", settings=["dem.loading_protocol=fast"])
     with pytest.raises(ConfigError, match="KEY=VALUE"):
         load_config(None, "smoke", settings=["dem.loading_protocol"])
     with pytest.raises(ConfigError, match="KEY=VALUE"):
         load_config(None, "smoke", settings=["dem..x=1"])
 
 
-def test_a_config_without_the_protocol_runs_continuous_cycles_and_staged_needs_its_block(tmp_path):
+def test_the_protocol_is_required_and_staged_needs_its_block(tmp_path):
     import yaml
     cfg = yaml.safe_load(open(os.path.join(REPO, "config.yaml")))
-    del cfg["dem"]["loading_protocol"], cfg["dem"]["staged_loading"]
+    del cfg["dem"]["staged_loading"]
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(cfg))
-    assert load_config(str(path), "smoke")["dem"]["loading_protocol"] == "continuous"
+    assert load_config(str(path), "smoke")["dem"]["loading_protocol"] == "continuous"   # continuous: not needed
     cfg["dem"]["loading_protocol"] = "staged"
     path.write_text(yaml.safe_dump(cfg))
     with pytest.raises(ConfigError, match="needs the `dem.staged_loading` block"):
+        load_config(str(path), "smoke")
+    del cfg["dem"]["loading_protocol"]
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(ConfigError, match="loading_protocol"):
         load_config(str(path), "smoke")

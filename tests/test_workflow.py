@@ -1,5 +1,6 @@
 """The real workflow at the smoke scale, end to end (YADE included), and what reruns when."""
 import csv
+import contextlib
 import os
 import re
 import shutil
@@ -146,6 +147,23 @@ def _dry_run_jobs(work, extra=()):
     return set(re.findall(r"^(\w+)\s+\d+\s*$", out, flags=re.M)) - {"total"}, out
 
 
+@contextlib.contextmanager
+def edited_config(work, edit):
+    """The study's config.yaml with ``edit(cfg)`` applied, restored afterwards (the dry-run tests)."""
+    path = os.path.join(work, "config.yaml")
+    with open(path) as fh:
+        original = fh.read()
+    cfg = yaml.safe_load(original)
+    edit(cfg)
+    try:
+        with open(path, "w") as fh:
+            yaml.safe_dump(cfg, fh)
+        yield
+    finally:
+        with open(path, "w") as fh:
+            fh.write(original)
+
+
 def test_nothing_to_do_after_the_study(smoke_study):
     jobs, out = _dry_run_jobs(smoke_study)
     assert not jobs, "an up-to-date study wants to rerun: %s" % jobs
@@ -165,14 +183,9 @@ def test_theory_change_reruns_no_dem_job(smoke_study):
 
 
 def test_a_new_case_runs_alone(smoke_study):
-    path = os.path.join(smoke_study, "config.yaml")
-    with open(path) as fh:
-        original = fh.read()
-    cfg = yaml.safe_load(original)
-    cfg["cases"]["G"] = {"column_radius_mm": 10.0, "column_length_mm": 150.0}
-    try:
-        with open(path, "w") as fh:
-            yaml.safe_dump(cfg, fh)
+    def edit(cfg):
+        cfg["cases"]["G"] = {"column_radius_mm": 10.0, "column_length_mm": 150.0}
+    with edited_config(smoke_study, edit):
         _, out = _dry_run_jobs(smoke_study)
         blocks = out.split("\nrule ")
         dem_jobs = {"build_case": set(), "simulate_case": set()}
@@ -182,20 +195,12 @@ def test_a_new_case_runs_alone(smoke_study):
                 dem_jobs[rule] |= set(re.findall(r"case=(\w+)", b))
             assert rule not in ("packing", "calibrate_steps_per_cycle", "calibrate_material"), out[-3000:]
         assert dem_jobs == {"build_case": {"G"}, "simulate_case": {"G"}}, out[-3000:]
-    finally:
-        with open(path, "w") as fh:
-            fh.write(original)
 
 
 def test_a_new_seed_runs_alone(smoke_study):
-    path = os.path.join(smoke_study, "config.yaml")
-    with open(path) as fh:
-        original = fh.read()
-    cfg = yaml.safe_load(original)
-    cfg["seeds"] = [1, 2]
-    try:
-        with open(path, "w") as fh:
-            yaml.safe_dump(cfg, fh)
+    def edit(cfg):
+        cfg["seeds"] = [1, 2]
+    with edited_config(smoke_study, edit):
         _, out = _dry_run_jobs(smoke_study)
         seeds = {}
         for b in out.split("\nrule ")[1:]:
@@ -204,89 +209,66 @@ def test_a_new_seed_runs_alone(smoke_study):
                 seeds.setdefault(rule, set()).update(re.findall(r"seed=(\d+)", b))
             assert rule not in ("calibrate_steps_per_cycle", "calibrate_material"), out[-3000:]
         assert seeds == {r: {"2"} for r in ("packing", "build_case", "simulate_case", "case_summary")}, seeds
-    finally:
-        with open(path, "w") as fh:
-            fh.write(original)
 
 
 def test_a_loading_run_setting_reruns_the_loading_runs_only(smoke_study):
     # the band of the column-head stresses is read by the loading runs, not by the packing, the
     # builds or the step calibration (rules/common.smk: LOADING_RUN_KEYS)
-    path = os.path.join(smoke_study, "config.yaml")
-    with open(path) as fh:
-        original = fh.read()
-    cfg = yaml.safe_load(original)
-    cfg["dem"]["stress_band_mm"] = 20.0
-    try:
-        with open(path, "w") as fh:
-            yaml.safe_dump(cfg, fh)
+    def edit(cfg):
+        cfg["dem"]["stress_band_mm"] = 20.0
+    with edited_config(smoke_study, edit):
         jobs, out = _dry_run_jobs(smoke_study)
         assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
         assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
-    finally:
-        with open(path, "w") as fh:
-            fh.write(original)
+
+
+def test_a_staged_setting_reruns_no_continuous_run(smoke_study):
+    # continuous runs read none of dem.staged_loading: their configs leave it out (rules/common.smk)
+    def edit(cfg):
+        cfg["dem"]["staged_loading"]["rest_settlement_mm"] = 0.5
+    with edited_config(smoke_study, edit):
+        jobs, out = _dry_run_jobs(smoke_study)
+        assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "simulate_case", "case_summary",
+                           "calibrate_material"}, jobs
 
 
 def test_a_step_calibration_setting_reruns_it_and_the_runs_but_no_build(smoke_study):
     # the candidates and the criterion of the step calibration are read by it alone; its
     # steps.json feeds every loading run (rules/common.smk: STEP_CALIBRATION_KEYS)
-    path = os.path.join(smoke_study, "config.yaml")
-    with open(path) as fh:
-        original = fh.read()
-    cfg = yaml.safe_load(original)
-    cfg["scales"]["smoke"]["dem"]["step_calibration"]["cycles"] += 1
-    try:
-        with open(path, "w") as fh:
-            yaml.safe_dump(cfg, fh)
+    def edit(cfg):
+        cfg["scales"]["smoke"]["dem"]["step_calibration"]["cycles"] += 1
+    with edited_config(smoke_study, edit):
         jobs, out = _dry_run_jobs(smoke_study)
         assert {"calibrate_steps_per_cycle", "simulate_case", "case_summary"} <= jobs, out[-3000:]
         assert not jobs & {"packing", "build_case", "calibrate_material"}, jobs
-    finally:
-        with open(path, "w") as fh:
-            fh.write(original)
 
 
 def test_staged_cycles_rerun_the_loading_runs_without_a_step_calibration(smoke_study):
     # staged cycles hold each force level to rest: the runs read no steps.json, and the builds
     # do not depend on the protocol (rules/common.smk: STAGED, LOADING_RUN_KEYS)
-    path = os.path.join(smoke_study, "config.yaml")
-    with open(path) as fh:
-        original = fh.read()
-    cfg = yaml.safe_load(original)
-    cfg["dem"]["loading_protocol"] = "staged"
+    def edit(cfg):
+        cfg["dem"]["loading_protocol"] = "staged"
     steps = os.path.join(smoke_study, "results", "smoke", "calibration", "steps.json")
     os.rename(steps, steps + ".away")       # a staged study needs none
     try:
-        with open(path, "w") as fh:
-            yaml.safe_dump(cfg, fh)
-        jobs, out = _dry_run_jobs(smoke_study)
-        assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
-        assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
-        assert "--from-built" in out and "--steps-file" not in out, out[-3000:]   # the runs, without a count
+        with edited_config(smoke_study, edit):
+            jobs, out = _dry_run_jobs(smoke_study)
+            assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
+            assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
+            assert "--from-built" in out and "--steps-file" not in out, out[-3000:]   # the runs, without a count
     finally:
-        with open(path, "w") as fh:
-            fh.write(original)
         os.rename(steps + ".away", steps)
 
 
 def test_a_material_change_recalibrates_that_material_only(smoke_study):
     # (last: rewriting the config and back leaves newer config files behind, which Snakemake's
     # mtime trigger then takes for changes)
-    path = os.path.join(smoke_study, "config.yaml")
-    with open(path) as fh:
-        original = fh.read()
-    cfg = yaml.safe_load(original)
-    cfg["materials"]["aggregate"]["youngs_modulus_MPa"] = 25.0
-    try:
-        with open(path, "w") as fh:
-            yaml.safe_dump(cfg, fh)
+    def edit(cfg):
+        cfg["materials"]["aggregate"]["youngs_modulus_MPa"] = 25.0
+    with edited_config(smoke_study, edit):
         _, out = _dry_run_jobs(smoke_study)
         recalibrated = set(re.findall(r"calibration/(\w+)\.json", " ".join(
             line for line in out.splitlines() if line.strip().startswith("output:"))))
         assert "aggregate" in recalibrated, out[-3000:]
         assert "sand" not in recalibrated, out[-3000:]
-    finally:
-        with open(path, "w") as fh:
-            fh.write(original)
 

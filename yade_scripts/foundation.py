@@ -49,6 +49,7 @@ import recorders as rec  # noqa: E402
 from gesc import staged_loading  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
+from gesc.convergence import accumulated_settlement, relative_change  # noqa: E402
 from gesc.units import KPA, MM  # noqa: E402
 
 FORCE_TABLE_POINTS = 64
@@ -626,7 +627,7 @@ def calibrate_steps(cfg, scene):
                       " %.0f steps/s" % (steps, k + 1, n_cycles, peaks[-1], wall,
                                          wall * (n_cycles - k - 1) / (k + 1), (k + 1) * steps / wall))
         results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s),
-                          "accumulated_mm": peaks[-1] - peaks[k0 - 1], "peaks_mm": peaks}
+                          "accumulated_mm": accumulated_settlement(peaks, k0), "peaks_mm": peaks}
         half = results.get(steps // 2) if steps % 2 == 0 else None
         change = None
         if half:
@@ -649,11 +650,6 @@ def calibrate_steps(cfg, scene):
                          " to it both within %g %% of the count twice as large" % (n_cycles, k0, 100 * CALIBRATION_TOLERANCE),
             "cycles": n_cycles, "accumulation_from_cycle": k0, "case": scene.case,
             "results": {str(k): v for k, v in results.items()}, "dt_s": O.dt}
-
-
-def relative_change(value, reference):
-    """(value - reference) / reference, or None where the reference is not positive."""
-    return (value - reference) / reference if reference > 0 else None
 
 
 def percent(change):
