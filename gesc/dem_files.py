@@ -5,4 +5,4 @@ HISTORY_COLUMNS = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "pla
 FINE_COLUMNS = ["cycle", "step_in_cycle", "phase", "plate_force_N", "settlement_mm"]
 ENCASEMENT_COLUMNS = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
 STAGE_COLUMNS = ["cycle", "level", "phase", "plate_force_N", "settlement_mm", "level_steps", "cycle_steps", "at_rest",
-                 "unbalanced_force"]
+                 "unbalanced_force", "rest_tolerance_mm"]

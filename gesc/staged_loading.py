@@ -8,6 +8,11 @@ half-sine in ``ramp_steps`` and stays there until the plate is at rest, as PFC u
 ``solve`` to an equilibrium ratio at each increment. What remains is the dependence on the
 levels and on the rest tolerance, which the study measures (README, "The staged cycle").
 
+The tolerance is absolute (``rest_settlement_mm`` per check window) or, with ``rest_fraction``
+set, relative to each level's own settlement: an absolute tolerance lets a small level (many
+levels per half-cycle, or the levels near the peak) stop while a larger share of its own
+relaxation is still to come than a large level, so the answer depends on the level count.
+
 Pure Python (no YADE): the YADE script runs the levels, the tests check the schedule and the
 criterion.
 """
@@ -35,8 +40,20 @@ def peak_level_index(levels_per_half_cycle):
     return int(levels_per_half_cycle) - 1
 
 
-def at_rest(settlement_change_mm, unbalanced_force, rest_settlement_mm, max_unbalanced_force):
-    """True when the plate moved at most ``rest_settlement_mm`` over the last check window (either
-    way: settling under a rising load, rebounding under a falling one) and YADE's unbalanced force
-    ratio is at most ``max_unbalanced_force``."""
-    return abs(settlement_change_mm) <= rest_settlement_mm and unbalanced_force <= max_unbalanced_force
+def rest_tolerance_mm(level_settlement_mm, rest_settlement_mm, rest_fraction):
+    """The plate movement (mm) allowed over one check window for a level to count as at rest.
+
+    ``level_settlement_mm``: the plate's movement since the level began (its ramp included),
+    either way. With ``rest_fraction`` = 0 the tolerance is the absolute ``rest_settlement_mm``;
+    with ``rest_fraction`` > 0 it is ``rest_fraction`` times the level's own settlement so far,
+    and ``rest_settlement_mm`` is its floor (a level that hardly moves the plate, such as the
+    first step down from the peak, would otherwise wait for a movement below the noise).
+    """
+    return max(rest_settlement_mm, rest_fraction * abs(level_settlement_mm))
+
+
+def at_rest(settlement_change_mm, unbalanced_force, tolerance_mm, max_unbalanced_force):
+    """True when the plate moved at most ``tolerance_mm`` (:func:`rest_tolerance_mm`) over the last
+    check window (either way: settling under a rising load, rebounding under a falling one) and
+    YADE's unbalanced force ratio is at most ``max_unbalanced_force``."""
+    return abs(settlement_change_mm) <= tolerance_mm and unbalanced_force <= max_unbalanced_force

@@ -24,7 +24,7 @@ properties:
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm]}]}
   dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
        {properties: {step_calibration: {required: [cycles, accumulation_from_cycle]},
-                     staged_loading: {required: [levels_per_half_cycle, ramp_steps, window_steps, rest_settlement_mm, max_unbalanced_force, max_steps_per_level]}}}]}
+                     staged_loading: {required: [levels_per_half_cycle, ramp_steps, window_steps, rest_settlement_mm, rest_fraction, max_unbalanced_force, max_steps_per_level]}}}]}
   theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}]}
   cases:
     type: object
@@ -171,6 +171,7 @@ $defs:
           ramp_steps: {type: integer, minimum: 1, maximum: 1000000}
           window_steps: {type: integer, minimum: 10, maximum: 1000000}
           rest_settlement_mm: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+          rest_fraction: {type: number, minimum: 0, maximum: 0.5, description: "0: the absolute tolerance rest_settlement_mm; > 0: this fraction of the level's own settlement, rest_settlement_mm its floor"}
           max_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1.0}
           max_steps_per_level: {type: integer, minimum: 10, maximum: 100000000, description: "at least window_steps"}
       step_calibration:

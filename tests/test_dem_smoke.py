@@ -201,7 +201,7 @@ def test_this_yade_has_a_bond_soft_in_compression(tmp_path):
 
 # ----------------------------------------------------------------------------- staged cycles
 STAGES = ["cycle", "level", "phase", "plate_force_N", "settlement_mm", "level_steps", "cycle_steps", "at_rest",
-          "unbalanced_force"]
+          "unbalanced_force", "rest_tolerance_mm"]
 
 
 def staged(**settings):
@@ -281,6 +281,23 @@ def test_a_level_that_does_not_come_to_rest_ends_at_the_limit_and_is_counted(bui
     assert [int(r["level_steps"]) for r in stages] == [RAMP + 2 * WINDOW] * 2
     assert json.load(open(os.path.join(out, "run.json")))["staged_loading"]["levels_not_at_rest"] == 2
     assert "not at rest (max_steps_per_level)" in res.stderr
+
+
+def test_a_relative_rest_tolerance_is_a_fraction_of_each_levels_own_settlement(built_D, nominal_config, tmp_path):
+    fraction, floor = 0.05, 1e-6
+    args = staged(levels_per_half_cycle=2, ramp_steps=RAMP, window_steps=WINDOW, rest_settlement_mm=floor,
+                  rest_fraction=fraction, max_unbalanced_force=1.0, max_steps_per_level=MAX_HELD)
+    out = str(tmp_path / "run")
+    res = yade(SCRIPT, "--config", nominal_config, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--out", out, "--cycles", "1")
+    assert res.returncode == 0, res.stderr[-3000:]
+    stages = read_csv(os.path.join(out, "stages.csv"))
+    assert len(stages) == 4
+    for before, r in zip(stages, stages[1:]):        # a level begins where the one before it came to rest
+        own = float(r["settlement_mm"]) - float(before["settlement_mm"])
+        assert float(r["rest_tolerance_mm"]) == pytest.approx(max(floor, fraction * abs(own)), rel=1e-6)
+    assert max(float(r["rest_tolerance_mm"]) for r in stages) > 10 * floor, "the fraction never set the tolerance"
+    assert json.load(open(os.path.join(out, "run.json")))["staged_loading"]["rest_fraction"] == fraction
 
 
 def test_a_staged_run_resumed_matches(staged_run, built_D, tmp_path):

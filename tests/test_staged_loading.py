@@ -32,6 +32,15 @@ def test_at_rest_needs_both_a_still_plate_and_a_small_unbalanced_force():
     assert not sl.at_rest(0.0005, 0.02, 0.001, 0.01)
 
 
+def test_the_rest_tolerance_is_absolute_or_a_fraction_of_the_levels_own_settlement_with_a_floor():
+    assert sl.rest_tolerance_mm(0.5, 0.001, 0.0) == 0.001              # absolute: the level size does not count
+    assert sl.rest_tolerance_mm(0.5, 0.0001, 0.01) == pytest.approx(0.005)
+    assert sl.rest_tolerance_mm(-0.2, 0.0001, 0.01) == pytest.approx(0.002)     # a rebound's own size
+    assert sl.rest_tolerance_mm(0.001, 0.0001, 0.01) == 0.0001         # a level that hardly moves: the floor
+    # the point of it: a level half the size gets half the tolerance
+    assert sl.rest_tolerance_mm(0.1, 1e-6, 0.01) == pytest.approx(sl.rest_tolerance_mm(0.2, 1e-6, 0.01) / 2)
+
+
 def _with_dem(tmp_path, **dem):
     import yaml
     cfg = yaml.safe_load(open(os.path.join(REPO, "config.yaml")))
@@ -50,6 +59,8 @@ def test_bad_staged_settings_are_refused_by_name(tmp_path):
         load_config(_with_dem(tmp_path, loading_protocol="stepwise"), "smoke")
     with pytest.raises(ConfigError, match="levels_per_half_cycle"):
         load_config(_with_dem(tmp_path, staged_loading={"levels_per_half_cycle": 0}), "smoke")
+    with pytest.raises(ConfigError, match="rest_fraction"):
+        load_config(_with_dem(tmp_path, staged_loading={"rest_fraction": 0.9}), "smoke")
     with pytest.raises(ConfigError, match="max_steps_per_level"):
         load_config(_with_dem(tmp_path, staged_loading={"window_steps": 5000, "max_steps_per_level": 1000}), "smoke")
 

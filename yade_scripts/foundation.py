@@ -375,22 +375,25 @@ def staged(cfg):
     return cfg["dem"]["loading_protocol"] == "staged"
 
 
-def hold_until_rest(scene, st):
+def hold_until_rest(scene, st, level_start_mm):
     """Run check windows at the present force until the plate is at rest (staged cycle).
 
-    Returns (steps held, at rest): at most ``max_steps_per_level``; a level ended by that limit
-    is not at rest and is counted in stages.csv and run.json.
+    ``level_start_mm``: the settlement when the level began (before its ramp), for a tolerance
+    relative to the level's own settlement (``rest_fraction``). Returns (steps held, at rest,
+    the tolerance of the last window, mm): at most ``max_steps_per_level``; a level ended by
+    that limit is not at rest and is counted in stages.csv and run.json.
     """
     held, w = 0, settlement_mm(scene)
     while True:
         O.run(st["window_steps"], True)
         held += st["window_steps"]
         w_now = settlement_mm(scene)
-        if staged_loading.at_rest(w_now - w, utils.unbalancedForce(), st["rest_settlement_mm"],
-                                  st["max_unbalanced_force"]):
-            return held, True
+        tolerance = staged_loading.rest_tolerance_mm(w_now - level_start_mm, st["rest_settlement_mm"],
+                                                     st["rest_fraction"])
+        if staged_loading.at_rest(w_now - w, utils.unbalancedForce(), tolerance, st["max_unbalanced_force"]):
+            return held, True, tolerance
         if held >= st["max_steps_per_level"]:
-            return held, False
+            return held, False, tolerance
         w = w_now
 
 
@@ -405,13 +408,15 @@ def run_staged_cycle(cfg, scene, geometry, k):
     peak_at = staged_loading.peak_level_index(st["levels_per_half_cycle"])
     rows, steps, previous, peak = [], 0, 0.0, None
     for j, force in enumerate(levels):
+        level_start = settlement_mm(scene)
         install_plate_force(scene, [O.time, O.time + st["ramp_steps"] * O.dt], [previous, force], wrap=False)
         O.run(st["ramp_steps"], True)
-        held, rest = hold_until_rest(scene, st)
+        held, rest, tolerance = hold_until_rest(scene, st, level_start)
         steps += st["ramp_steps"] + held
         rows.append({"cycle": k, "level": j + 1, "phase": (j + 1) / len(levels), "plate_force_N": applied_force(),
                      "settlement_mm": settlement_mm(scene), "level_steps": st["ramp_steps"] + held,
-                     "cycle_steps": steps, "at_rest": int(rest), "unbalanced_force": utils.unbalancedForce()})
+                     "cycle_steps": steps, "at_rest": int(rest), "unbalanced_force": utils.unbalancedForce(),
+                     "rest_tolerance_mm": tolerance})
         dem2d.log("cycle %d, level %d of %d: %.0f N, settlement %.4f mm, %d steps%s" % (
             k, j + 1, len(levels), force, rows[-1]["settlement_mm"], rows[-1]["level_steps"],
             "" if rest else ", not at rest (max_steps_per_level)"))
