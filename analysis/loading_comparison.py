@@ -5,6 +5,7 @@
 For each finished run: the peak settlement per cycle, the settlement accumulated from the peak
 of ``--from-cycle`` to the last peak, the residual settlement, the steps per cycle, and each
 against the run before it in the list (order the runs from the coarsest setting to the finest).
+Runs of one cycle compare the first loading only (no accumulation).
 A staged run's steps per cycle are its levels' (stages.csv), a continuous run's its count.
 This is how the README's "The staged cycle" numbers are made.
 """
@@ -19,7 +20,10 @@ from gesc.convergence import accumulated_settlement, relative_change
 
 
 def change_pct(value, reference):
-    """:func:`gesc.convergence.relative_change` in per cent (None where it is undefined)."""
+    """:func:`gesc.convergence.relative_change` in per cent (None where it is undefined, or where
+    either value is missing)."""
+    if value is None or reference is None:
+        return None
     change = relative_change(value, reference)
     return None if change is None else 100.0 * change
 
@@ -55,7 +59,8 @@ def compare(run_dirs, labels, from_cycle, cycles=None):
         steps = steps[:len(peaks)]
         row = {"label": label, "run": run_dir, "protocol": run.get("loading_protocol", "continuous"),
                "cycles": len(peaks), "first_peak_mm": peaks[0], "last_peak_mm": peaks[-1],
-               "accumulated_mm": accumulated_settlement(peaks, from_cycle),
+               # one cycle: the first loading only, nothing accumulated yet
+               "accumulated_mm": accumulated_settlement(peaks, from_cycle) if len(peaks) > 1 else None,
                "last_residual_mm": float(hist["settlement_residual_mm"].iloc[-1]),
                "first_cycle_steps": steps[0], "mean_steps_per_cycle": sum(steps) / len(steps),
                "levels_not_at_rest": None if not_at_rest is None else sum(not_at_rest[:len(peaks)]),
@@ -90,10 +95,13 @@ def main(argv=None):
         return 2
     pct = lambda v: "" if v is None else " (%+.1f %%)" % v   # noqa: E731
     for r in rows:
-        print("%s [%s]: peaks %s mm; accumulated from cycle %d %.3f mm%s; first peak %.3f%s, last %.3f%s;"
+        accumulated = ("accumulated from cycle %d %.3f mm%s" % (a.from_cycle, r["accumulated_mm"],
+                                                               pct(r.get("accumulated_change_pct")))
+                       if r["accumulated_mm"] is not None else "one cycle, nothing accumulated")
+        print("%s [%s]: peaks %s mm; %s; first peak %.3f%s, last %.3f%s;"
               " residual %.3f mm; steps per cycle %d first, %.0f mean%s" % (
-                  r["label"], r["protocol"], " ".join("%.3f" % p for p in r["peaks_mm"]), a.from_cycle,
-                  r["accumulated_mm"], pct(r.get("accumulated_change_pct")), r["first_peak_mm"],
+                  r["label"], r["protocol"], " ".join("%.3f" % p for p in r["peaks_mm"]), accumulated,
+                  r["first_peak_mm"],
                   pct(r.get("first_peak_change_pct")), r["last_peak_mm"], pct(r.get("last_peak_change_pct")),
                   r["last_residual_mm"], r["first_cycle_steps"], r["mean_steps_per_cycle"],
                   "" if r["levels_not_at_rest"] is None else ", %d levels not at rest" % r["levels_not_at_rest"]))

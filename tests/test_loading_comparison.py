@@ -40,6 +40,17 @@ def test_accumulation_and_changes_against_the_run_before(tmp_path):
     assert lc.change_pct(1.0, 0.0) is None
 
 
+def test_runs_of_one_cycle_compare_the_first_loading_only(tmp_path, capsys):
+    a = fake_run(tmp_path / "a", [2.0])
+    b = fake_run(tmp_path / "b", [2.1, 2.6])
+    rows = lc.compare([a, b], ["a", "b"], from_cycle=1, cycles=1)
+    assert rows[0]["accumulated_mm"] is None and rows[1]["accumulated_mm"] is None
+    assert rows[1]["accumulated_change_pct"] is None
+    assert rows[1]["first_peak_change_pct"] == pytest.approx(5.0)
+    assert lc.main([a, b, "--cycles", "1"]) == 0
+    assert "nothing accumulated" in capsys.readouterr().out
+
+
 def test_runs_of_other_lengths_and_unfinished_runs_are_refused(tmp_path):
     a = fake_run(tmp_path / "a", [2.0, 2.2, 2.3])
     b = fake_run(tmp_path / "b", [2.0, 2.3])
