@@ -76,6 +76,30 @@ def compare(run_dirs, labels, from_cycle, cycles=None):
     return rows
 
 
+def first_loading(run_dirs, labels, tolerance_N=0.5):
+    """The settlement at rest (mm) at the force levels of cycle 1's rise that all staged runs share.
+
+    Returns (the shared forces in N, ascending; {label: [settlement at each]}); continuous runs
+    (no levels) are left out. Forces match within ``tolerance_N``.
+    """
+    rises = {}
+    for run_dir, label in zip(run_dirs, labels):
+        path = os.path.join(run_dir, "stages.csv")
+        if read_run(run_dir).get("loading_protocol") != "staged" or not os.path.exists(path):
+            continue
+        st = pd.read_csv(path)
+        st = st[st["cycle"] == 1]
+        peak_row = int(st["plate_force_N"].values.argmax())
+        rises[label] = list(zip(st["plate_force_N"].iloc[:peak_row + 1], st["settlement_mm"].iloc[:peak_row + 1]))
+    if not rises:
+        return [], {}
+    first = next(iter(rises.values()))
+    shared = [f for f, _ in first
+              if all(any(abs(f - g) <= tolerance_N for g, _ in rise) for rise in rises.values())]
+    return shared, {label: [next(w for g, w in rise if abs(f - g) <= tolerance_N) for f in shared]
+                    for label, rise in rises.items()}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m analysis.loading_comparison", description=__doc__.split("\n")[0])
     ap.add_argument("runs", nargs="+", help="finished run directories of one case, coarsest setting first")
@@ -83,6 +107,8 @@ def main(argv=None):
     ap.add_argument("--from-cycle", type=int, default=1, help="accumulation from this cycle's peak (default 1)")
     ap.add_argument("--cycles", type=int, default=None, help="compare the first this many cycles of each run")
     ap.add_argument("--csv", default=None, help="write the table here too")
+    ap.add_argument("--first-loading", action="store_true",
+                    help="also the settlement at rest at the force levels of cycle 1 that all staged runs share")
     a = ap.parse_args(argv)
     labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
     if len(labels) != len(a.runs):
@@ -105,6 +131,12 @@ def main(argv=None):
                   pct(r.get("first_peak_change_pct")), r["last_peak_mm"], pct(r.get("last_peak_change_pct")),
                   r["last_residual_mm"], r["first_cycle_steps"], r["mean_steps_per_cycle"],
                   "" if r["levels_not_at_rest"] is None else ", %d levels not at rest" % r["levels_not_at_rest"]))
+    if a.first_loading:
+        forces, curves = first_loading(a.runs, labels)
+        print("first loading, settlement at rest (mm) at the shared force levels %s N:" % (
+            ", ".join("%.0f" % f for f in forces) or "(none)"))
+        for label, ws in curves.items():
+            print("  %s: %s" % (label, " ".join("%.3f" % w for w in ws)))
     if a.csv:
         pd.DataFrame([{k: v for k, v in r.items() if k != "peaks_mm"} for r in rows]).to_csv(a.csv, index=False)
     return 0

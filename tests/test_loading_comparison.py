@@ -51,6 +51,27 @@ def test_runs_of_one_cycle_compare_the_first_loading_only(tmp_path, capsys):
     assert "nothing accumulated" in capsys.readouterr().out
 
 
+def test_the_first_loading_is_compared_at_the_force_levels_all_staged_runs_share(tmp_path, capsys):
+    def staged_run(name, forces, settlements):
+        d = fake_run(tmp_path / name, [max(settlements)], protocol="staged",
+                     stages=[(1, j, 100, 1) for j in range(1, len(forces) + 1)])
+        st = pd.read_csv(tmp_path / name / "stages.csv")
+        st["plate_force_N"], st["settlement_mm"] = forces, settlements
+        st.to_csv(tmp_path / name / "stages.csv", index=False)
+        return d
+    # m = 1 and m = 2: (rise, then the fall); they share the peak only, and the 2nd level of m = 2
+    # is not the peak
+    a = staged_run("a", [1500.0, 0.0], [2.0, 1.5])
+    b = staged_run("b", [1060.66, 1500.0, 1060.66, 0.0], [1.4, 1.9, 1.8, 1.4])
+    c = fake_run(tmp_path / "c", [2.2])                    # continuous: no levels, left out
+    forces, curves = lc.first_loading([a, b, c], ["a", "b", "c"])
+    assert forces == [1500.0] and curves == {"a": [2.0], "b": [1.9]}
+    forces, curves = lc.first_loading([b, b], ["b1", "b2"])
+    assert forces == pytest.approx([1060.66, 1500.0]) and curves["b1"] == [1.4, 1.9]   # the fall is not read
+    assert lc.main([a, b, c, "--cycles", "1", "--first-loading"]) == 0
+    assert "1500 N:" in capsys.readouterr().out
+
+
 def test_runs_of_other_lengths_and_unfinished_runs_are_refused(tmp_path):
     a = fake_run(tmp_path / "a", [2.0, 2.2, 2.3])
     b = fake_run(tmp_path / "b", [2.0, 2.3])
