@@ -11,7 +11,9 @@ levels and on the rest tolerance, which the study measures (README, "The staged 
 The tolerance is absolute (``rest_settlement_mm`` per check window) or, with ``rest_fraction``
 set, relative to each level's own settlement: an absolute tolerance lets a small level (many
 levels per half-cycle, or the levels near the peak) stop while a larger share of its own
-relaxation is still to come than a large level, so the answer depends on the level count.
+relaxation is still to come than a large level; the relative one holds every level equally
+close to its own rest. (That is not what makes the first peak depend on the level count: the
+load steps' size and speed do; README, "Eight levels or four".)
 
 Pure Python (no YADE): the YADE script runs the levels, the tests check the schedule and the
 criterion.
