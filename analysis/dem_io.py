@@ -7,6 +7,9 @@ import pandas as pd
 from gesc.dem_files import ENCASEMENT_COLUMNS, HISTORY_COLUMNS
 
 
+STAGE_COLUMNS_READ = ["cycle", "level", "plate_force_N", "settlement_mm", "level_steps", "at_rest"]
+
+
 class IncompleteRun(RuntimeError):
     pass
 
@@ -60,4 +63,22 @@ def read_encasement(run_dir):
     missing = [c for c in ENCASEMENT_COLUMNS if c not in df.columns]
     if missing:
         raise IncompleteRun("%s/encasement.csv lacks columns %s" % (run_dir, missing))
+    return df
+
+
+def read_stages(run_dir, run):
+    """stages.csv of a finished staged run, or None for a continuous run (``run``: its run.json).
+
+    A staged run without the file, or without the columns the readers use, is refused (runs
+    made before session 11 have no ``rest_tolerance_mm``, which nothing reads).
+    """
+    if run.get("loading_protocol") != "staged":
+        return None
+    path = os.path.join(run_dir, "stages.csv")
+    if not os.path.exists(path):
+        raise IncompleteRun("%s: a staged run without stages.csv" % run_dir)
+    df = pd.read_csv(path)
+    missing = [c for c in STAGE_COLUMNS_READ if c not in df.columns]
+    if missing:
+        raise IncompleteRun("%s/stages.csv lacks columns %s" % (run_dir, missing))
     return df

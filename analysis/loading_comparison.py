@@ -15,7 +15,7 @@ import sys
 
 import pandas as pd
 
-from analysis.dem_io import IncompleteRun, read_history, read_run
+from analysis.dem_io import IncompleteRun, read_history, read_run, read_stages
 from gesc.convergence import accumulated_settlement, relative_change
 
 
@@ -31,11 +31,9 @@ def change_pct(value, reference):
 def cycle_costs(run_dir, run):
     """Per cycle: (steps, levels not at rest). Staged runs: stages.csv's totals; continuous: the
     run's count and no levels (None)."""
-    path = os.path.join(run_dir, "stages.csv")
-    if run.get("loading_protocol") == "staged":
-        if not os.path.exists(path):
-            raise IncompleteRun("%s: a staged run without stages.csv" % run_dir)
-        by_cycle = pd.read_csv(path).groupby("cycle")
+    stages = read_stages(run_dir, run)
+    if stages is not None:
+        by_cycle = stages.groupby("cycle")
         return ([int(v) for v in by_cycle["level_steps"].sum()],
                 [int((g["at_rest"] == 0).sum()) for _, g in by_cycle])
     return [int(run["steps_per_cycle"])] * int(run["cycles"]), None
@@ -84,10 +82,9 @@ def first_loading(run_dirs, labels, tolerance_N=0.5):
     """
     rises = {}
     for run_dir, label in zip(run_dirs, labels):
-        path = os.path.join(run_dir, "stages.csv")
-        if read_run(run_dir).get("loading_protocol") != "staged" or not os.path.exists(path):
+        st = read_stages(run_dir, read_run(run_dir))
+        if st is None:
             continue
-        st = pd.read_csv(path)
         st = st[st["cycle"] == 1]
         peak_row = int(st["plate_force_N"].values.argmax())
         rises[label] = list(zip(st["plate_force_N"].iloc[:peak_row + 1], st["settlement_mm"].iloc[:peak_row + 1]))
@@ -116,6 +113,7 @@ def main(argv=None):
         return 2
     try:
         rows = compare(a.runs, labels, a.from_cycle, a.cycles)
+        forces, curves = first_loading(a.runs, labels) if a.first_loading else ([], {})
     except (IncompleteRun, ValueError) as err:
         sys.stderr.write("loading comparison: %s\n" % err)
         return 2
@@ -132,7 +130,6 @@ def main(argv=None):
                   r["last_residual_mm"], r["first_cycle_steps"], r["mean_steps_per_cycle"],
                   "" if r["levels_not_at_rest"] is None else ", %d levels not at rest" % r["levels_not_at_rest"]))
     if a.first_loading:
-        forces, curves = first_loading(a.runs, labels)
         print("first loading, settlement at rest (mm) at the shared force levels %s N:" % (
             ", ".join("%.0f" % f for f in forces) or "(none)"))
         for label, ws in curves.items():

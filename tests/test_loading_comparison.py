@@ -85,6 +85,13 @@ def test_runs_of_other_lengths_and_unfinished_runs_are_refused(tmp_path):
     assert lc.main([a, "--labels", "a"]) == 2
     c = fake_run(tmp_path / "c", [2.0, 2.2], protocol="staged")     # staged without its stages.csv
     assert lc.main([c]) == 2
+    with pytest.raises(lc.IncompleteRun, match="without stages.csv"):
+        lc.first_loading([c], ["c"])                                # refused, not left out
+    d = fake_run(tmp_path / "d", [2.0, 2.2], protocol="staged", stages=[(1, 1, 100, 1), (2, 1, 100, 1)])
+    pd.read_csv(tmp_path / "d" / "stages.csv").drop(columns=["level_steps"]).to_csv(
+        tmp_path / "d" / "stages.csv", index=False)
+    with pytest.raises(lc.IncompleteRun, match="lacks columns"):
+        lc.compare([d], ["d"], 1)
 
 
 def test_the_command_line_writes_the_table(tmp_path, capsys):
