@@ -119,7 +119,7 @@ dem:                         # numerical settings of the YADE model (choices, st
   settle_unbalanced_force: 0.01  # ... and until YADE's unbalanced force ratio is below this
   settle_max_factor: 8       # ... or until settle_steps times this (the ratio is rarely reached: README)
   zero_load_drift_limit_mm: 0.02  # allowed plate drift under zero load per check window after equilibration
-  zero_load_drift_max_windows: 30 # check windows (settle_steps/2 each) before loading starts anyway (flagged)
+  zero_load_drift_max_windows: 60 # check windows (settle_steps/2 each) before loading starts anyway (flagged); quick C needs 44 (README)
   stress_band_mm: 25.0       # column-head stresses: averaged over this band below the head (README)
   checkpoint_every_cycles: 50
   threads: 1                 # OpenMP threads per case (cases run in parallel, one thread each)

@@ -76,10 +76,26 @@ def without_keys(data, *key_sets):
     return data
 
 
-# the sand packing depends on the DEM config without the cases and the calibration settings
-PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", without_keys(
-    stage_config(exclude=THEORY_SECTIONS + ("cases", "calibration"), per_seed=True),
-    LOADING_RUN_KEYS, STEP_CALIBRATION_KEYS))
+# What the sand packing reads (yade_scripts/packing.py): the box, the gradation and count, and the
+# sand's contact properties; the seed comes as a wildcard. The build's settings (settling, the
+# zero-load drift check, the mass scales) are not among them, so changing one rebuilds the cases
+# from the same packing.
+PACKING_READS = {
+    "model": None,                  # None: the whole section
+    "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm"),
+    "materials": ("sand",),
+}
+
+
+def packing_fingerprint():
+    data = stage_config(per_seed=True)
+    fingerprint = {k: data[k] for k in ("scale", "scales", "seeds")}
+    for section, names in PACKING_READS.items():
+        fingerprint[section] = data[section] if names is None else {k: data[section][k] for k in names}
+    return fingerprint
+
+
+PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", packing_fingerprint())
 
 
 def widest_case():

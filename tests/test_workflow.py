@@ -211,6 +211,17 @@ def test_a_new_seed_runs_alone(smoke_study):
         assert seeds == {r: {"2"} for r in ("packing", "build_case", "simulate_case", "case_summary")}, seeds
 
 
+def test_a_build_setting_rebuilds_the_cases_from_the_same_packing(smoke_study):
+    # the zero-load drift check is read by the builds, not by the packing (rules/common.smk:
+    # PACKING_READS), so the sand is not packed again
+    def edit(cfg):
+        cfg["scales"]["smoke"]["dem"]["zero_load_drift_max_windows"] += 1
+    with edited_config(smoke_study, edit):
+        jobs, out = _dry_run_jobs(smoke_study)
+        assert {"build_case", "simulate_case"} <= jobs, out[-3000:]
+        assert "packing" not in jobs, out[-3000:]
+
+
 def test_a_loading_run_setting_reruns_the_loading_runs_only(smoke_study):
     # the band of the column-head stresses is read by the loading runs, not by the packing, the
     # builds or the step calibration (rules/common.smk: LOADING_RUN_KEYS)
