@@ -88,6 +88,7 @@ PACKING_READS = {
 
 
 def packing_fingerprint():
+    """What a seed's packing depends on: the scale, the first seed and the keys of PACKING_READS."""
     data = stage_config(per_seed=True)
     fingerprint = {k: data[k] for k in ("scale", "scales", "seeds")}
     for section, names in PACKING_READS.items():
