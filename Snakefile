@@ -19,7 +19,7 @@ configfile: "config.yaml"
 # a bad value stops the workflow here, before any job starts. gesc.config reports every
 # problem as `key = value: what is allowed`; Snakemake's validate() then checks the same schema.
 sys.path.insert(0, workflow.basedir)
-from gesc.config import validate_config
+from gesc.config import packing_inputs, validate_config
 
 STUDY = validate_config(config)
 validate(config, "schemas/config.schema.yaml")

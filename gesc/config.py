@@ -114,6 +114,24 @@ def effective_config(config, scale=None):
     return eff
 
 
+# What the sand packing reads (yade_scripts/packing.py): the box, the sand's gradation and count,
+# and its contact properties (None: the whole section). The packing script sees only these
+# (packing_inputs), so a key it reads outside them fails at once, and the workflow's packing
+# fingerprint is the same selection: a build setting never packs the sand again.
+PACKING_READS = {
+    "scale": None,
+    "model": None,
+    "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm"),
+    "materials": ("sand",),
+}
+
+
+def packing_inputs(eff):
+    """The part of an effective config that the sand packing depends on (PACKING_READS)."""
+    return {section: eff[section] if names is None else {k: eff[section][k] for k in names}
+            for section, names in PACKING_READS.items()}
+
+
 def column_cases(config):
     """Names of the cases that have a column (not the control)."""
     return [name for name, c in config["cases"].items() if c.get("column_radius_mm") is not None]

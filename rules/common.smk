@@ -76,27 +76,12 @@ def without_keys(data, *key_sets):
     return data
 
 
-# What the sand packing reads (yade_scripts/packing.py): the box, the gradation and count, and the
-# sand's contact properties; the seed comes as a wildcard. The build's settings (settling, the
-# zero-load drift check, the mass scales) are not among them, so changing one rebuilds the cases
-# from the same packing.
-PACKING_READS = {
-    "model": None,                  # None: the whole section
-    "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm"),
-    "materials": ("sand",),
-}
-
-
-def packing_fingerprint():
-    """What a seed's packing depends on: the scale, the first seed and the keys of PACKING_READS."""
-    data = stage_config(per_seed=True)
-    fingerprint = {k: data[k] for k in ("scale", "scales", "seeds")}
-    for section, names in PACKING_READS.items():
-        fingerprint[section] = data[section] if names is None else {k: data[section][k] for k in names}
-    return fingerprint
-
-
-PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", packing_fingerprint())
+# the sand packing: only what it reads (gesc/config.py: PACKING_READS), so a build setting (the
+# settling, the zero-load drift check, the mass scales) rebuilds the cases from the same packing
+# (with the stage config's `scales` and first seed, which change nothing: kept so that the
+# fingerprints of existing studies stay as they are)
+PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", dict(
+    packing_inputs(stage_config(per_seed=True)), scales={SCALE: {}}, seeds=STUDY["seeds"][:1]))
 
 
 def widest_case():

@@ -212,7 +212,7 @@ def test_a_new_seed_runs_alone(smoke_study):
 
 
 def test_a_build_setting_rebuilds_the_cases_from_the_same_packing(smoke_study):
-    # the zero-load drift check is read by the builds, not by the packing (rules/common.smk:
+    # the zero-load drift check is read by the builds, not by the packing (gesc/config.py:
     # PACKING_READS), so the sand is not packed again
     def edit(cfg):
         cfg["scales"]["smoke"]["dem"]["zero_load_drift_max_windows"] += 1

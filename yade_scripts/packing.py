@@ -26,7 +26,7 @@ from yade import *  # noqa: E402,F401,F403
 from yade import pack, utils  # noqa: E402
 
 import dem2d  # noqa: E402
-from gesc.config import load_config  # noqa: E402
+from gesc.config import load_config, packing_inputs  # noqa: E402
 from gesc.units import MM  # noqa: E402
 
 SHRINK = 0.6          # cloud radii relative to the gradation
@@ -118,7 +118,7 @@ def build_packing(cfg, seed):
 
 def main(argv):
     args = parse(argv)
-    cfg = load_config(args.config, args.scale)
+    cfg = packing_inputs(load_config(args.config, args.scale))   # nothing else may matter
     if O.numThreads != 1:
         dem2d.log("packing: running on %d threads; only one thread gives bit-identical packings" % O.numThreads)
     sp, stats = build_packing(cfg, args.seed)
