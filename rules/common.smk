@@ -80,8 +80,9 @@ def without_keys(data, *key_sets):
 # settling, the zero-load drift check, the mass scales) rebuilds the cases from the same packing
 # (with the stage config's `scales` and first seed, which change nothing: kept so that the
 # fingerprints of existing studies stay as they are)
+_PACKING_STAGE = stage_config(per_seed=True)
 PACKING_CONFIG = write_if_changed(f"{RESULTS}/config/packing.json", dict(
-    packing_inputs(stage_config(per_seed=True)), scales={SCALE: {}}, seeds=STUDY["seeds"][:1]))
+    packing_inputs(_PACKING_STAGE), scales=_PACKING_STAGE["scales"], seeds=_PACKING_STAGE["seeds"]))
 
 
 def widest_case():
