@@ -161,6 +161,16 @@ def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal
             "cycle %d at %s steps: calibration %.6f mm, run %.6f mm" % (k + 1, first, w_cal, w_run)
 
 
+def test_a_run_from_a_build_loads_at_the_damping_it_is_given(built_D, nominal_config, tmp_path):
+    # a saved scene keeps the damping it was saved with (the build's: the config's 0.7); a run
+    # from it under another dem.local_damping must run at that one (it once ran at the file's)
+    out = str(tmp_path / "run")
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--out", out, "--cycles", "1", "--set", "dem.local_damping=0.35")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert json.load(open(os.path.join(out, "run.json")))["local_damping"] == 0.35
+
+
 def test_bad_case_is_refused_before_building(smoke_packing, nominal_config, tmp_path):
     res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing,
                "--out", str(tmp_path))

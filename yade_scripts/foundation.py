@@ -264,7 +264,7 @@ def build(cfg, case_name, packing_file, seed):
             break
     dem2d.log("build: zero-load drift %.4f mm over the last %d steps (limit %.4f mm) after %d windows"
               % (drift / MM, window, limit / MM, attempt + 1))
-    O.engines[-1].damping = d["local_damping"]
+    set_cycle_damping(cfg)
     dt = dem2d.freeze_timestep()
     dem2d.tune_collider_for_loading()
     return Scene(case=case_name, seed=seed, plate=plate, sand=sand, aggregate=aggregate, chains=chains, pairs=pairs,
@@ -560,11 +560,22 @@ def checkpoint(scene, out):
     save_scene(scene, os.path.join(out, "checkpoint.yade.gz"))
 
 
+def set_cycle_damping(cfg):
+    """The local damping of the load cycles (``dem.local_damping``) on the NewtonIntegrator.
+
+    The build equilibrates at BUILD_DAMPING and a saved scene keeps the damping it was saved with,
+    so every scene loaded from a file (a build, a checkpoint) is given the config's damping again:
+    a run from a build made under another damping loads at the damping it was asked for.
+    """
+    O.engines[-1].damping = cfg["dem"]["local_damping"]
+
+
 def load_scene(path, cfg):
-    """A scene saved by :func:`save_scene`, with what lives only in Python."""
+    """A scene saved by :func:`save_scene`, with what lives only in Python and the cycles' damping."""
     O.load(path)
     scene = Scene.from_json(O.tags["gesc_scene"])
     restore_weight_compensation(cfg, scene)
+    set_cycle_damping(cfg)
     return scene
 
 
@@ -654,7 +665,8 @@ def calibrate_steps(cfg, scene):
             "criterion": "peak settlement after %d cycles and the settlement accumulated from the peak of cycle %d"
                          " to it both within %g %% of the count twice as large" % (n_cycles, k0, 100 * CALIBRATION_TOLERANCE),
             "cycles": n_cycles, "accumulation_from_cycle": k0, "case": scene.case,
-            "results": {str(k): v for k, v in results.items()}, "dt_s": O.dt}
+            "results": {str(k): v for k, v in results.items()}, "dt_s": O.dt,
+            "local_damping": O.engines[-1].damping}
 
 
 def percent(change):
@@ -739,6 +751,7 @@ def write_creep(out, test, scene, ramp_steps, cfg):
         w.writerows(rows)
     os.replace(path + ".tmp", path)
     write_json(os.path.join(out, "creep.json"), {"case": scene.case, "ramp_steps": ramp_steps, "dt_s": O.dt,
+                                                 "local_damping": O.engines[-1].damping,
                                                  "hold_steps": rows[-1]["hold_steps"],
                                                  "settlement_rise_mm": rise,
                                                  "settlement_hold_mm": rows[-1]["settlement_mm"] - rise,
@@ -821,7 +834,7 @@ def main(argv):
         "rolling_resistance": _rolling_resistance(cfg),
         "bond_strength_N": col.bond_strengths(cfg)[0], "bond_kn_N_per_m": scene.bond_kn,
         "interactions": len([i for i in O.interactions if i.isReal]),
-        "dt_s": O.dt, "steps": O.iter, "loading_steps": loading_steps,
+        "dt_s": O.dt, "local_damping": O.engines[-1].damping, "steps": O.iter, "loading_steps": loading_steps,
         "loading_protocol": cfg["dem"]["loading_protocol"],
         # staged: the steps per cycle are the levels' own (stages.csv); this is their mean
         "steps_per_cycle": int(round(loading_steps / n_cycles)) if staged(cfg) else steps,
