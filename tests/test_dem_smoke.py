@@ -171,6 +171,17 @@ def test_a_run_from_a_build_loads_at_the_damping_it_is_given(built_D, nominal_co
     assert json.load(open(os.path.join(out, "run.json")))["local_damping"] == 0.35
 
 
+def test_a_build_is_refused_under_settings_it_was_not_built_with(built_D, nominal_config, tmp_path):
+    # the scaled masses (and dt, geometry, contacts) live in the saved scene: a run under another
+    # mass scale would compensate the weight of masses the discs do not have
+    out = str(tmp_path / "run")
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--out", out, "--cycles", "1", "--set", "dem.aggregate_mass_scale=2.0")
+    assert res.returncode == 2, res.stderr[-3000:]
+    assert "built with dem.aggregate_mass_scale = 4.0, this config has 2.0" in res.stderr, res.stderr[-3000:]
+    assert not os.path.exists(os.path.join(out, "history.csv"))
+
+
 def test_bad_case_is_refused_before_building(smoke_packing, nominal_config, tmp_path):
     res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing,
                "--out", str(tmp_path))

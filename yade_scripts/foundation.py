@@ -267,7 +267,7 @@ def build(cfg, case_name, packing_file, seed):
     set_cycle_damping(cfg)
     dt = dem2d.freeze_timestep()
     dem2d.tune_collider_for_loading()
-    return Scene(case=case_name, seed=seed, plate=plate, sand=sand, aggregate=aggregate, chains=chains, pairs=pairs,
+    return Scene(case=case_name, seed=seed, build_settings=build_settings(cfg, case_name), plate=plate, sand=sand, aggregate=aggregate, chains=chains, pairs=pairs,
                  column_x=xs, column_radius=radius, plate_x=xm, y_ref=pb.state.pos[1], dt=dt,
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
@@ -560,6 +560,51 @@ def checkpoint(scene, out):
     save_scene(scene, os.path.join(out, "checkpoint.yade.gz"))
 
 
+# the dem settings a build bakes into its scene (dt, the scaled masses, the equilibration); with the
+# model, plate, packing, columns, materials and case sections they are what a run loaded from the
+# scene must share with it (check_build_settings)
+BUILD_DEM_KEYS = ("timestep_safety", "encasement_mass_scale", "aggregate_mass_scale", "settle_steps",
+                  "settle_unbalanced_force", "settle_max_factor", "zero_load_drift_limit_mm",
+                  "zero_load_drift_max_windows")
+
+
+def build_settings(cfg, case_name):
+    """The config a build of ``case_name`` is made from (as JSON would hold it)."""
+    settings = {section: cfg[section] for section in ("model", "plate", "packing", "columns", "materials")}
+    settings["dem"] = {k: cfg["dem"][k] for k in BUILD_DEM_KEYS}
+    settings["cases"] = {case_name: cfg["cases"][case_name]}
+    return json.loads(json.dumps(settings))
+
+
+def _flat(data, prefix=""):
+    if not isinstance(data, dict):
+        return {prefix: data}
+    flat = {}
+    for key, value in data.items():
+        flat.update(_flat(value, "%s.%s" % (prefix, key) if prefix else str(key)))
+    return flat
+
+
+def check_build_settings(cfg, scene, path):
+    """Refuse to load a scene under a config that differs from the one it was built with.
+
+    Geometry, contact micro-parameters, masses and dt live in the saved scene; a run under other
+    values of them would silently run the file's (or, for the mass scales, compensate the weight
+    of the wrong masses). Each difference is named; a scene saved before the settings were
+    recorded is loaded unchecked, with a line in the log.
+    """
+    built = getattr(scene, "build_settings", None)
+    if built is None:
+        dem2d.log("%s records no build settings (saved before they were): its config is not checked" % path)
+        return
+    was, now = _flat(built), _flat(build_settings(cfg, scene.case))
+    differ = sorted(k for k in set(was) | set(now) if was.get(k) != now.get(k))
+    if differ:
+        raise ConfigError(["%s: built with %s = %r, this config has %r" % (path, k, was.get(k), now.get(k))
+                           for k in differ] + ["build the case again with this config (--build-only), or run"
+                                               " with the config it was built with"])
+
+
 def set_cycle_damping(cfg):
     """The local damping of the load cycles (``dem.local_damping``) on the NewtonIntegrator.
 
@@ -574,6 +619,7 @@ def load_scene(path, cfg):
     """A scene saved by :func:`save_scene`, with what lives only in Python and the cycles' damping."""
     O.load(path)
     scene = Scene.from_json(O.tags["gesc_scene"])
+    check_build_settings(cfg, scene, path)
     restore_weight_compensation(cfg, scene)
     set_cycle_damping(cfg)
     return scene
