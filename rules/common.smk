@@ -59,12 +59,10 @@ LOADING_RUN_KEYS = {
 }
 # staged cycles (dem.loading_protocol): the runs need no step calibration (README, 'The staged cycle')
 STAGED = STUDY["dem"]["loading_protocol"] == "staged"
-# What the step calibration reads and the builds do not (its candidates and criterion, and the
-# cycles' damping: a build equilibrates at its own, and every scene loaded from a file is given
-# dem.local_damping): the packing and the builds leave these out too; a change reruns the step
-# calibration and, through steps.json, the runs.
+# What only the step calibration reads (its candidates and criterion): the packing and the builds
+# leave these out too; a change reruns the step calibration and, through steps.json, the runs.
 STEP_CALIBRATION_KEYS = {
-    "dem": ("steps_per_cycle_candidates", "step_calibration", "local_damping"),
+    "dem": ("steps_per_cycle_candidates", "step_calibration"),
 }
 
 

@@ -243,16 +243,11 @@ def test_a_staged_setting_reruns_no_continuous_run(smoke_study):
                            "calibrate_material"}, jobs
 
 
-@pytest.mark.parametrize("setting", ["step_calibration.cycles", "local_damping"])
-def test_a_step_calibration_setting_reruns_it_and_the_runs_but_no_build(smoke_study, setting):
-    # the candidates and the criterion of the step calibration, and the cycles' damping (a build
-    # equilibrates at its own), are read by it and the runs; its steps.json feeds every loading
-    # run (rules/common.smk: STEP_CALIBRATION_KEYS)
+def test_a_step_calibration_setting_reruns_it_and_the_runs_but_no_build(smoke_study):
+    # the candidates and the criterion of the step calibration are read by it alone; its
+    # steps.json feeds every loading run (rules/common.smk: STEP_CALIBRATION_KEYS)
     def edit(cfg):
-        if setting == "local_damping":
-            cfg["dem"]["local_damping"] = 0.5
-        else:
-            cfg["scales"]["smoke"]["dem"]["step_calibration"]["cycles"] += 1
+        cfg["scales"]["smoke"]["dem"]["step_calibration"]["cycles"] += 1
     with edited_config(smoke_study, edit):
         jobs, out = _dry_run_jobs(smoke_study)
         assert {"calibrate_steps_per_cycle", "simulate_case", "case_summary"} <= jobs, out[-3000:]
