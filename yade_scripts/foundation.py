@@ -267,8 +267,9 @@ def build(cfg, case_name, packing_file, seed):
     set_cycle_damping(cfg)
     dt = dem2d.freeze_timestep()
     dem2d.tune_collider_for_loading()
-    return Scene(case=case_name, seed=seed, build_settings=build_settings(cfg, case_name), plate=plate, sand=sand, aggregate=aggregate, chains=chains, pairs=pairs,
-                 column_x=xs, column_radius=radius, plate_x=xm, y_ref=pb.state.pos[1], dt=dt,
+    return Scene(case=case_name, seed=seed, build_settings=build_settings(cfg, case_name), plate=plate, sand=sand,
+                 aggregate=aggregate, chains=chains, pairs=pairs, column_x=xs, column_radius=radius, plate_x=xm,
+                 y_ref=pb.state.pos[1], dt=dt,
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
                  load_start_iter=None, load_start_time=None, loading_wall_s=0.0, resumed_from=[])
@@ -577,6 +578,7 @@ def build_settings(cfg, case_name):
 
 
 def _flat(data, prefix=""):
+    """Nested dicts as {dotted key: value} (lists stay values)."""
     if not isinstance(data, dict):
         return {prefix: data}
     flat = {}
