@@ -563,7 +563,7 @@ def checkpoint(scene, out):
 
 # the dem settings a build bakes into its scene (dt, the scaled masses, the equilibration); with the
 # model, plate, packing, columns, materials and case sections they are what a run loaded from the
-# scene must share with it (check_build_settings)
+# scene must share with it (check_build_settings). A new dem key that build() reads belongs here.
 BUILD_DEM_KEYS = ("timestep_safety", "encasement_mass_scale", "aggregate_mass_scale", "settle_steps",
                   "settle_unbalanced_force", "settle_max_factor", "zero_load_drift_limit_mm",
                   "zero_load_drift_max_windows")
