@@ -49,8 +49,9 @@ materials:
     contact_friction_deg: 26.6                # micro friction angle (tan = 0.5)
     # rolling resistance (README, 'Rolling resistance'): discs that roll freely let the ground creep
     # under a held load; the rolling moment is elastic (kr = alpha ks R1 R2) up to eta min(R1, R2) Fn
-    rolling_friction: 0.1                     # eta (0.3 at this mu: a fifth of the delayed settlement, the step calibration passes,
-                                              # but sand phi 43-45 deg; 0.3 with mu lowered to keep phi: more of it. README)
+    rolling_friction: 0.1                     # eta (0.3 at this mu: a fifth of the delayed settlement and a step calibration pass
+                                              # inside its run-to-run scatter, but sand phi 43-45 deg; 0.3 with mu lowered to keep
+                                              # phi: more of it. README)
     rolling_stiffness_factor: 0.5             # alpha (2.0 arrests the creep too, at a 1.5x smaller dt: README)
     # warm start of the biaxial search: the quick scale's calibrated values with rolling resistance
     # (2026-12-15, session 5, README); the calibration still runs and checks every target
