@@ -81,7 +81,7 @@ bench-steps: $(BENCH)/calibration/steps.json
 $(BENCH)/calibration/steps.json: $(BENCH)/dem/D/seed1/built.yade.gz
 	mkdir -p $(BENCH)/calibration/steps_run $(BENCH)/logs
 	yade -n -x -j1 yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --from-built $< \
-	  --calibration $(BENCH_CALIBRATION) --out $(BENCH)/calibration/steps_run --calibrate-steps \
+	  --calibration $(BENCH_CALIBRATION) --out $(BENCH)/calibration/steps_run --calibrate-steps --resume \
 	  > $(BENCH)/logs/calibrate_steps.log 2>&1
 	mv $(BENCH)/calibration/steps_run/steps.json $@
 
@@ -108,7 +108,7 @@ $(LONG)/build/%/built.yade.gz: $(LONG)/packing/seed1.txt
 $(LONG)/calibration/steps_%.json: $(LONG)/build/%/built.yade.gz
 	mkdir -p $(LONG)/calibration/steps_$*
 	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --from-built $< \
-	  --out $(LONG)/calibration/steps_$* --calibrate-steps > $(LONG)/calibration/steps_$*/log.txt 2>&1
+	  --out $(LONG)/calibration/steps_$* --calibrate-steps --resume > $(LONG)/calibration/steps_$*/log.txt 2>&1
 	mv $(LONG)/calibration/steps_$*/steps.json $@
 
 $(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/calibration/steps_%.json

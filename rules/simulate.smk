@@ -89,9 +89,11 @@ rule calibrate_steps_per_cycle:
         mem_mb=2000,
         runtime=240,
     shell:
+        # --resume: the candidates an interrupted attempt finished are kept (steps_run/), the one it
+        # was running goes on from its last cycle; files of another build or config are not used
         "{YADE} -j1 yade_scripts/foundation.py --config {params.config} --case {params.case}"
         " --seed {STUDY[seeds][0]} --from-built {input.built} --calibration {RESULTS}/calibration"
-        " --out {params.out} --calibrate-steps > {log} 2>&1"
+        " --out {params.out} --calibrate-steps --resume > {log} 2>&1"
         " && mv {params.out}/steps.json {output.steps}"
 
 

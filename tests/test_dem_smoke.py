@@ -161,6 +161,47 @@ def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal
             "cycle %d at %s steps: calibration %.6f mm, run %.6f mm" % (k + 1, first, w_cal, w_run)
 
 
+def test_an_interrupted_step_calibration_resumes(built_D, nominal_config, tmp_path):
+    # a calibration to 128,000 steps per cycle outlasts a working day: it keeps the candidates
+    # done and checkpoints the running one after every cycle, and --resume goes on from there
+    common = ["--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+              "--calibrate-steps"]
+    whole, cut = str(tmp_path / "whole"), str(tmp_path / "cut")
+    res = yade(SCRIPT, *common, "--out", whole)
+    assert res.returncode == 0, res.stderr[-3000:]
+    a = json.load(open(os.path.join(whole, "steps.json")))
+    first, second = sorted(a["results"], key=int)[:2]
+    n = a["cycles"]
+    # stopped in the second candidate's first cycle: no answer yet, the first candidate kept
+    res = yade(SCRIPT, *common, "--out", cut, "--stop-after-cycle", str(n + 1))
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert not os.path.exists(os.path.join(cut, "steps.json"))
+    assert os.path.exists(os.path.join(cut, "step_calibration_checkpoint.yade.gz"))
+    kept = json.load(open(os.path.join(cut, "step_calibration_progress.json")))["results"]
+    assert sorted(kept) == [first]
+    res = yade(SCRIPT, *common, "--out", cut, "--resume")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "%s steps/cycle done before" % first in res.stderr
+    assert "resumed %s steps/cycle after cycle 1" % second in res.stderr
+    b = json.load(open(os.path.join(cut, "steps.json")))
+    assert b["resumed"] == [{"steps": int(second), "after_cycle": 1}] and not a["resumed"]
+    assert sorted(b["results"], key=int) == sorted(a["results"], key=int)
+    assert b["results"][first]["peaks_mm"] == a["results"][first]["peaks_mm"]    # read back, not rerun
+    pa, pb = a["results"][second]["peaks_mm"], b["results"][second]["peaks_mm"]
+    assert pb[0] == pa[0]                     # the cycle before the interruption
+    # after it, not bit-identical (contacts rebuilt on load): the run resume's tolerance
+    incr = pa[-1] - pa[0]
+    assert abs(pb[-1] - pa[-1]) <= 0.1 * abs(incr) + 1e-3, (pa, pb)
+    for later in sorted(a["results"], key=int)[2:]:   # from the built model again: the same numbers
+        assert b["results"][later]["peaks_mm"] == a["results"][later]["peaks_mm"]
+    # a resume under another load is a fresh start, not a mix of two models
+    res = yade(SCRIPT, *common, "--out", cut, "--resume", "--set", "load.peak_load_N=1400", "--stop-after-cycle", "1")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "of another build or config; starting afresh" in res.stderr
+    assert not os.path.exists(os.path.join(cut, "steps.json"))
+    assert "done before" not in res.stderr
+
+
 def test_a_run_from_a_build_loads_at_the_damping_it_is_given(built_D, nominal_config, tmp_path):
     # a saved scene keeps the damping it was saved with (the build's: the config's 0.7); a run
     # from it under another dem.local_damping must run at that one (it once ran at the file's)

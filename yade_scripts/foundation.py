@@ -28,6 +28,7 @@ stops settling under a constant load (``python -m analysis.creep`` fits it); ``c
 settles (``python -m analysis.creep --field``: the settlement profile with depth).
 """
 import csv
+import hashlib
 import json
 import math
 import os
@@ -88,7 +89,8 @@ def parse(argv):
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="override a config key for this run (dotted key, YAML value; validated like the file),"
                          " e.g. --set dem.loading_protocol=staged --set dem.staged_loading.rest_settlement_mm=0.002")
-    ap.add_argument("--stop-after-cycle", type=int, default=None, help="exit after this cycle (tests of resume)")
+    ap.add_argument("--stop-after-cycle", type=int, default=None, help="exit after this cycle (tests of resume); with --calibrate-steps, after this many"
+                         " calibration cycles counted over the candidates")
     args = ap.parse_args(argv)
     if os.environ.get("PARAM_TABLE"):        # run by yade-batch: the table row sets the parameters
         from yade import params
@@ -660,7 +662,55 @@ def save_built(scene, cfg, out):
 
 
 # ----------------------------------------------------------------------------- step calibration
-def calibrate_steps(cfg, scene):
+# what the step calibration keeps in --out while it runs, so that an interrupted one resumes
+# (``--resume``): the results of the candidates done, and the candidate running, cycle by cycle
+CALIBRATION_PROGRESS = "step_calibration_progress.json"
+CALIBRATION_CHECKPOINT = "step_calibration_checkpoint.yade.gz"
+# dem keys a candidate's settlements do not depend on: extending the candidates, or checkpointing
+# the runs more often, keeps the candidates already done
+CALIBRATION_RECORDING_KEYS = ("steps_per_cycle_candidates", "steps_per_cycle", "checkpoint_every_cycles",
+                              "fine_record_cycles", "vtk", "threads")
+
+
+def calibration_identity(cfg, scene):
+    """What a candidate's peaks depend on: the built scene, what it was built from (with the
+    micro-parameters), the load but its cycle count, the dem settings but their recording keys.
+
+    A progress file or checkpoint of another identity (another build, material, load or
+    criterion) is not resumed from.
+    """
+    settings = build_settings(cfg, scene.case)
+    settings["load"] = {k: v for k, v in cfg["load"].items() if k != "cycles"}
+    settings["dem"] = {k: v for k, v in cfg["dem"].items() if k not in CALIBRATION_RECORDING_KEYS}
+    return hashlib.sha256(json.dumps({"config": settings, "built_scene": json.loads(scene.to_json())},
+                                     sort_keys=True, default=str).encode()).hexdigest()
+
+
+def calibration_progress(out, identity, resume):
+    """The candidates done so far ({steps: result}) and the running candidate's checkpoint (or None).
+
+    Without ``resume``, or with files of another identity, both are removed: a fresh start.
+    """
+    prog, ck = os.path.join(out, CALIBRATION_PROGRESS), os.path.join(out, CALIBRATION_CHECKPOINT)
+    if os.path.exists(os.path.join(out, "steps.json")):    # an earlier answer is not this one's
+        os.remove(os.path.join(out, "steps.json"))
+    done = {}
+    if resume and os.path.exists(prog):
+        with open(prog) as fh:
+            saved = json.load(fh)
+        if saved.get("identity") == identity:
+            done = {int(k): v for k, v in saved["results"].items()}
+        else:
+            dem2d.log("step calibration: %s is of another build or config; starting afresh" % prog)
+            resume = False
+    if not resume:
+        for f in (prog, ck):
+            if os.path.exists(f):
+                os.remove(f)
+    return done, (ck if resume and os.path.exists(ck) else None)
+
+
+def calibrate_steps(cfg, scene, out, resume=False, stop_after=None):
     """Smallest steps per cycle whose settlement is within 5 % of the count twice as large.
 
     Two quantities must agree with the double count, both within 5 %: the peak settlement after
@@ -671,27 +721,68 @@ def calibrate_steps(cfg, scene):
     built model; the search stops at the first count whose double meets both (the larger counts
     cost the most and decide nothing more). Without such a pair the largest candidate is taken and
     ``converged`` is false.
+
+    Resumable: each candidate's result goes to ``out``/step_calibration_progress.json when it is
+    done, and the running candidate is checkpointed after every cycle. With ``resume`` the
+    candidates done are read back (not run again) and the running one continues from its last
+    cycle (not bit-identical, like every YADE resume). ``stop_after``: exit after this many
+    calibration cycles of this process, counted over the candidates (tests of resume).
     """
     sc = cfg["dem"]["step_calibration"]
     n_cycles, k0 = sc["cycles"], sc["accumulation_from_cycle"]
     cands = sorted(cfg["dem"]["steps_per_cycle_candidates"])
+    identity = calibration_identity(cfg, scene)
+    done, checkpoint_path = calibration_progress(out, identity, resume)
     O.saveTmp("built")
-    results, chosen = {}, None
+    results, chosen, resumed, cycles_run = {}, None, [], 0
     for steps in cands:
-        s = Scene.from_json(scene.to_json())
-        load_tmp("built", cfg, s)
-        install_load(cfg, s, steps)
-        peaks, t_wall = [], time.time()
-        for k in range(n_cycles):
-            O.run(steps // 2, True)
-            peaks.append(settlement_mm(s))
-            O.run(steps - steps // 2, True)
-            wall = time.time() - t_wall
-            dem2d.log("step calibration: %d steps/cycle, cycle %d of %d, peak %.4f mm, elapsed %.0f s, ETA %.0f s,"
-                      " %.0f steps/s" % (steps, k + 1, n_cycles, peaks[-1], wall,
-                                         wall * (n_cycles - k - 1) / (k + 1), (k + 1) * steps / wall))
-        results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s),
-                          "accumulated_mm": accumulated_settlement(peaks, k0), "peaks_mm": peaks}
+        if steps in done and len(done[steps]["peaks_mm"]) == n_cycles:
+            results[steps] = done[steps]
+            peaks = results[steps]["peaks_mm"]
+            dem2d.log("step calibration: %d steps/cycle done before (%s), peak %.4f mm"
+                      % (steps, CALIBRATION_PROGRESS, peaks[-1]))
+        else:
+            s, peaks, wall_before = None, [], 0.0
+            if checkpoint_path:
+                s = load_scene(checkpoint_path, cfg)
+                state = json.loads(O.tags["gesc_step_calibration"])
+                checkpoint_path = None
+                if state["identity"] == identity and state["steps"] == steps:
+                    peaks, wall_before = state["peaks_mm"], state["wall_s"]
+                    resumed.append({"steps": steps, "after_cycle": len(peaks)})
+                    dem2d.log("step calibration: resumed %d steps/cycle after cycle %d" % (steps, len(peaks)))
+                else:
+                    s = None
+            if s is None:
+                s = Scene.from_json(scene.to_json())
+                load_tmp("built", cfg, s)
+                install_load(cfg, s, steps)
+            t_wall = time.time() - wall_before
+            for k in range(len(peaks), n_cycles):
+                O.run(steps // 2, True)
+                peaks.append(settlement_mm(s))
+                O.run(steps - steps // 2, True)
+                wall = time.time() - t_wall
+                cycles_run += 1
+                dem2d.log("step calibration: %d steps/cycle, cycle %d of %d, peak %.4f mm, elapsed %.0f s, ETA %.0f s,"
+                          " %.0f steps/s" % (steps, k + 1, n_cycles, peaks[-1], wall,
+                                             wall * (n_cycles - k - 1) / (k + 1), (k + 1) * steps / wall))
+                if k + 1 < n_cycles:
+                    O.tags["gesc_step_calibration"] = json.dumps({"identity": identity, "steps": steps,
+                                                                  "peaks_mm": peaks, "wall_s": wall})
+                    save_scene(s, os.path.join(out, CALIBRATION_CHECKPOINT))
+                if stop_after is not None and cycles_run >= stop_after and k + 1 < n_cycles:
+                    dem2d.log("step calibration: stopped after cycle %d of %d steps/cycle (--stop-after-cycle)"
+                              % (k + 1, steps))
+                    return None
+            results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s),
+                              "accumulated_mm": accumulated_settlement(peaks, k0), "peaks_mm": peaks,
+                              "wall_s": time.time() - t_wall}
+            write_json(os.path.join(out, CALIBRATION_PROGRESS), {
+                "identity": identity, "results": {str(k): v for k, v in results.items()}})
+            ck = os.path.join(out, CALIBRATION_CHECKPOINT)
+            if os.path.exists(ck):
+                os.remove(ck)
         half = results.get(steps // 2) if steps % 2 == 0 else None
         change = None
         if half:
@@ -714,7 +805,7 @@ def calibrate_steps(cfg, scene):
                          " to it both within %g %% of the count twice as large" % (n_cycles, k0, 100 * CALIBRATION_TOLERANCE),
             "cycles": n_cycles, "accumulation_from_cycle": k0, "case": scene.case,
             "results": {str(k): v for k, v in results.items()}, "dt_s": O.dt,
-            "local_damping": O.engines[-1].damping}
+            "local_damping": O.engines[-1].damping, "resumed": resumed}
 
 
 def percent(change):
@@ -837,7 +928,8 @@ def main(argv):
         raise SystemExit("packing file %s does not exist: build it with yade_scripts/packing.py" % packing_file)
     out = args.out
     os.makedirs(out, exist_ok=True)
-    scene = resume(out, cfg) if args.resume else None
+    # the step calibration resumes from its own files (calibrate_steps), not from a run's checkpoint
+    scene = resume(out, cfg) if args.resume and not args.calibrate_steps else None
     if scene is None:
         # a fresh start: files of an earlier run must not be appended to
         for f in ("history.csv", "fine.csv", "encasement.csv", "stages.csv", "run.json", "checkpoint.yade.gz"):
@@ -861,7 +953,9 @@ def main(argv):
         if args.build_only:
             return
         if args.calibrate_steps:
-            write_json(os.path.join(out, "steps.json"), calibrate_steps(cfg, scene))
+            result = calibrate_steps(cfg, scene, out, resume=args.resume, stop_after=args.stop_after_cycle)
+            if result is not None:
+                write_json(os.path.join(out, "steps.json"), result)
             return
         if args.creep_test:
             write_creep(out, creep_test(cfg, scene, steps // 2, args.creep_test), scene, steps // 2, cfg)
