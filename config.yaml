@@ -155,13 +155,13 @@ scales:                      # each overrides only what it must
           checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2,
           step_calibration: {cycles: 3, accumulation_from_cycle: 1}}  # pipeline check only
-  quick:                     # default: on 2 cores an estimated 3 h from nothing, 92 min with the calibrations kept (README)
+  quick:                     # default: on 2 cores an estimated 9-19 h from nothing (the step calibration to 128,000 steps, README)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
-    load: {cycles: 10}         # 10, not 20: a cycle costs 16,000-32,000 steps (README)
+    load: {cycles: 10}         # 10, not 20: a cycle costs 64,000 steps (README)
     calibration: {sample_particles: 1000, max_iterations: 6}
     dem: {steps_per_cycle: 1000, checkpoint_every_cycles: 5, settle_steps: 2000,
-          steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000]}  # stops at the first converged pair
+          steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000, 64000, 128000]}  # to the first converged pair
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
     packing: *smoke_packing  # (make validate-extrapolation; config micro-parameters, each case's steps calibrated)
     load: {cycles: 1500}

@@ -116,6 +116,9 @@ def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_pa
     assert res.returncode == 0, res.stderr[-3000:]
     assert not os.path.exists(os.path.join(out, "run.json")), "an interrupted run must not look finished"
     assert os.path.exists(os.path.join(out, "checkpoint.yade.gz"))
+    # the workflow deletes a job's outputs before it runs it again: the resume must not need them
+    for f in ("history.csv", "fine.csv", "encasement.csv"):
+        os.remove(os.path.join(out, f))
     res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
                "--out", out, "--cycles", "3",
                "--resume")
@@ -133,6 +136,10 @@ def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_pa
     assert abs(wb - wa) <= 0.1 * abs(incr) + 1e-3, "resumed %.4f vs uninterrupted %.4f mm (increment %.4f)" % (
         wb, wa, incr)
     assert json.load(open(os.path.join(out, "run.json")))["resumed_from_cycles"] == [2]
+    assert [r["cycle"] for r in read_csv(os.path.join(out, "fine.csv"))] == \
+        [r["cycle"] for r in read_csv(os.path.join(full_run, "fine.csv"))]
+    assert read_csv(os.path.join(out, "encasement.csv"))[0] == read_csv(os.path.join(full_run, "encasement.csv"))[0]
+    assert not [f for f in os.listdir(out) if f.startswith("records_at_cycle")], "a finished run keeps no copies"
 
 
 def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal_config, tmp_path):

@@ -28,10 +28,12 @@ stops settling under a constant load (``python -m analysis.creep`` fits it); ``c
 settles (``python -m analysis.creep --field``: the settlement profile with depth).
 """
 import csv
+import glob
 import hashlib
 import json
 import math
 import os
+import shutil
 import sys
 import time
 
@@ -559,8 +561,55 @@ def save_scene(scene, path):
     os.replace(tmp, path)
 
 
+# the per-cycle records of a run; a copy as they stood at the last checkpoint is kept beside it
+RECORD_FILES = ("history.csv", "fine.csv", "encasement.csv", "stages.csv")
+RECORDS_AT, RECORDS_GLOB = "records_at_cycle_%d", "records_at_cycle_*"
+
+
 def checkpoint(scene, out):
+    """The scene, and beside it a copy of the records as they stand (``records_at_cycle_K/``).
+
+    The copy is what a resume starts its records from: the workflow (Snakemake) deletes a job's
+    declared outputs (history.csv, ...) before it runs the job again, so an interrupted run
+    resumed by the workflow finds no records of the cycles before its checkpoint but this copy.
+    The copy is made before the scene is saved and the older one removed after, so there is
+    always a copy for the checkpoint on disk.
+    """
+    keep = os.path.join(out, RECORDS_AT % scene.cycle)
+    tmp = keep + ".tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    for f in RECORD_FILES:
+        if os.path.exists(os.path.join(out, f)):
+            shutil.copy2(os.path.join(out, f), os.path.join(tmp, f))
+    shutil.rmtree(keep, ignore_errors=True)
+    os.replace(tmp, keep)
     save_scene(scene, os.path.join(out, "checkpoint.yade.gz"))
+    remove_record_copies(out, but=keep)
+
+
+def remove_record_copies(out, but=None):
+    for d in glob.glob(os.path.join(out, RECORDS_GLOB)):
+        if d != but:
+            shutil.rmtree(d, ignore_errors=True)
+
+
+def restore_records(out, cycle):
+    """The records of a run resumed from its checkpoint after ``cycle``, as they stood then.
+
+    From the copy kept with the checkpoint; a checkpoint without one (written before session 17)
+    keeps the records it finds (they are truncated after ``cycle``), and without those the run
+    cannot be resumed.
+    """
+    keep = os.path.join(out, RECORDS_AT % cycle)
+    if os.path.isdir(keep):
+        for f in RECORD_FILES:
+            if os.path.exists(os.path.join(keep, f)):
+                shutil.copy2(os.path.join(keep, f), os.path.join(out, f + ".tmp"))
+                os.replace(os.path.join(out, f + ".tmp"), os.path.join(out, f))
+    elif not os.path.exists(os.path.join(out, "history.csv")):
+        raise SystemExit("cannot resume %s: the checkpoint after cycle %d has no copy of the records (%s) and"
+                         " history.csv is gone; start afresh without --resume" % (out, cycle, RECORDS_AT % cycle))
 
 
 # the dem settings a build bakes into its scene (dt, the scaled masses, the equilibration); with the
@@ -930,11 +979,14 @@ def main(argv):
     os.makedirs(out, exist_ok=True)
     # the step calibration resumes from its own files (calibrate_steps), not from a run's checkpoint
     scene = resume(out, cfg) if args.resume and not args.calibrate_steps else None
-    if scene is None:
+    if scene is not None:
+        restore_records(out, scene.cycle)
+    else:
         # a fresh start: files of an earlier run must not be appended to
-        for f in ("history.csv", "fine.csv", "encasement.csv", "stages.csv", "run.json", "checkpoint.yade.gz"):
+        for f in RECORD_FILES + ("run.json", "checkpoint.yade.gz"):
             if os.path.exists(os.path.join(out, f)):
                 os.remove(os.path.join(out, f))
+        remove_record_copies(out)
         if args.from_built:
             scene = load_scene(args.from_built, cfg)
             if scene.case != args.case or scene.seed != seed:
@@ -999,6 +1051,7 @@ def main(argv):
     ck = os.path.join(out, "checkpoint.yade.gz")
     if os.path.exists(ck):
         os.remove(ck)
+    remove_record_copies(out)
     dem2d.log("case %s done: settlement %.3f mm after %d cycles, %.0f steps/s" % (
         scene.case, report["final_settlement_mm"], n_cycles, report["steps_per_s"]))
 
