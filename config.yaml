@@ -155,7 +155,7 @@ scales:                      # each overrides only what it must
           checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2,
           step_calibration: {cycles: 3, accumulation_from_cycle: 1}}  # pipeline check only
-  quick:                     # default: on 2 cores an estimated 9-19 h from nothing (the step calibration to 128,000 steps, README)
+  quick:                     # default: on 2 cores an estimated 10-20 h from nothing (the step calibration to 128,000 steps, README)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
     load: {cycles: 10}         # 10, not 20: a cycle costs 64,000 steps (README)

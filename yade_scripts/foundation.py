@@ -91,8 +91,9 @@ def parse(argv):
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="override a config key for this run (dotted key, YAML value; validated like the file),"
                          " e.g. --set dem.loading_protocol=staged --set dem.staged_loading.rest_settlement_mm=0.002")
-    ap.add_argument("--stop-after-cycle", type=int, default=None, help="exit after this cycle (tests of resume); with --calibrate-steps, after this many"
-                         " calibration cycles counted over the candidates")
+    ap.add_argument("--stop-after-cycle", type=int, default=None,
+                    help="exit after this cycle (tests of resume); with --calibrate-steps, after this many"
+                         " calibration cycles, counted over the candidates")
     args = ap.parse_args(argv)
     if os.environ.get("PARAM_TABLE"):        # run by yade-batch: the table row sets the parameters
         from yade import params
@@ -759,6 +760,44 @@ def calibration_progress(out, identity, resume):
     return done, (ck if resume and os.path.exists(ck) else None)
 
 
+def calibration_candidate(cfg, scene, steps, n_cycles, identity, out, checkpoint_path, budget):
+    """Run (or go on with) one candidate of the step calibration: ``n_cycles`` cycles of ``steps``.
+
+    ``checkpoint_path``: the running candidate's checkpoint, or None; it is resumed when it is of
+    this identity and count, else the candidate starts from the built model (O.loadTmp "built").
+    ``budget``: the cycles this process may still run (None: no limit; tests of resume).
+    Returns (peaks mm, the scene, wall s, the cycle resumed after or None, the cycles run), peaks
+    short of ``n_cycles`` when the budget ran out; the checkpoint is written after every cycle.
+    """
+    s, peaks, wall_before, resumed_after = None, [], 0.0, None
+    if checkpoint_path:
+        s = load_scene(checkpoint_path, cfg)
+        state = json.loads(O.tags["gesc_step_calibration"])
+        if state["identity"] == identity and state["steps"] == steps:
+            peaks, wall_before, resumed_after = state["peaks_mm"], state["wall_s"], len(state["peaks_mm"])
+            dem2d.log("step calibration: resumed %d steps/cycle after cycle %d" % (steps, resumed_after))
+        else:
+            s = None
+    if s is None:
+        s = Scene.from_json(scene.to_json())
+        load_tmp("built", cfg, s)
+        install_load(cfg, s, steps)
+    t_wall, run = time.time() - wall_before, 0
+    while len(peaks) < n_cycles and (budget is None or run < budget):
+        O.run(steps // 2, True)
+        peaks.append(settlement_mm(s))
+        O.run(steps - steps // 2, True)
+        run += 1
+        k, wall = len(peaks), time.time() - t_wall
+        dem2d.log("step calibration: %d steps/cycle, cycle %d of %d, peak %.4f mm, elapsed %.0f s, ETA %.0f s,"
+                  " %.0f steps/s" % (steps, k, n_cycles, peaks[-1], wall, wall * (n_cycles - k) / k, k * steps / wall))
+        if k < n_cycles:
+            O.tags["gesc_step_calibration"] = json.dumps({"identity": identity, "steps": steps,
+                                                          "peaks_mm": peaks, "wall_s": wall})
+            save_scene(s, os.path.join(out, CALIBRATION_CHECKPOINT))
+    return peaks, s, time.time() - t_wall, resumed_after, run
+
+
 def calibrate_steps(cfg, scene, out, resume=False, stop_after=None):
     """Smallest steps per cycle whose settlement is within 5 % of the count twice as large.
 
@@ -774,8 +813,8 @@ def calibrate_steps(cfg, scene, out, resume=False, stop_after=None):
     Resumable: each candidate's result goes to ``out``/step_calibration_progress.json when it is
     done, and the running candidate is checkpointed after every cycle. With ``resume`` the
     candidates done are read back (not run again) and the running one continues from its last
-    cycle (not bit-identical, like every YADE resume). ``stop_after``: exit after this many
-    calibration cycles of this process, counted over the candidates (tests of resume).
+    cycle (not bit-identical, like every YADE resume). ``stop_after``: return None after this
+    many calibration cycles of this process, counted over the candidates (tests of resume).
     """
     sc = cfg["dem"]["step_calibration"]
     n_cycles, k0 = sc["cycles"], sc["accumulation_from_cycle"]
@@ -785,53 +824,31 @@ def calibrate_steps(cfg, scene, out, resume=False, stop_after=None):
     O.saveTmp("built")
     results, chosen, resumed, cycles_run = {}, None, [], 0
     for steps in cands:
+        if stop_after is not None and cycles_run >= stop_after:
+            dem2d.log("step calibration: stopped after %d cycles (--stop-after-cycle)" % cycles_run)
+            return None
         if steps in done and len(done[steps]["peaks_mm"]) == n_cycles:
             results[steps] = done[steps]
             peaks = results[steps]["peaks_mm"]
             dem2d.log("step calibration: %d steps/cycle done before (%s), peak %.4f mm"
                       % (steps, CALIBRATION_PROGRESS, peaks[-1]))
         else:
-            s, peaks, wall_before = None, [], 0.0
-            if checkpoint_path:
-                s = load_scene(checkpoint_path, cfg)
-                state = json.loads(O.tags["gesc_step_calibration"])
-                checkpoint_path = None
-                if state["identity"] == identity and state["steps"] == steps:
-                    peaks, wall_before = state["peaks_mm"], state["wall_s"]
-                    resumed.append({"steps": steps, "after_cycle": len(peaks)})
-                    dem2d.log("step calibration: resumed %d steps/cycle after cycle %d" % (steps, len(peaks)))
-                else:
-                    s = None
-            if s is None:
-                s = Scene.from_json(scene.to_json())
-                load_tmp("built", cfg, s)
-                install_load(cfg, s, steps)
-            t_wall = time.time() - wall_before
-            for k in range(len(peaks), n_cycles):
-                O.run(steps // 2, True)
-                peaks.append(settlement_mm(s))
-                O.run(steps - steps // 2, True)
-                wall = time.time() - t_wall
-                cycles_run += 1
-                dem2d.log("step calibration: %d steps/cycle, cycle %d of %d, peak %.4f mm, elapsed %.0f s, ETA %.0f s,"
-                          " %.0f steps/s" % (steps, k + 1, n_cycles, peaks[-1], wall,
-                                             wall * (n_cycles - k - 1) / (k + 1), (k + 1) * steps / wall))
-                if k + 1 < n_cycles:
-                    O.tags["gesc_step_calibration"] = json.dumps({"identity": identity, "steps": steps,
-                                                                  "peaks_mm": peaks, "wall_s": wall})
-                    save_scene(s, os.path.join(out, CALIBRATION_CHECKPOINT))
-                if stop_after is not None and cycles_run >= stop_after and k + 1 < n_cycles:
-                    dem2d.log("step calibration: stopped after cycle %d of %d steps/cycle (--stop-after-cycle)"
-                              % (k + 1, steps))
-                    return None
+            peaks, s, wall, resumed_after, run = calibration_candidate(
+                cfg, scene, steps, n_cycles, identity, out, checkpoint_path,
+                None if stop_after is None else stop_after - cycles_run)
+            checkpoint_path, cycles_run = None, cycles_run + run
+            if resumed_after is not None:
+                resumed.append({"steps": steps, "after_cycle": resumed_after})
+            if len(peaks) < n_cycles:
+                dem2d.log("step calibration: stopped after cycle %d of %d steps/cycle (--stop-after-cycle)"
+                          % (len(peaks), steps))
+                return None
             results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s),
-                              "accumulated_mm": accumulated_settlement(peaks, k0), "peaks_mm": peaks,
-                              "wall_s": time.time() - t_wall}
+                              "accumulated_mm": accumulated_settlement(peaks, k0), "peaks_mm": peaks, "wall_s": wall}
             write_json(os.path.join(out, CALIBRATION_PROGRESS), {
                 "identity": identity, "results": {str(k): v for k, v in results.items()}})
-            ck = os.path.join(out, CALIBRATION_CHECKPOINT)
-            if os.path.exists(ck):
-                os.remove(ck)
+            if os.path.exists(os.path.join(out, CALIBRATION_CHECKPOINT)):
+                os.remove(os.path.join(out, CALIBRATION_CHECKPOINT))
         half = results.get(steps // 2) if steps % 2 == 0 else None
         change = None
         if half:
