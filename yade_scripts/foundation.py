@@ -742,8 +742,6 @@ def calibration_progress(out, identity, resume):
     Without ``resume``, or with files of another identity, both are removed: a fresh start.
     """
     prog, ck = os.path.join(out, CALIBRATION_PROGRESS), os.path.join(out, CALIBRATION_CHECKPOINT)
-    if os.path.exists(os.path.join(out, "steps.json")):    # an earlier answer is not this one's
-        os.remove(os.path.join(out, "steps.json"))
     done = {}
     if resume and os.path.exists(prog):
         with open(prog) as fh:
@@ -819,6 +817,8 @@ def calibrate_steps(cfg, scene, out, resume=False, stop_after=None):
     sc = cfg["dem"]["step_calibration"]
     n_cycles, k0 = sc["cycles"], sc["accumulation_from_cycle"]
     cands = sorted(cfg["dem"]["steps_per_cycle_candidates"])
+    if os.path.exists(os.path.join(out, "steps.json")):    # an earlier answer is not this one's
+        os.remove(os.path.join(out, "steps.json"))
     identity = calibration_identity(cfg, scene)
     done, checkpoint_path = calibration_progress(out, identity, resume)
     O.saveTmp("built")
