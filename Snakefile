@@ -19,7 +19,8 @@ configfile: "config.yaml"
 # a bad value stops the workflow here, before any job starts. gesc.config reports every
 # problem as `key = value: what is allowed`; Snakemake's validate() then checks the same schema.
 sys.path.insert(0, workflow.basedir)
-from gesc.config import packing_inputs, validate_config
+from gesc.config import (LOADING_RUN_KEYS, STEP_CALIBRATION_KEYS, packing_inputs, validate_config,
+                         without_keys)
 
 STUDY = validate_config(config)
 validate(config, "schemas/config.schema.yaml")

@@ -102,6 +102,10 @@ dem:                         # numerical settings of the YADE model (choices, st
   encasement_mass_scale: 10.0  # chain particles' inertia scaled up so they do not set dt (weight kept)
   aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
+  # where the continuous runs take their steps per cycle from. calibration: the study's own step
+  # calibration (steps.json); config: steps_per_cycle above, no step calibration run (for a count
+  # a calibration found before, e.g. on a cluster; run.json and Table 2 say which)
+  steps_per_cycle_source: calibration
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000, 8000]  # searched in order by the step calibration, up to the first converged pair
   # continuous: each cycle's half-sine in steps_per_cycle steps (the step calibration's count);
   # staged: the half-sine as force levels, each held until the plate is at rest (README, 'The staged cycle')

@@ -25,7 +25,7 @@ def _fmt(v, digits=2):
 
 def study_table(results):
     t3 = pd.read_csv(os.path.join(results, "table3.csv")).set_index("case")
-    rows = []
+    rows, sources = [], {}
     for case in t3.index:
         runs = sorted(glob.glob(os.path.join(results, "dem", case, "seed*", "run.json")))
         if not runs:
@@ -36,6 +36,8 @@ def study_table(results):
         with open(os.path.join(results, "analysis", case, seed_dir, "summary.json")) as fh:
             summ = json.load(fh)
         r = t3.loc[case]
+        sources.setdefault(run.get("steps_per_cycle_source", "not recorded (run.json before session 18)"),
+                           []).append(case)
         rows.append([case, _fmt(r["r_mm"], 1), _fmt(r["l_mm"], 0), _fmt(r["w_dem_mm"]), _fmt(summ.get("n_limit")),
                      _fmt(r["re_mm"]), str(run["broken_bonds"]), str(run["steps_per_cycle"]),
                      str(run["zero_load_drift_ok"]), _fmt(run["zero_load_drift_mm"], 4), "%.0f" % run["build_wall_s"],
@@ -47,6 +49,8 @@ def study_table(results):
             "w paper DEM mm"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     lines += ["| " + " | ".join(r) + " |" for r in rows]
+    lines += ["", "steps per cycle from: " + "; ".join(
+        "%s (%s)" % (source, ", ".join(cases)) for source, cases in sorted(sources.items()))]
     return "\n".join(lines) + "\n"
 
 

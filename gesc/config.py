@@ -132,6 +132,35 @@ def packing_inputs(eff):
             for section, names in PACKING_READS.items()}
 
 
+# What only the loading run reads (how long it runs, what it records, how often it checkpoints):
+# the packing, the builds and the step calibration never do, so the workflow leaves these keys out
+# of their fingerprints (rules/common.smk), and changing one reruns the loading runs only.
+LOADING_RUN_KEYS = {
+    "load": ("cycles",),
+    "dem": ("steps_per_cycle", "steps_per_cycle_source", "stress_band_mm", "fine_record_cycles", "vtk", "checkpoint_every_cycles",
+            "loading_protocol", "staged_loading"),
+}
+# What only the step calibration reads (its candidates and criterion): the packing and the builds
+# leave these out too; a change reruns the step calibration and, through steps.json, the runs.
+STEP_CALIBRATION_KEYS = {
+    "dem": ("steps_per_cycle_candidates", "step_calibration"),
+}
+# What one candidate of the step calibration does not depend on: what only the loading run reads
+# (a candidate runs its own count for step_calibration.cycles, continuously, and records nothing of
+# the run's), the list of candidates (extending it keeps those done) and the thread count.
+CANDIDATE_IGNORES = (LOADING_RUN_KEYS, {"dem": ("steps_per_cycle_candidates", "threads")})
+
+
+def without_keys(data, *key_sets):
+    """``data`` without the keys of ``key_sets`` (section -> key names): a stage's fingerprint."""
+    data = dict(data)
+    for keys in key_sets:
+        for section, names in keys.items():
+            if section in data:
+                data[section] = {k: v for k, v in data[section].items() if k not in names}
+    return data
+
+
 def column_cases(config):
     """Names of the cases that have a column (not the control)."""
     return [name for name, c in config["cases"].items() if c.get("column_radius_mm") is not None]

@@ -49,31 +49,14 @@ THEORY_CONFIG = write_if_changed(f"{RESULTS}/config/theory.json", stage_config()
 DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude=THEORY_SECTIONS))
 
 
-# What only the loading run reads (how long it runs, what it records, how often it checkpoints):
-# the packing, the builds and the step calibration never do, so these keys are left out of their
-# fingerprints, and changing one reruns the loading runs only.
-LOADING_RUN_KEYS = {
-    "load": ("cycles",),
-    "dem": ("steps_per_cycle", "stress_band_mm", "fine_record_cycles", "vtk", "checkpoint_every_cycles",
-            "loading_protocol", "staged_loading"),
-}
 # staged cycles (dem.loading_protocol): the runs need no step calibration (README, 'The staged cycle')
 STAGED = STUDY["dem"]["loading_protocol"] == "staged"
-# What only the step calibration reads (its candidates and criterion): the packing and the builds
-# leave these out too; a change reruns the step calibration and, through steps.json, the runs.
-STEP_CALIBRATION_KEYS = {
-    "dem": ("steps_per_cycle_candidates", "step_calibration"),
-}
-
-
-def without_keys(data, *key_sets):
-    """``data`` without the keys of ``key_sets`` (section -> key names): a stage's fingerprint."""
-    data = dict(data)
-    for keys in key_sets:
-        for section, names in keys.items():
-            if section in data:
-                data[section] = {k: v for k, v in data[section].items() if k not in names}
-    return data
+# continuous cycles at the step calibration's count (steps.json), or at dem.steps_per_cycle as
+# configured (dem.steps_per_cycle_source: config): then no step calibration runs
+CALIBRATED_STEPS = not STAGED and STUDY["dem"]["steps_per_cycle_source"] == "calibration"
+# which keys each stage leaves out of its fingerprint: gesc/config.py (LOADING_RUN_KEYS, read by the
+# loading runs only; STEP_CALIBRATION_KEYS, by the step calibration only), shared with the step
+# calibration's own resume check (yade_scripts/foundation.py)
 
 
 # the sand packing: only what it reads (gesc/config.py: PACKING_READS), so a build setting (the

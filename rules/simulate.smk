@@ -101,8 +101,9 @@ rule simulate_case:
     input:
         config=lambda w: CASE_CONFIG[w.case],
         built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
-        # continuous cycles: the step calibration's count; staged cycles hold each level to rest
-        steps=[] if STAGED else f"{RESULTS}/calibration/steps.json",
+        # continuous cycles: the step calibration's count (or the config's, dem.steps_per_cycle_source);
+        # staged cycles hold each level to rest
+        steps=f"{RESULTS}/calibration/steps.json" if CALIBRATED_STEPS else [],
         materials=lambda w: calibration_inputs(w.case),
     output:
         history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
@@ -111,7 +112,8 @@ rule simulate_case:
         run=f"{RESULTS}/dem/{{case}}/seed{{seed}}/run.json",
     params:
         out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
-        steps="" if STAGED else f" --steps-file {RESULTS}/calibration/steps.json",
+        steps=(f" --steps-file {RESULTS}/calibration/steps.json" if CALIBRATED_STEPS
+               else "" if STAGED else f" --steps-per-cycle {STUDY['dem']['steps_per_cycle']}"),
     log:
         f"{RESULTS}/logs/simulate_{{case}}_seed{{seed}}.log",
     benchmark:

@@ -22,7 +22,7 @@ properties:
   materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}]}
   calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}]}
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm]}]}
-  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
+  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
        {properties: {step_calibration: {required: [cycles, accumulation_from_cycle]},
                      staged_loading: {required: [levels_per_half_cycle, ramp_steps, window_steps, rest_settlement_mm, rest_fraction, max_unbalanced_force, max_steps_per_level]}}}]}
   theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}]}
@@ -158,6 +158,7 @@ $defs:
       encasement_mass_scale: {type: number, minimum: 1, maximum: 1000}
       aggregate_mass_scale: {type: number, minimum: 1, maximum: 1000}
       steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000}
+      steps_per_cycle_source: {enum: [calibration, config], description: "calibration: the runs take the step calibration's count (steps.json); config: dem.steps_per_cycle, no step calibration"}
       steps_per_cycle_candidates:
         type: array
         minItems: 2

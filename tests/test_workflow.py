@@ -67,6 +67,10 @@ def test_every_output_exists_and_parses(smoke_study):
     built_d = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "built.json")))
     assert run_d["build_wall_s"] == built_d["build_wall_s"] and run_d["zero_load_drift_mm"] == \
         built_d["zero_load_drift_mm"]
+    # ... at the step calibration's count, and says so
+    steps_d = yaml.safe_load(open(os.path.join(r, "calibration", "steps.json")))
+    assert run_d["steps_per_cycle"] == steps_d["steps_per_cycle"]
+    assert run_d["steps_per_cycle_source"] == "step calibration (results/smoke/calibration/steps.json)"
     # the foundation ran with the calibrated micro-parameters
     assert run_d["micro_parameters"]["aggregate"]["kn_N_per_m"] == cal_d["micro"]["kn_N_per_m"]
     for fig in ("fig6_bulge.png", "fig7_settlement.png", "fig8_settlement_vs_geometry.png", "stress_ratio.png",
@@ -267,6 +271,24 @@ def test_staged_cycles_rerun_the_loading_runs_without_a_step_calibration(smoke_s
             assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
             assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
             assert "--from-built" in out and "--steps-file" not in out, out[-3000:]   # the runs, without a count
+    finally:
+        os.rename(steps + ".away", steps)
+
+
+def test_a_configured_count_reruns_the_loading_runs_without_a_step_calibration(smoke_study):
+    # dem.steps_per_cycle_source: config: the runs take dem.steps_per_cycle and need no steps.json;
+    # nothing upstream of the runs depends on the source (gesc/config.py: LOADING_RUN_KEYS)
+    def edit(cfg):
+        cfg["dem"]["steps_per_cycle_source"] = "config"
+        cfg["scales"]["smoke"]["dem"]["steps_per_cycle"] = 640
+    steps = os.path.join(smoke_study, "results", "smoke", "calibration", "steps.json")
+    os.rename(steps, steps + ".away")
+    try:
+        with edited_config(smoke_study, edit):
+            jobs, out = _dry_run_jobs(smoke_study)
+            assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
+            assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
+            assert "--steps-per-cycle 640" in out and "--steps-file" not in out, out[-3000:]
     finally:
         os.rename(steps + ".away", steps)
 

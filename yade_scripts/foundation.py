@@ -51,7 +51,7 @@ import dem2d  # noqa: E402
 import recorders as rec  # noqa: E402
 from gesc import staged_loading  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
-from gesc.config import ConfigError, load_config  # noqa: E402
+from gesc.config import CANDIDATE_IGNORES, ConfigError, load_config, without_keys  # noqa: E402
 from gesc.convergence import accumulated_settlement, relative_change  # noqa: E402
 from gesc.units import KPA, MM  # noqa: E402
 
@@ -113,15 +113,21 @@ def parse(argv):
 
 
 def steps_per_cycle(cfg, args):
-    """--steps-per-cycle, else --steps-file, else the scale's calibration if it exists, else the config."""
+    """--steps-per-cycle, else --steps-file, else the scale's calibration if it exists, else the config.
+
+    Where the count came from is kept in ``args.steps_per_cycle_source`` (for run.json).
+    """
     if args.steps_per_cycle:
+        args.steps_per_cycle_source = "--steps-per-cycle"
         return args.steps_per_cycle
     default = os.path.join(REPO, "results", cfg["scale"], "calibration", "steps.json")
     if not args.steps_file and not args.calibrate_steps and os.path.exists(default):
         args.steps_file = default
     if args.steps_file:
+        args.steps_per_cycle_source = "step calibration (%s)" % os.path.relpath(args.steps_file, REPO)
         with open(args.steps_file) as fh:
             return int(json.load(fh)["steps_per_cycle"])
+    args.steps_per_cycle_source = "config (dem.steps_per_cycle)"
     return int(cfg["dem"]["steps_per_cycle"])
 
 
@@ -716,22 +722,16 @@ def save_built(scene, cfg, out):
 # (``--resume``): the results of the candidates done, and the candidate running, cycle by cycle
 CALIBRATION_PROGRESS = "step_calibration_progress.json"
 CALIBRATION_CHECKPOINT = "step_calibration_checkpoint.yade.gz"
-# dem keys a candidate's settlements do not depend on: extending the candidates, or checkpointing
-# the runs more often, keeps the candidates already done
-CALIBRATION_RECORDING_KEYS = ("steps_per_cycle_candidates", "steps_per_cycle", "checkpoint_every_cycles",
-                              "fine_record_cycles", "vtk", "threads")
-
-
 def calibration_identity(cfg, scene):
     """What a candidate's peaks depend on: the built scene, what it was built from (with the
-    micro-parameters), the load but its cycle count, the dem settings but their recording keys.
+    micro-parameters), the load and the dem settings but those it ignores (gesc/config.py:
+    CANDIDATE_IGNORES: what only the loading run reads, the candidate list, the threads).
 
     A progress file or checkpoint of another identity (another build, material, load or
     criterion) is not resumed from.
     """
     settings = build_settings(cfg, scene.case)
-    settings["load"] = {k: v for k, v in cfg["load"].items() if k != "cycles"}
-    settings["dem"] = {k: v for k, v in cfg["dem"].items() if k not in CALIBRATION_RECORDING_KEYS}
+    settings.update(without_keys({"load": cfg["load"], "dem": cfg["dem"]}, *CANDIDATE_IGNORES))
     return hashlib.sha256(json.dumps({"config": settings, "built_scene": json.loads(scene.to_json())},
                                      sort_keys=True, default=str).encode()).hexdigest()
 
@@ -1049,6 +1049,7 @@ def main(argv):
         "loading_protocol": cfg["dem"]["loading_protocol"],
         # staged: the steps per cycle are the levels' own (stages.csv); this is their mean
         "steps_per_cycle": int(round(loading_steps / n_cycles)) if staged(cfg) else steps,
+        "steps_per_cycle_source": "staged levels (stages.csv)" if staged(cfg) else args.steps_per_cycle_source,
         "staged_loading": dict(cfg["dem"]["staged_loading"],
                                levels_not_at_rest=getattr(scene, "levels_not_at_rest", 0)) if staged(cfg) else None,
         "build_wall_s": scene.build_wall_s, "loading_wall_s": scene.loading_wall_s,
