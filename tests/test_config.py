@@ -97,6 +97,7 @@ BAD = [
     ("rolling friction missing", "materials.aggregate.rolling_friction", DELETE, "rolling_friction"),
     ("stress band longer than the shortest column", "dem.stress_band_mm", 200.0, "dem.stress_band_mm"),
     ("stress band of zero height", "dem.stress_band_mm", 0.0, "dem.stress_band_mm"),
+    ("unknown source of the steps per cycle", "dem.steps_per_cycle_source", "guess", "dem.steps_per_cycle_source"),
     ("step-calibration accumulation counted from its last cycle", "dem.step_calibration.accumulation_from_cycle",
      10, "dem.step_calibration.accumulation_from_cycle"),
 ]
