@@ -1,10 +1,13 @@
 """analysis/: pure functions on synthetic input with known answers."""
+import json
+
 import numpy as np
 import pandas as pd
 import pytest
 
 from analysis import bulge, settlement, stress_ratio
 from analysis.ensemble import ensemble
+from analysis.study_table import study_table
 from analysis.tables import TABLE2_COLUMNS, TABLE3_COLUMNS, table2, table3
 from gesc.config import load_config
 
@@ -247,3 +250,22 @@ def test_logarithmic_law_is_recovered_from_cycles_two_on():
     w[0] = 9.0                              # the first cycle is not fitted
     a, c = settlement.logarithmic_fit(pd.DataFrame({"cycle": n, "settlement_peak_mm": w}))
     assert a == pytest.approx(1.5, rel=1e-9) and c == pytest.approx(0.8, rel=1e-9)
+
+
+def test_study_table_says_where_each_runs_steps_per_cycle_came_from(tmp_path):
+    (tmp_path / "table3.csv").write_text("case,r_mm,l_mm,w_dem_mm,re_mm,w_theory_mm,w_dem_paper_mm\n"
+                                         "A,,,2.25,,,9.3\nD,12.5,250,2.76,12.5,3.0,9.9\n")
+    for case, source in (("A", "--steps-per-cycle"), ("D", None)):
+        run_dir, ana_dir = tmp_path / "dem" / case / "seed1", tmp_path / "analysis" / case / "seed1"
+        run_dir.mkdir(parents=True)
+        ana_dir.mkdir(parents=True)
+        run = {"broken_bonds": 0, "steps_per_cycle": 64000, "zero_load_drift_ok": True, "zero_load_drift_mm": 0.01,
+               "build_wall_s": 1.0, "loading_wall_s": 2.0}
+        if source:
+            run["steps_per_cycle_source"] = source
+        (run_dir / "run.json").write_text(json.dumps(run))
+        (ana_dir / "summary.json").write_text(json.dumps({"n_limit": 1.0}))
+    text = study_table(str(tmp_path))
+    assert "| A |" in text and "| D |" in text
+    assert text.rstrip().splitlines()[-1] == (
+        "steps per cycle from: --steps-per-cycle (A); not recorded (run.json before session 18) (D)")
