@@ -58,7 +58,6 @@ CALIBRATED_STEPS = not STAGED and STUDY["dem"]["steps_per_cycle_source"] == "cal
 # loading runs only; STEP_CALIBRATION_KEYS, by the step calibration only), shared with the step
 # calibration's own resume check (yade_scripts/foundation.py)
 
-
 # the sand packing: only what it reads (gesc/config.py: PACKING_READS), so a build setting (the
 # settling, the zero-load drift check, the mass scales) rebuilds the cases from the same packing
 # (with the stage config's `scales` and first seed, which change nothing: kept so that the

@@ -722,6 +722,8 @@ def save_built(scene, cfg, out):
 # (``--resume``): the results of the candidates done, and the candidate running, cycle by cycle
 CALIBRATION_PROGRESS = "step_calibration_progress.json"
 CALIBRATION_CHECKPOINT = "step_calibration_checkpoint.yade.gz"
+
+
 def calibration_identity(cfg, scene):
     """What a candidate's peaks depend on: the built scene, what it was built from (with the
     micro-parameters), the load and the dem settings but those it ignores (gesc/config.py:
