@@ -112,8 +112,8 @@ rule simulate_case:
         run=f"{RESULTS}/dem/{{case}}/seed{{seed}}/run.json",
     params:
         out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
-        steps=(f" --steps-file {RESULTS}/calibration/steps.json" if CALIBRATED_STEPS
-               else "" if STAGED else f" --steps-per-cycle {STUDY['dem']['steps_per_cycle']}"),
+        # (else the script takes the staged levels, or dem.steps_per_cycle_source: config's count)
+        steps=f" --steps-file {RESULTS}/calibration/steps.json" if CALIBRATED_STEPS else "",
     log:
         f"{RESULTS}/logs/simulate_{{case}}_seed{{seed}}.log",
     benchmark:

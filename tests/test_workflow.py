@@ -288,9 +288,37 @@ def test_a_configured_count_reruns_the_loading_runs_without_a_step_calibration(s
             jobs, out = _dry_run_jobs(smoke_study)
             assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
             assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
-            assert "--steps-per-cycle 640" in out and "--steps-file" not in out, out[-3000:]
+            # the script reads the source itself (next test): the runs are given no count
+            assert "--from-built" in out, out[-3000:]
+            assert "--steps-per-cycle" not in out and "--steps-file" not in out, out[-3000:]
     finally:
         os.rename(steps + ".away", steps)
+
+
+def test_a_configured_count_is_taken_over_the_step_calibration_in_results(smoke_study):
+    # dem.steps_per_cycle_source: config: foundation.py takes dem.steps_per_cycle, not the scale's
+    # steps.json lying in results/, and says so in run.json
+    r = os.path.join(smoke_study, "results", "smoke")
+    with open(os.path.join(r, "calibration", "steps.json")) as fh:
+        calibrated = int(yaml.safe_load(fh)["steps_per_cycle"])
+    configured = 640 if calibrated != 640 else 800
+    with open(os.path.join(r, "config", "case_D.json")) as fh:
+        cfg = yaml.safe_load(fh)
+    cfg["dem"]["steps_per_cycle_source"] = "config"
+    cfg["dem"]["steps_per_cycle"] = configured     # (the case config is resolved: its scale holds no keys)
+    config = os.path.join(smoke_study, "configured_count.yaml")
+    with open(config, "w") as fh:
+        yaml.safe_dump(cfg, fh)
+    out = os.path.join(smoke_study, "configured_count")
+    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/foundation.py", "--config", config, "--case", "D",
+               "--seed", "1", "--from-built", os.path.join(r, "dem", "D", "seed1", "built.yade.gz"),
+               "--calibration", os.path.join(r, "calibration"), "--out", out, "--cycles", "1"],
+              cwd=smoke_study, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    with open(os.path.join(out, "run.json")) as fh:
+        record = yaml.safe_load(fh)
+    assert record["steps_per_cycle"] == configured and record["loading_steps"] == configured
+    assert record["steps_per_cycle_source"] == "config (dem.steps_per_cycle_source: config)"
 
 
 def test_a_material_change_recalibrates_that_material_only(smoke_study):

@@ -113,13 +113,19 @@ def parse(argv):
 
 
 def steps_per_cycle(cfg, args):
-    """--steps-per-cycle, else --steps-file, else the scale's calibration if it exists, else the config.
+    """--steps-per-cycle, else --steps-file, else as ``dem.steps_per_cycle_source`` says.
 
+    ``config``: the config's ``dem.steps_per_cycle``, whatever step calibration lies in results/.
+    ``calibration``: the scale's step calibration (results/<scale>/calibration/steps.json) if it
+    exists, else the config's count (a run by hand before any calibration).
     Where the count came from is kept in ``args.steps_per_cycle_source`` (for run.json).
     """
     if args.steps_per_cycle:
         args.steps_per_cycle_source = "--steps-per-cycle"
         return args.steps_per_cycle
+    if not args.steps_file and cfg["dem"]["steps_per_cycle_source"] == "config":
+        args.steps_per_cycle_source = "config (dem.steps_per_cycle_source: config)"
+        return int(cfg["dem"]["steps_per_cycle"])
     default = os.path.join(REPO, "results", cfg["scale"], "calibration", "steps.json")
     if not args.steps_file and not args.calibrate_steps and os.path.exists(default):
         args.steps_file = default
