@@ -5,7 +5,8 @@
 Reads table3.csv and, for the first seed of each case, dem/<case>/seed<k>/run.json and
 analysis/<case>/seed<k>/summary.json; prints one row per case with what the
 DEM issue asks for (final settlement, stress ratio, broken bonds, steps per cycle, wall time)
-and the loading's inertial number.
+and the loading's inertial number. A study still running has no table3.csv yet: then the rows
+are the cases whose summary.json exists, from it alone (r_e and the theory left blank).
 """
 import glob
 import json
@@ -23,19 +24,31 @@ def _fmt(v, digits=2):
     return str(v)
 
 
+def summarised_cases(results):
+    """The cases of ``results`` with a summary.json (of any seed), sorted."""
+    return sorted({os.path.basename(os.path.dirname(os.path.dirname(p)))
+                   for p in glob.glob(os.path.join(results, "analysis", "*", "seed*", "summary.json"))})
+
+
 def study_table(results):
-    t3 = pd.read_csv(os.path.join(results, "table3.csv")).set_index("case")
+    table3 = os.path.join(results, "table3.csv")
+    t3 = pd.read_csv(table3).set_index("case") if os.path.exists(table3) else None
     rows, sources = [], {}
-    for case in t3.index:
+    for case in (t3.index if t3 is not None else summarised_cases(results)):
         runs = sorted(glob.glob(os.path.join(results, "dem", case, "seed*", "run.json")))
-        if not runs:
+        seed_dirs = [os.path.basename(os.path.dirname(p)) for p in runs]
+        summaries = [os.path.join(results, "analysis", case, d, "summary.json") for d in seed_dirs]
+        summaries = [p for p in summaries if os.path.exists(p)]
+        if not summaries:
             continue
-        with open(runs[0]) as fh:
+        seed_dir = os.path.basename(os.path.dirname(summaries[0]))
+        with open(os.path.join(results, "dem", case, seed_dir, "run.json")) as fh:
             run = json.load(fh)
-        seed_dir = os.path.basename(os.path.dirname(runs[0]))
-        with open(os.path.join(results, "analysis", case, seed_dir, "summary.json")) as fh:
+        with open(summaries[0]) as fh:
             summ = json.load(fh)
-        r = t3.loc[case]
+        r = t3.loc[case] if t3 is not None else {"r_mm": summ.get("r_mm"), "l_mm": summ.get("l_mm"),
+                                                 "w_dem_mm": summ["w_dem_mm"]}
+        r = {k: r.get(k) for k in ("r_mm", "l_mm", "w_dem_mm", "re_mm", "w_theory_mm", "w_dem_paper_mm")}
         sources.setdefault(run.get("steps_per_cycle_source", "not recorded (run.json before session 18)"),
                            []).append(case)
         rows.append([case, _fmt(r["r_mm"], 1), _fmt(r["l_mm"], 0), _fmt(r["w_dem_mm"]), _fmt(summ.get("n_limit")),
@@ -51,6 +64,9 @@ def study_table(results):
     lines += ["| " + " | ".join(r) + " |" for r in rows]
     lines += ["", "steps per cycle from: " + "; ".join(
         "%s (%s)" % (source, ", ".join(cases)) for source, cases in sorted(sources.items()))]
+    if t3 is None:
+        lines += ["", "%s not written yet (the study is still running): the cases summarised so far;"
+                  " r_e, w theory and w paper DEM come with it" % table3]
     return "\n".join(lines) + "\n"
 
 
@@ -58,6 +74,10 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) != 1:
         sys.stderr.write("usage: python -m analysis.study_table results/<scale>\n")
+        return 2
+    if not os.path.exists(os.path.join(argv[0], "table3.csv")) and not summarised_cases(argv[0]):
+        sys.stderr.write("%s: no table3.csv and no case summary (analysis/<case>/seed<k>/summary.json);"
+                         " run the study first (make study)\n" % argv[0])
         return 2
     sys.stdout.write(study_table(argv[0]))
     return 0

@@ -7,7 +7,7 @@ import pytest
 
 from analysis import bulge, settlement, stress_ratio
 from analysis.ensemble import ensemble
-from analysis.study_table import study_table
+from analysis.study_table import main as study_table_main, study_table
 from analysis.tables import TABLE2_COLUMNS, TABLE3_COLUMNS, table2, table3
 from gesc.config import load_config
 
@@ -269,3 +269,29 @@ def test_study_table_says_where_each_runs_steps_per_cycle_came_from(tmp_path):
     assert "| A |" in text and "| D |" in text
     assert text.rstrip().splitlines()[-1] == (
         "steps per cycle from: --steps-per-cycle (A); not recorded (run.json before session 18) (D)")
+
+
+def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_path, capsys):
+    # no table3.csv yet: nothing at all is refused, naming what is missing
+    assert study_table_main([str(tmp_path)]) == 2
+    assert "no table3.csv and no case summary" in capsys.readouterr().err
+    # A and E summarised, F's run without a summary (still running): rows A and E, from the summaries
+    for case, r_mm, l_mm, w in (("A", None, None, 2.25), ("E", 12.5, 200.0, 3.01), ("F", 12.5, 300.0, None)):
+        run_dir, ana_dir = tmp_path / "dem" / case / "seed1", tmp_path / "analysis" / case / "seed1"
+        run_dir.mkdir(parents=True)
+        (run_dir / "run.json").write_text(json.dumps(
+            {"broken_bonds": 0, "steps_per_cycle": 64000, "zero_load_drift_ok": True, "zero_load_drift_mm": 0.01,
+             "build_wall_s": 1.0, "loading_wall_s": 2.0, "steps_per_cycle_source": "config"}))
+        if w is not None:
+            ana_dir.mkdir(parents=True)
+            (ana_dir / "summary.json").write_text(json.dumps({"n_limit": 1.1, "r_mm": r_mm, "l_mm": l_mm,
+                                                              "w_dem_mm": w}))
+    assert study_table_main([str(tmp_path)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    rows = [line for line in lines if line.startswith("| ") and not line.startswith("| case")]
+    assert [row.split(" | ")[0] for row in rows] == ["| A", "| E"]
+    e = rows[1].strip("| ").split(" | ")
+    assert e[1:6] == ["12.5", "200", "3.01", "1.10", ""]       # r, l, w, n from the summary; r_e blank
+    assert "steps per cycle from: config (A, E)" in lines
+    assert lines[-1].endswith("not written yet (the study is still running): the cases summarised so far;"
+                              " r_e, w theory and w paper DEM come with it")

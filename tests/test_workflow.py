@@ -99,7 +99,8 @@ def test_dem_benchmark_runs_from_the_built_model(smoke_study):
     assert bench["build_s"] == built["build_wall_s"] and bench["build_steps"] == built["build_steps"]
     for k in ("naive", "bare", "full"):
         assert bench[k]["steps_per_s"] > 0
-    assert bench["steps_per_cycle_source"] == "calibration" and bench["micro_parameters"].startswith("calibration")
+    assert bench["steps_per_cycle_source"] == "step calibration (results/smoke/calibration/steps.json)"
+    assert bench["micro_parameters"].startswith("calibration")
     assert bench["projected_1500_cycles_h"] > 0
     assert len(bench["recorder_overhead_pct_each"]) == bench["repeats"] == 3
     assert 0 < bench["recorder_cpu_s_per_cycle"] and 0 < bench["recorder_share_of_cycle_pct"] < 100

@@ -21,6 +21,7 @@ It prints steps/s, dt, the physical time simulated per wall second, the recorder
 (goal <= 5 %), seconds per cycle at the calibrated steps per cycle, and the projected wall time
 of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
 """
+import argparse
 import glob
 import json
 import os
@@ -106,9 +107,10 @@ def main(argv):
         dem2d.log("bench: building the %s packing first" % a.scale)
         os.system("yade -n -x -j1 %s --scale %s --seed %d --out %s > /dev/null 2>&1" % (
             os.path.join(REPO, "yade_scripts", "packing.py"), a.scale, a.seed, packing))
-    steps_file = os.path.join(REPO, "results", a.scale, "calibration", "steps.json")
-    spc = json.load(open(steps_file))["steps_per_cycle"] if os.path.exists(steps_file) else cfg["dem"]["steps_per_cycle"]
-    spc_source = "calibration" if os.path.exists(steps_file) else "config (not calibrated)"
+    # the count a run of this config takes, chosen as foundation.py chooses it (dem.steps_per_cycle_source)
+    spc_choice = argparse.Namespace(steps_per_cycle=None, steps_file=None, calibrate_steps=False)
+    spc = f["steps_per_cycle"](cfg, spc_choice)
+    spc_source = spc_choice.steps_per_cycle_source
     if a.from_built:
         scene = f["load_scene"](a.from_built, cfg)
         if scene.case != a.case or scene.seed != a.seed:
