@@ -6,7 +6,7 @@ Reads table3.csv and, for the first seed of each case, dem/<case>/seed<k>/run.js
 analysis/<case>/seed<k>/summary.json; prints one row per case with what the
 DEM issue asks for (final settlement, stress ratio, broken bonds, steps per cycle, wall time)
 and the loading's inertial number. A study still running has no table3.csv yet: then the rows
-are the cases whose summary.json exists, from it alone (r_e and the theory left blank).
+are the cases whose summary.json exists, from it alone (the theory and the paper's DEM left blank).
 """
 import glob
 import json
@@ -47,7 +47,7 @@ def study_table(results):
         with open(summaries[0]) as fh:
             summ = json.load(fh)
         r = t3.loc[case] if t3 is not None else {"r_mm": summ.get("r_mm"), "l_mm": summ.get("l_mm"),
-                                                 "w_dem_mm": summ["w_dem_mm"]}
+                                                 "w_dem_mm": summ["w_dem_mm"], "re_mm": summ.get("re_mm")}
         r = {k: r.get(k) for k in ("r_mm", "l_mm", "w_dem_mm", "re_mm", "w_theory_mm", "w_dem_paper_mm")}
         sources.setdefault(run.get("steps_per_cycle_source", "not recorded (run.json before session 18)"),
                            []).append(case)
@@ -66,7 +66,7 @@ def study_table(results):
         "%s (%s)" % (source, ", ".join(cases)) for source, cases in sorted(sources.items()))]
     if t3 is None:
         lines += ["", "%s not written yet (the study is still running): the cases summarised so far;"
-                  " r_e, w theory and w paper DEM come with it" % table3]
+                  " w theory and w paper DEM come with it" % table3]
     return "\n".join(lines) + "\n"
 
 

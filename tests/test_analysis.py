@@ -285,13 +285,14 @@ def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_pat
         if w is not None:
             ana_dir.mkdir(parents=True)
             (ana_dir / "summary.json").write_text(json.dumps({"n_limit": 1.1, "r_mm": r_mm, "l_mm": l_mm,
-                                                              "w_dem_mm": w}))
+                                                              "w_dem_mm": w, "re_mm": r_mm and 12.6}))
     assert study_table_main([str(tmp_path)]) == 0
     lines = capsys.readouterr().out.splitlines()
     rows = [line for line in lines if line.startswith("| ") and not line.startswith("| case")]
     assert [row.split(" | ")[0] for row in rows] == ["| A", "| E"]
-    e = rows[1].strip("| ").split(" | ")
-    assert e[1:6] == ["12.5", "200", "3.01", "1.10", ""]       # r, l, w, n from the summary; r_e blank
+    e = [cell.strip() for cell in rows[1].split("|")[1:-1]]
+    assert e[1:6] == ["12.5", "200", "3.01", "1.10", "12.60"]  # r, l, w, n, r_e from the summary
+    assert e[-2:] == ["", ""]                                   # w theory, w paper DEM: with table3.csv
     assert "steps per cycle from: config (A, E)" in lines
     assert lines[-1].endswith("not written yet (the study is still running): the cases summarised so far;"
-                              " r_e, w theory and w paper DEM come with it")
+                              " w theory and w paper DEM come with it")
