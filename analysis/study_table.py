@@ -35,16 +35,16 @@ def study_table(results):
     t3 = pd.read_csv(table3).set_index("case") if os.path.exists(table3) else None
     rows, sources = [], {}
     for case in (t3.index if t3 is not None else summarised_cases(results)):
-        runs = sorted(glob.glob(os.path.join(results, "dem", case, "seed*", "run.json")))
-        seed_dirs = [os.path.basename(os.path.dirname(p)) for p in runs]
-        summaries = [os.path.join(results, "analysis", case, d, "summary.json") for d in seed_dirs]
-        summaries = [p for p in summaries if os.path.exists(p)]
-        if not summaries:
+        # the first seed with a run and its summary (a run still going has no summary yet)
+        seeds = [os.path.basename(os.path.dirname(p))
+                 for p in sorted(glob.glob(os.path.join(results, "analysis", case, "seed*", "summary.json")))
+                 if os.path.exists(os.path.join(results, "dem", case, os.path.basename(os.path.dirname(p)),
+                                                "run.json"))]
+        if not seeds:
             continue
-        seed_dir = os.path.basename(os.path.dirname(summaries[0]))
-        with open(os.path.join(results, "dem", case, seed_dir, "run.json")) as fh:
+        with open(os.path.join(results, "dem", case, seeds[0], "run.json")) as fh:
             run = json.load(fh)
-        with open(summaries[0]) as fh:
+        with open(os.path.join(results, "analysis", case, seeds[0], "summary.json")) as fh:
             summ = json.load(fh)
         r = t3.loc[case] if t3 is not None else {"r_mm": summ.get("r_mm"), "l_mm": summ.get("l_mm"),
                                                  "w_dem_mm": summ["w_dem_mm"], "re_mm": summ.get("re_mm")}

@@ -18,8 +18,8 @@ Steps are rounded to whole cycles for 2 and 3, which alternate ``--repeats`` tim
 from the same state; their medians give the overhead (one pair alone differs by several per
 cent by chance on a shared machine).
 It prints steps/s, dt, the physical time simulated per wall second, the recorder overhead
-(goal <= 5 %), seconds per cycle at the calibrated steps per cycle, and the projected wall time
-of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
+(goal <= 5 %), seconds per cycle at the steps per cycle a run of the config takes, and the
+projected wall time of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
 """
 import argparse
 import glob
