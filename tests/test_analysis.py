@@ -272,7 +272,7 @@ def test_study_table_says_where_each_runs_steps_per_cycle_came_from(tmp_path):
 
 
 def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_path, capsys):
-    # no table3.csv yet: nothing at all is refused, naming what is missing
+    # a results dir with no table3.csv and no summary is refused, naming what is missing
     assert study_table_main([str(tmp_path)]) == 2
     assert "no table3.csv and no case summary" in capsys.readouterr().err
     # A and E summarised, F's run without a summary (still running): rows A and E, from the summaries
@@ -285,7 +285,7 @@ def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_pat
         if w is not None:
             ana_dir.mkdir(parents=True)
             (ana_dir / "summary.json").write_text(json.dumps({"n_limit": 1.1, "r_mm": r_mm, "l_mm": l_mm,
-                                                              "w_dem_mm": w, "re_mm": r_mm and 12.6}))
+                                                              "w_dem_mm": w, "re_mm": None if r_mm is None else 12.6}))
     assert study_table_main([str(tmp_path)]) == 0
     lines = capsys.readouterr().out.splitlines()
     rows = [line for line in lines if line.startswith("| ") and not line.startswith("| case")]
