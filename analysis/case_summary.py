@@ -10,7 +10,7 @@ import os
 import sys
 
 from analysis import bulge, settlement, stress_ratio
-from analysis.dem_io import read_encasement, read_history, read_run
+from analysis.dem_io import read_encasement, read_history, read_run, steps_per_cycle_source
 from gesc.config import load_config
 from gesc.units import MM
 from theory.load_model import plate_pressure
@@ -33,7 +33,7 @@ def summarise(cfg, case_name, run_dir):
         "n_limit": n, "n_limit_sd_over_cycles": n_sd, "n_limit_cycles": n_cycles,
         "encasement_load_share": stress_ratio.encasement_load_share(hist),
         "broken_bonds": run["broken_bonds"], "bonds": run["bonds"], "steps_per_cycle": run["steps_per_cycle"],
-        "steps_per_cycle_source": run.get("steps_per_cycle_source", "not recorded (run.json before session 18)"),
+        "steps_per_cycle_source": steps_per_cycle_source(run),
         "wall_s": run["build_wall_s"] + run["loading_wall_s"], "zero_load_drift_mm": run["zero_load_drift_mm"],
     }
     # how quasi-static the cycles were: the inertial number of the last load hump

@@ -26,6 +26,11 @@ def read_run(run_dir):
     return run
 
 
+def steps_per_cycle_source(run):
+    """Where a run's steps per cycle came from, as its run.json says (runs before session 18 did not say)."""
+    return run.get("steps_per_cycle_source", "not recorded (run.json before session 18)")
+
+
 def _history_csv(run_dir):
     """history.csv with every documented column (raises :class:`IncompleteRun` otherwise)."""
     df = pd.read_csv(os.path.join(run_dir, "history.csv"))

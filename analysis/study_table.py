@@ -15,6 +15,8 @@ import sys
 
 import pandas as pd
 
+from analysis.dem_io import read_run, steps_per_cycle_source
+
 
 def _fmt(v, digits=2):
     if v is None or (isinstance(v, float) and v != v):
@@ -35,22 +37,17 @@ def study_table(results):
     t3 = pd.read_csv(table3).set_index("case") if os.path.exists(table3) else None
     rows, sources = [], {}
     for case in (t3.index if t3 is not None else summarised_cases(results)):
-        # the first seed with a run and its summary (a run still going has no summary yet)
-        seeds = [os.path.basename(os.path.dirname(p))
-                 for p in sorted(glob.glob(os.path.join(results, "analysis", case, "seed*", "summary.json")))
-                 if os.path.exists(os.path.join(results, "dem", case, os.path.basename(os.path.dirname(p)),
-                                                "run.json"))]
-        if not seeds:
+        # the first seed with a summary (made from a finished run only; a run still going has none)
+        summaries = sorted(glob.glob(os.path.join(results, "analysis", case, "seed*", "summary.json")))
+        if not summaries:
             continue
-        with open(os.path.join(results, "dem", case, seeds[0], "run.json")) as fh:
-            run = json.load(fh)
-        with open(os.path.join(results, "analysis", case, seeds[0], "summary.json")) as fh:
+        run = read_run(os.path.join(results, "dem", case, os.path.basename(os.path.dirname(summaries[0]))))
+        with open(summaries[0]) as fh:
             summ = json.load(fh)
         r = t3.loc[case] if t3 is not None else {"r_mm": summ.get("r_mm"), "l_mm": summ.get("l_mm"),
                                                  "w_dem_mm": summ["w_dem_mm"], "re_mm": summ.get("re_mm")}
         r = {k: r.get(k) for k in ("r_mm", "l_mm", "w_dem_mm", "re_mm", "w_theory_mm", "w_dem_paper_mm")}
-        sources.setdefault(run.get("steps_per_cycle_source", "not recorded (run.json before session 18)"),
-                           []).append(case)
+        sources.setdefault(steps_per_cycle_source(run), []).append(case)
         rows.append([case, _fmt(r["r_mm"], 1), _fmt(r["l_mm"], 0), _fmt(r["w_dem_mm"]), _fmt(summ.get("n_limit")),
                      _fmt(r["re_mm"]), str(run["broken_bonds"]), str(run["steps_per_cycle"]),
                      str(run["zero_load_drift_ok"]), _fmt(run["zero_load_drift_mm"], 4), "%.0f" % run["build_wall_s"],

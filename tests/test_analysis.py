@@ -260,7 +260,7 @@ def test_study_table_says_where_each_runs_steps_per_cycle_came_from(tmp_path):
         run_dir.mkdir(parents=True)
         ana_dir.mkdir(parents=True)
         run = {"broken_bonds": 0, "steps_per_cycle": 64000, "zero_load_drift_ok": True, "zero_load_drift_mm": 0.01,
-               "build_wall_s": 1.0, "loading_wall_s": 2.0}
+               "build_wall_s": 1.0, "loading_wall_s": 2.0, "complete": True}
         if source:
             run["steps_per_cycle_source"] = source
         (run_dir / "run.json").write_text(json.dumps(run))
@@ -281,7 +281,7 @@ def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_pat
         run_dir.mkdir(parents=True)
         (run_dir / "run.json").write_text(json.dumps(
             {"broken_bonds": 0, "steps_per_cycle": 64000, "zero_load_drift_ok": True, "zero_load_drift_mm": 0.01,
-             "build_wall_s": 1.0, "loading_wall_s": 2.0, "steps_per_cycle_source": "config"}))
+             "build_wall_s": 1.0, "loading_wall_s": 2.0, "complete": True, "steps_per_cycle_source": "config"}))
         if w is not None:
             ana_dir.mkdir(parents=True)
             (ana_dir / "summary.json").write_text(json.dumps({"n_limit": 1.1, "r_mm": r_mm, "l_mm": l_mm,
