@@ -1,7 +1,8 @@
 """Analytical settlement model of a GESC composite foundation under cyclic load (paper §3-4).
 
-Pure functions, SI units. See theory/README.md for the equations, the readings chosen where the
-print is inconsistent, and the two solution routes (closed form, numerical collocation).
+Pure functions, SI units. See theory/README.md for the equations, the two readings of the print
+(``consistent`` and ``as_printed``, theory/readings.py), and the two solution routes (closed form,
+numerical collocation).
 """
 from .bulging import bulging_length, equivalent_radius
 from .case import FoundationCase, case_from_config, pile_soil_unit, settlement_terms
@@ -9,6 +10,7 @@ from .design_methods import balaam_booker_unit_cell, priebe_improvement_factor, 
 from .load_model import column_and_soil_load, plate_pressure, replacement_ratio, stress_split
 from .numeric import solve_compatibility
 from .problem import PileSoilUnit
+from .readings import AS_PRINTED, CONSISTENT, READINGS, Reading, get_reading
 from .settlement import cyclic_ratio_fit, cyclic_ratio_from_control, total_settlement
 
 __all__ = [
@@ -16,4 +18,5 @@ __all__ = [
     "settlement_terms", "balaam_booker_unit_cell", "priebe_improvement_factor", "priebe_stress_ratio",
     "column_and_soil_load", "plate_pressure", "replacement_ratio", "stress_split", "solve_compatibility",
     "PileSoilUnit", "cyclic_ratio_fit", "cyclic_ratio_from_control", "total_settlement",
+    "AS_PRINTED", "CONSISTENT", "READINGS", "Reading", "get_reading",
 ]

@@ -5,13 +5,18 @@ from dataclasses import dataclass
 from .design_methods import balaam_booker_unit_cell, priebe_improvement_factor, priebe_stress_ratio
 from .load_model import column_and_soil_load
 from .problem import PileSoilUnit
+from .readings import get_reading
 from .settlement import (column_head_settlements, column_settlement_w1, cushion_compression_w2,
                          underlying_layer_w3)
 
 
 @dataclass(frozen=True)
 class FoundationCase:
-    """A column case in SI units (m, N, Pa, rad); ``stress_ratio`` is n = sigma_c / sigma_s."""
+    """A column case in SI units (m, N, Pa, rad); ``stress_ratio`` is n = sigma_c / sigma_s.
+
+    ``reading``: 'consistent', 'as_printed' or a :class:`theory.readings.Reading`, the reading
+    of the printed equations; it sets the plate shape of the load and the closed route's switches.
+    """
     radius: float
     equivalent_radius: float
     length: float
@@ -32,13 +37,18 @@ class FoundationCase:
     xi_R: float = 0.65
     correction_lambda: float = 0.75
     load_model: str = "plate_pressure"
+    reading: object = "consistent"
+
+
+def _loads(case):
+    return column_and_soil_load(
+        case.plate_force, case.stress_ratio, case.radius, case.column_spacing, case.columns_under_plate,
+        case.plate_width, case.out_of_plane_thickness, case.load_model, get_reading(case.reading).plate_shape)
 
 
 def pile_soil_unit(case):
     """The axisymmetric unit of §3 for ``case`` (load model of theory/load_model.py)."""
-    head, soil_pressure, _, _ = column_and_soil_load(
-        case.plate_force, case.stress_ratio, case.radius, case.column_spacing, case.columns_under_plate,
-        case.plate_width, case.out_of_plane_thickness, case.load_model)
+    head, soil_pressure, _, _ = _loads(case)
     return PileSoilUnit(radius=case.radius, equivalent_radius=case.equivalent_radius, length=case.length,
                         pile_top_force=head, soil_pressure=soil_pressure, plate_half_width=case.plate_width / 2,
                         soil_modulus=case.soil_modulus, soil_poisson=case.soil_poisson,
@@ -46,18 +56,17 @@ def pile_soil_unit(case):
                         column_friction_angle=case.column_friction_angle, beta_R=case.beta_R, xi_R=case.xi_R)
 
 
-def settlement_terms(case, segments=200):
-    """Every term of Eq 1 except m, in SI, for both routes, with the design methods beside.
+def settlement_terms(case, segments=200, routes=("numeric", "closed")):
+    """Every term of Eq 1 except m, in SI, for the ``routes`` asked, with the design methods beside.
 
-    Returns a flat dict: w1_numeric_m, w1_closed_m (Eq 49), w2_m (Eq 50), w3_m, the loads
+    Returns a flat dict: w1_numeric_m, w1_closed_m (Eq 49; in the closed route the head
+    settlement of the case's reading, switch ``head_settlement``), w2_m (Eq 50), w3_m, the loads
     P (N), q_s and q (Pa), the replacement ratio a, Brauns' l0 (m), the Priebe n0 and stress
     ratio, and the Balaam-Booker settlement ratio and stress ratio.
     """
-    _, _, q, a = column_and_soil_load(
-        case.plate_force, case.stress_ratio, case.radius, case.column_spacing, case.columns_under_plate,
-        case.plate_width, case.out_of_plane_thickness, case.load_model)
+    _, _, q, a = _loads(case)
     unit = pile_soil_unit(case)
-    heads = column_head_settlements(unit, segments)
+    heads = column_head_settlements(unit, segments, case.reading, routes)
     w2 = cushion_compression_w2(q, case.cushion_thickness, case.soil_modulus)
     w3 = underlying_layer_w3(q, case.plate_width / 2, case.cushion_thickness + case.length, case.model_height,
                              case.soil_modulus)
@@ -69,8 +78,7 @@ def settlement_terms(case, segments=200):
         "plate_pressure_Pa": q,
         "replacement_ratio": a,
         "bulging_length_m": unit.l0,
-        "w1_numeric_m": column_settlement_w1(heads["w12_numeric_m"], case.correction_lambda),
-        "w1_closed_m": column_settlement_w1(heads["w12_closed_m"], case.correction_lambda),
+        "reading": get_reading(case.reading).name,
         "w2_m": w2,
         "w3_m": w3,
         "priebe_n0": priebe_improvement_factor(case.column_friction_angle, case.soil_poisson, a),
@@ -78,6 +86,10 @@ def settlement_terms(case, segments=200):
         "balaam_booker_settlement_ratio": bb_ratio,
         "balaam_booker_stress_ratio": bb_n,
     }
+    if "numeric" in routes:
+        out["w1_numeric_m"] = column_settlement_w1(heads["w12_numeric_m"], case.correction_lambda)
+    if "closed" in routes:
+        out["w1_closed_m"] = column_settlement_w1(heads["w_head_closed_m"], case.correction_lambda)
     out.update(heads)
     return out
 
@@ -86,6 +98,7 @@ def case_from_config(cfg, radius_mm, equivalent_radius_mm, length_mm, stress_rat
     """A :class:`FoundationCase` from a config dict in the config's units (mm, N, MPa, deg).
 
     ``cfg`` is the (effective) content of config.yaml; only plain dict access, no files.
+    ``theory.reading`` (default 'consistent') selects the reading of the printed equations.
     """
     mm = 1e-3
     mat = cfg["materials"]
@@ -99,4 +112,5 @@ def case_from_config(cfg, radius_mm, equivalent_radius_mm, length_mm, stress_rat
         soil_modulus=mat["sand"]["youngs_modulus_MPa"] * 1e6, soil_poisson=mat["sand"]["poisson_ratio"],
         column_modulus=mat["aggregate"]["youngs_modulus_MPa"] * 1e6, column_poisson=mat["aggregate"]["poisson_ratio"],
         column_friction_angle=math.radians(mat["aggregate"]["friction_angle_deg"]),
-        beta_R=th["beta_R"], xi_R=th["xi_R"], correction_lambda=th["lambda"], load_model=th["load_model"])
+        beta_R=th["beta_R"], xi_R=th["xi_R"], correction_lambda=th["lambda"], load_model=th["load_model"],
+        reading=get_reading(th.get("reading", "consistent")).name)

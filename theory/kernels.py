@@ -21,6 +21,9 @@ Readings (see theory/README.md, table of readings):
 - Eq 14: the soil load P_s is a pressure q_s on a disc of radius a = D/2 (D the plate width);
   eta + chi (Eqs 15-16) is exactly the Boussinesq on-axis bracket, whose prefactor is
   q a (1 + mu)/E. The printed factor 4/pi is dropped.
+
+These are the kernels of the reading ``consistent``; the printed ones (Eqs 9, 12, 13b, 14 as
+printed, reading ``as_printed``) are switches of theory/closed_form.head_soil_settlement.
 """
 import math
 

@@ -17,6 +17,12 @@ unit cell. The two are tied together by stresses, not forces:
   is taken as P directly (no 2D-to-axisymmetric mapping); P_s = sigma_s as above. It puts
   the force of a 2D wall of thickness t on a 3D column and so overloads it by t/(pi r / 2)
   against 'plate_pressure'; it is there to show how much the mapping matters.
+
+Plate shape (switch ``plate_shape`` of theory/readings.py):
+- 'strip' (reading ``consistent``): the plane model's strip, q = F / (D t), a = 2 r / s;
+- 'disc' (reading ``as_printed``): the axisymmetric theory's own geometry, a circular plate of
+  diameter D carrying the N_c columns under it: q = 4 F / (pi D^2), a = N_c r^2 / (D/2)^2.
+  The paper states neither; the disc is what an axisymmetric reader of §3 assumes.
 """
 import math
 
@@ -45,11 +51,33 @@ def stress_split(pressure, replacement, stress_ratio):
     return stress_ratio * sigma_s, sigma_s
 
 
+def disc_plate_pressure(plate_force, plate_width):
+    """q = 4 F / (pi D^2) (Pa): the plate force on a circular plate of diameter D."""
+    if plate_width <= 0:
+        raise ValueError("plate_width must be > 0 m")
+    return 4.0 * plate_force / (math.pi * plate_width ** 2)
+
+
+def disc_replacement_ratio(column_radius, columns_under_plate, plate_width):
+    """a = N_c r^2 / (D/2)^2 (-): N_c columns of radius r under a circular plate of diameter D."""
+    a = columns_under_plate * column_radius ** 2 / (plate_width / 2.0) ** 2
+    if not 0 < a < 1:
+        raise ValueError("need 0 < N_c r^2 / (D/2)^2 < 1; got N_c = %r, r = %r m, D = %r m"
+                         % (columns_under_plate, column_radius, plate_width))
+    return a
+
+
 def column_and_soil_load(plate_force, stress_ratio, column_radius, column_spacing, columns_under_plate,
-                         plate_width, out_of_plane_thickness, model="plate_pressure"):
+                         plate_width, out_of_plane_thickness, model="plate_pressure", plate_shape="strip"):
     """(P in N, P_s in Pa, q in Pa, a) for one column of the row under the plate."""
-    q = plate_pressure(plate_force, plate_width, out_of_plane_thickness)
-    a = replacement_ratio(column_radius, column_spacing)
+    if plate_shape == "strip":
+        q = plate_pressure(plate_force, plate_width, out_of_plane_thickness)
+        a = replacement_ratio(column_radius, column_spacing)
+    elif plate_shape == "disc":
+        q = disc_plate_pressure(plate_force, plate_width)
+        a = disc_replacement_ratio(column_radius, columns_under_plate, plate_width)
+    else:
+        raise ValueError("plate_shape must be 'strip' or 'disc', got %r" % plate_shape)
     sigma_c, sigma_s = stress_split(q, a, stress_ratio)
     if model == "plate_pressure":
         head = math.pi * column_radius ** 2 * sigma_c

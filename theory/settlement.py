@@ -2,9 +2,10 @@
 
 import numpy as np
 
-from .closed_form import closed_form_profile, head_stress_mismatch
+from .closed_form import closed_form_profile, head_soil_settlement, head_stress_mismatch
 from .numeric import solve_compatibility
-from .profile import column_settlement, gauss_nodes, soil_settlement
+from .profile import column_settlement, gauss_nodes
+from .readings import CONSISTENT, get_reading
 
 
 def column_settlement_w1(column_head_settlement, correction_lambda):
@@ -74,18 +75,33 @@ def cyclic_ratio_fit(w1, w_rest, w_target):
     return float(np.sum(w1 * (w_target - w_rest)) / denom)
 
 
-def column_head_settlements(unit, segments=200):
-    """Both routes for one pile-soil unit: dict of w12 at the head (m) and diagnostics."""
-    num = solve_compatibility(unit, segments)
-    prof, p1 = closed_form_profile(unit)
-    return {
-        "w12_numeric_m": num.head_settlement,
-        "w11_numeric_m": num.soil_head_settlement,
-        "base_force_numeric_N": num.base_force,
-        "min_friction_numeric_Pa": float(np.min(num.friction)),
-        "w12_closed_m": column_settlement(unit, prof, 0.0),
-        "w11_closed_m": soil_settlement(unit, prof, 0.0),
-        "base_force_closed_N": prof.base_force,
-        "bulging_zone_base_force_closed_N": p1,
-        "head_stress_mismatch_closed": head_stress_mismatch(unit),
-    }
+def column_head_settlements(unit, segments=200, reading=CONSISTENT, routes=("numeric", "closed")):
+    """Both routes for one pile-soil unit: dict of w12 at the head (m) and diagnostics.
+
+    The numerical route has no closed-form readings: it solves Eqs 9-27 with the kernels of
+    theory/kernels.py whatever the reading. In the closed route, ``w_head_closed_m`` is the
+    settlement Eq 49 takes, by the switch ``head_settlement``: the column's w12 ('pile') or
+    the soil's w11 ('soil'), both at the head.
+    """
+    reading = get_reading(reading)
+    out = {}
+    if "numeric" in routes:
+        num = solve_compatibility(unit, segments)
+        out.update({
+            "w12_numeric_m": num.head_settlement,
+            "w11_numeric_m": num.soil_head_settlement,
+            "base_force_numeric_N": num.base_force,
+            "min_friction_numeric_Pa": float(np.min(num.friction)),
+        })
+    if "closed" in routes:
+        prof, p1 = closed_form_profile(unit, reading=reading)
+        w12, w11 = column_settlement(unit, prof, 0.0), head_soil_settlement(unit, prof, reading)
+        out.update({
+            "w12_closed_m": w12,
+            "w11_closed_m": w11,
+            "w_head_closed_m": w11 if reading.head_settlement == "soil" else w12,
+            "base_force_closed_N": prof.base_force,
+            "bulging_zone_base_force_closed_N": p1,
+            "head_stress_mismatch_closed": head_stress_mismatch(unit, reading),
+        })
+    return out
