@@ -6,6 +6,7 @@
 #   rules/simulate.smk the DEM (§2): sand packing per seed, steps-per-cycle calibration, each case
 #   rules/analyse.smk  bulge profile, l0 and r_e, stress ratio, settlement per case and seed (§5)
 #   rules/theory.smk   the analytical settlement model (§3-4) on the paper's own inputs (Table 3)
+#   rules/elastic_twin.smk the same box as a plane-strain linear-elastic FE model: w and n per case
 #   rules/report.smk   Table 2, Table 3 (DEM against theory), Figs 6-8, the HTML report
 #
 # Pick a scale with `--config scale=smoke|quick|paper` (default: config.yaml's `scale`).
@@ -33,10 +34,12 @@ include: "rules/calibrate.smk"
 include: "rules/simulate.smk"
 include: "rules/analyse.smk"
 include: "rules/theory.smk"
+include: "rules/elastic_twin.smk"
 include: "rules/report.smk"
 
 
 rule all:
     input:
         study_targets(),
+        rules.elastic_twin.output.csv,
     default_target: True

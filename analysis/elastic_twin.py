@@ -1,0 +1,423 @@
+"""The elastic twin of the DEM model: a plane-strain linear-elastic finite-element model of the same box.
+
+What the DEM would give if sand and aggregate were linear-elastic continua with the macro moduli
+of config.yaml (`materials.sand`, `materials.aggregate`): the plate settlement w under the peak
+load and the stress concentration ratio n at the column heads, per case. A reference for the
+DEM's first-peak numbers and for the theory's elastic assumptions (no plasticity, no encasement,
+no self-weight: the theory's assumption 2).
+
+The model (SI inside; mm, N, MPa only in config.yaml and the output table):
+
+- the box W x H (`model.width_mm`, `model.height_mm`), x from the left wall, y up from the base;
+- sand everywhere (E_s, nu_s), except the columns: strips of width 2r (plane strain) of
+  aggregate (E_a, nu_a), from the cushion's base y = H - l1 down by l, centred at
+  `columns.count_under_plate` positions `columns.spacing_mm` apart, the row centred under the plate;
+  no encasement (a geotextile carries hoop tension, which plane strain cannot represent);
+- smooth side walls (u_x = 0, u_y free), a rough fixed base (u = 0), a rigid rough plate of
+  width D centred on the top (u_x = 0, u_y = -w uniform under it), the rest of the top free;
+- Q1 quadrilaterals on a tensor-product mesh whose lines fall on every material boundary, the
+  plate's edges, the stress band and the footprints of n (non-uniform spacing, at most h);
+- linear: one solve at unit w, the plate's reaction integrated (the nodal reactions of the
+  plate's degrees of freedom) and the solution scaled to `load.peak_load_N` on the out-of-plane
+  thickness t = `model.out_of_plane_thickness_mm`;
+- n, matched to the DEM's measure (yade_scripts/foundation.py `stress_geometry`,
+  yade_scripts/recorders.py `head_stresses`, read by analysis/stress_ratio.py): the mean sigma_yy
+  over the band of `dem.stress_band_mm` below the column heads y = H - l1 (an area average, as
+  the DEM's Love-Weber average is a volume average), over the footprints |x - x_c| <= r + 2 r_g
+  (r_g = `packing.encasement_radius_mm` of the scale), against the rest of the plate width; case
+  A in the widest column's footprints (:func:`stress_footprints`). ``--footprint column`` reads
+  over the bare columns |x - x_c| <= r instead: the theory's a = 2r/s, and a higher n, since the
+  DEM's footprint takes in 2 r_g of sand on each side of the FE column.
+
+    python -m analysis.elastic_twin --scale quick --out results/quick/elastic_twin.csv [--h-mm 2.5]
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from skfem import Basis, BilinearForm, ElementQuad1, ElementVector, Functional, MeshQuad, asm, condense, solve
+from skfem.helpers import ddot, sym_grad, trace
+
+from gesc.config import load_config
+from gesc.units import MM, MPA, m_to_mm, mm_to_m
+
+DEFAULT_ELEMENT_SIZE_MM = 2.5
+CSV_COLUMNS = ("case", "column_radius_mm", "column_length_mm", "w_mm", "n", "w_over_control")
+
+
+# ----------------------------------------------------------------------------- material laws
+def lame_parameters_plane_strain(youngs_modulus, poisson_ratio):
+    """Lamé constants (lambda, mu) in Pa of an isotropic linear-elastic solid, used in plane strain.
+
+    .. math:: \\lambda = \\frac{E \\nu}{(1+\\nu)(1-2\\nu)}, \\qquad \\mu = \\frac{E}{2(1+\\nu)}
+
+    E: Young's modulus (Pa, > 0); nu: Poisson's ratio (-, in [0, 0.5)). In plane strain
+    (eps_zz = 0) the 2D stiffness is sigma = lambda tr(eps) I + 2 mu eps with these 3D constants.
+    """
+    if not youngs_modulus > 0:
+        raise ValueError("Young's modulus E = %r Pa: must be positive" % youngs_modulus)
+    if not 0.0 <= poisson_ratio < 0.5:
+        raise ValueError("Poisson's ratio nu = %r: must lie in [0, 0.5)" % poisson_ratio)
+    lam = youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio))
+    mu = youngs_modulus / (2.0 * (1.0 + poisson_ratio))
+    return lam, mu
+
+
+def oedometric_modulus(youngs_modulus, poisson_ratio):
+    """Constrained (oedometric) modulus M = lambda + 2 mu (Pa): sigma_yy / eps_yy with no lateral strain.
+
+    .. math:: M = \\frac{E (1-\\nu)}{(1+\\nu)(1-2\\nu)}
+
+    E in Pa, nu in [0, 0.5).
+    """
+    lam, mu = lame_parameters_plane_strain(youngs_modulus, poisson_ratio)
+    return lam + 2.0 * mu
+
+
+def oedometric_settlement(pressure, height, youngs_modulus, poisson_ratio):
+    """Settlement w (m) of a layer of height H (m) under a uniform pressure q (Pa), no lateral strain.
+
+    .. math:: w = \\frac{q H (1+\\nu)(1-2\\nu)}{E (1-\\nu)}
+
+    The closed form of a box with smooth side walls and a fixed base loaded over its whole top
+    (1D compression; plane strain or 3D alike), without self-weight.
+    """
+    if not height > 0:
+        raise ValueError("layer height H = %r m: must be positive" % height)
+    return pressure * height / oedometric_modulus(youngs_modulus, poisson_ratio)
+
+
+def plate_settlement(plate_force, thickness, force_per_unit_settlement):
+    """Settlement w (m) of the plate under the force P (N) on the out-of-plane thickness t (m).
+
+    .. math:: w = \\frac{P / t}{k}
+
+    k: the plate force per unit thickness and unit settlement of the plane model (N/m per m, Pa),
+    the reaction of a solve at unit w (linear elasticity: w scales with the force).
+    """
+    if not thickness > 0 or not force_per_unit_settlement > 0:
+        raise ValueError("thickness t = %r m and plate stiffness k = %r Pa: both must be positive"
+                         % (thickness, force_per_unit_settlement))
+    return plate_force / thickness / force_per_unit_settlement
+
+
+def stress_concentration_ratio(sigma_column, sigma_soil):
+    """n = sigma_c / sigma_s (-): mean vertical stress on the column footprints over that on the soil.
+
+    Both stresses in Pa with the same sign convention (compression here is negative, as in the
+    FE solution; the ratio does not depend on it).
+    """
+    if sigma_soil == 0:
+        raise ValueError("the soil stress is zero: no stress concentration ratio")
+    return sigma_column / sigma_soil
+
+
+# ----------------------------------------------------------------------------- geometry
+@dataclass(frozen=True)
+class TwinModel:
+    """The elastic twin of one case, SI (m, Pa).
+
+    column_radius is None for the control (no column); footprint_centres and
+    footprint_half_width are where n is read (see :func:`stress_footprints`).
+    """
+    width: float
+    height: float
+    plate_width: float
+    cushion_thickness: float
+    thickness: float
+    sand_modulus: float
+    sand_poisson: float
+    aggregate_modulus: float
+    aggregate_poisson: float
+    column_centres: tuple
+    column_radius: float = None
+    column_length: float = None
+    footprint_centres: tuple = ()
+    footprint_half_width: float = None
+    stress_band: float = None
+
+    @property
+    def plate_centre(self):
+        """x of the plate's centre (m): the plate is centred on the top."""
+        return 0.5 * self.width
+
+    @property
+    def column_head(self):
+        """y of the column heads (m): the cushion's base, H - l1."""
+        return self.height - self.cushion_thickness
+
+
+def column_centres(cfg):
+    """x (m) of every column centre: a row of `columns.count_under_plate` centred under the plate.
+
+    Re-derived from yade_scripts/column.py (`column_centres`), which the venv cannot import:
+    x_k = W/2 + (k - (N-1)/2) s, k = 0..N-1, s = `columns.spacing_mm`.
+    """
+    n = cfg["columns"]["count_under_plate"]
+    s = mm_to_m(cfg["columns"]["spacing_mm"])
+    xm = 0.5 * mm_to_m(cfg["model"]["width_mm"])
+    return tuple(xm + (k - 0.5 * (n - 1)) * s for k in range(n))
+
+
+def reference_radius(cfg):
+    """The largest column radius of the study (m), 0 without columns: case A's footprint radius.
+
+    As yade_scripts/foundation.py (`reference_radius`): the control reads the widest column's footprints.
+    """
+    radii = [c["column_radius_mm"] for c in cfg["cases"].values() if c["column_radius_mm"] is not None]
+    return mm_to_m(max(radii)) if radii else 0.0
+
+
+FOOTPRINTS = ("dem", "column")
+
+
+def stress_footprints(cfg, case, footprint="dem"):
+    """(centres, half-width) in m of the column footprints over which n's column stress is read.
+
+    footprint "dem" (the default, what the table holds): the DEM's footprints
+    (yade_scripts/foundation.py `stress_geometry`, yade_scripts/recorders.py `head_stresses`):
+    the encased column |x - x_c| <= r + 2 r_g, with r_g the encasement disc radius of the scale
+    (`packing.encasement_radius_mm`), at the column centres; the soil is the rest of the width
+    under the plate (outside the outer columns too, up to the plate's edges); both in the band of
+    `dem.stress_band_mm` below the column heads y = H - l1, averaged over the band's area (the
+    DEM's Love-Weber average is a volume average). The FE column itself is 2r wide (no
+    encasement): its footprint holds a strip 2 r_g wide of sand on each side, where the DEM's
+    holds the chain of encasement discs.
+    footprint "column": the bare column |x - x_c| <= r (the theory's replacement ratio a = 2r/s).
+    The control case A reads the same footprints as the widest column's cases (r = the study's
+    largest radius), in plain sand, either way.
+    """
+    if footprint not in FOOTPRINTS:
+        raise ValueError("footprint = %r: must be one of %s" % (footprint, FOOTPRINTS))
+    r = case["column_radius_mm"]
+    radius = mm_to_m(r) if r is not None else reference_radius(cfg)
+    if radius == 0.0:
+        return (), None
+    if footprint == "column":
+        return column_centres(cfg), radius
+    return column_centres(cfg), radius + 2.0 * mm_to_m(cfg["packing"]["encasement_radius_mm"])
+
+
+def twin_model(cfg, case_name, footprint="dem"):
+    """The :class:`TwinModel` of case ``case_name`` of an effective config (gesc.config.load_config).
+
+    footprint: where n is read, "dem" or "column" (:func:`stress_footprints`).
+    """
+    m, pl = cfg["model"], cfg["plate"]
+    sand, agg = cfg["materials"]["sand"], cfg["materials"]["aggregate"]
+    case = cfg["cases"][case_name]
+    centres, half = stress_footprints(cfg, case, footprint)
+    has_column = case["column_radius_mm"] is not None
+    return TwinModel(
+        width=mm_to_m(m["width_mm"]), height=mm_to_m(m["height_mm"]), plate_width=mm_to_m(pl["width_mm"]),
+        cushion_thickness=mm_to_m(m["cushion_thickness_mm"]), thickness=mm_to_m(m["out_of_plane_thickness_mm"]),
+        sand_modulus=sand["youngs_modulus_MPa"] * MPA, sand_poisson=sand["poisson_ratio"],
+        aggregate_modulus=agg["youngs_modulus_MPa"] * MPA, aggregate_poisson=agg["poisson_ratio"],
+        column_centres=column_centres(cfg) if has_column else (),
+        column_radius=mm_to_m(case["column_radius_mm"]) if has_column else None,
+        column_length=mm_to_m(case["column_length_mm"]) if has_column else None,
+        footprint_centres=centres, footprint_half_width=half,
+        stress_band=mm_to_m(cfg["dem"]["stress_band_mm"]))
+
+
+# ----------------------------------------------------------------------------- mesh
+def graded_lines(breaks, element_size):
+    """Mesh-line coordinates (m) through every break, each interval cut into equal parts of at most h.
+
+    breaks: the coordinates that must be mesh lines (material boundaries, plate edges, band and
+    footprint edges), any order, duplicates within 1 nm merged; element_size h in m.
+    """
+    if not element_size > 0:
+        raise ValueError("element size h = %r m: must be positive" % element_size)
+    b = np.unique(np.round(np.asarray(breaks, dtype=float), 9))
+    lines = [b[:1]]
+    for lo, hi in zip(b[:-1], b[1:]):
+        k = max(1, int(math.ceil((hi - lo) / element_size - 1e-9)))
+        lines.append(np.linspace(lo, hi, k + 1)[1:])
+    return np.concatenate(lines)
+
+
+def mesh_breaks(model):
+    """(x breaks, y breaks) in m: every line the mesh must hold for ``model``."""
+    xs = [0.0, model.width, model.plate_centre - 0.5 * model.plate_width, model.plate_centre + 0.5 * model.plate_width]
+    ys = [0.0, model.height, model.column_head]
+    for xc in model.column_centres:
+        xs += [xc - model.column_radius, xc + model.column_radius]
+    if model.column_radius is not None:
+        ys.append(model.column_head - model.column_length)
+    for xc in model.footprint_centres:
+        xs += [xc - model.footprint_half_width, xc + model.footprint_half_width]
+    if model.stress_band:
+        ys.append(model.column_head - model.stress_band)
+    return xs, ys
+
+
+def twin_mesh(model, element_size):
+    """The tensor-product Q1 mesh of ``model`` (skfem.MeshQuad) at element size h (m)."""
+    xs, ys = mesh_breaks(model)
+    return MeshQuad.init_tensor(graded_lines(xs, element_size), graded_lines(ys, element_size))
+
+
+def element_centroids(mesh):
+    """(x, y) of every element's centroid (m), arrays of the element count."""
+    c = mesh.p[:, mesh.t].mean(axis=1)
+    return c[0], c[1]
+
+
+def column_elements(mesh, model):
+    """Boolean mask of the elements inside a column (aggregate)."""
+    x, y = element_centroids(mesh)
+    inside = np.zeros(mesh.t.shape[1], dtype=bool)
+    if model.column_radius is None:
+        return inside
+    in_depth = (y < model.column_head) & (y > model.column_head - model.column_length)
+    for xc in model.column_centres:
+        inside |= in_depth & (np.abs(x - xc) < model.column_radius)
+    return inside
+
+
+# ----------------------------------------------------------------------------- the solve
+@BilinearForm
+def _elasticity(u, v, w):
+    # sigma(u) : eps(v) with element-wise Lamé constants w.lam, w.mu (Pa)
+    eps_u, eps_v = sym_grad(u), sym_grad(v)
+    return w.lam * trace(eps_u) * trace(eps_v) + 2.0 * w.mu * ddot(eps_u, eps_v)
+
+
+@Functional
+def _vertical_stress(w):
+    # sigma_yy (Pa, tension positive) of the displacement field w.u
+    eps = sym_grad(w.u)
+    return w.lam * trace(eps) + 2.0 * w.mu * eps[1, 1]
+
+
+@Functional
+def _area(w):
+    return 1.0 + 0.0 * w.x[0]
+
+
+@dataclass(frozen=True)
+class TwinSolution:
+    """A solve at unit settlement, SI: the plate's force per thickness and unit w (Pa), the band stresses.
+
+    sigma_column, sigma_soil: mean sigma_yy (Pa, tension positive) in the band over the column
+    footprints and over the rest of the plate width, per unit settlement (NaN where not read).
+    """
+    force_per_unit_settlement: float
+    sigma_column: float
+    sigma_soil: float
+    elements: int
+    dofs: int
+    seconds: float
+
+
+def solve_unit_settlement(model, element_size):
+    """Solve the twin at plate settlement w = 1 m (linear: any w is a multiple of it).
+
+    Returns a :class:`TwinSolution`. The plate's force is the sum of the vertical nodal
+    reactions (K u) of the plate's degrees of freedom, edge nodes included.
+    """
+    t0 = time.perf_counter()
+    mesh = twin_mesh(model, element_size)
+    basis = Basis(mesh, ElementVector(ElementQuad1()))
+    column = column_elements(mesh, model)
+    lam_s, mu_s = lame_parameters_plane_strain(model.sand_modulus, model.sand_poisson)
+    lam_a, mu_a = lame_parameters_plane_strain(model.aggregate_modulus, model.aggregate_poisson)
+    nqp = basis.X.shape[1]
+    lam = np.repeat(np.where(column, lam_a, lam_s)[:, None], nqp, axis=1)
+    mu = np.repeat(np.where(column, mu_a, mu_s)[:, None], nqp, axis=1)
+    K = asm(_elasticity, basis, lam=lam, mu=mu)
+
+    x, y = mesh.p
+    tol = 1e-9
+    half = 0.5 * model.plate_width
+    walls = np.flatnonzero((np.abs(x) < tol) | (np.abs(x - model.width) < tol))
+    base = np.flatnonzero(np.abs(y) < tol)
+    plate = np.flatnonzero((np.abs(y - model.height) < tol) & (np.abs(x - model.plate_centre) <= half + tol))
+    dofs_x, dofs_y = basis.nodal_dofs[0], basis.nodal_dofs[1]
+    fixed = np.unique(np.concatenate([dofs_x[walls], dofs_x[base], dofs_y[base], dofs_x[plate], dofs_y[plate]]))
+    u = np.zeros(basis.N)
+    u[dofs_y[plate]] = -1.0
+    u = solve(*condense(K, np.zeros(basis.N), x=u, D=fixed))
+    force = -float((K @ u)[dofs_y[plate]].sum())      # the plate pushes down: reaction upward on it
+
+    sigma_c = sigma_s = float("nan")
+    if model.footprint_centres:
+        ub = basis.interpolate(u)
+        syy = _vertical_stress.elemental(basis, u=ub, lam=lam, mu=mu)
+        area = _area.elemental(basis)
+        xe, ye = element_centroids(mesh)
+        band = (ye < model.column_head) & (ye > model.column_head - model.stress_band)
+        under_plate = np.abs(xe - model.plate_centre) < half
+        in_footprint = np.zeros_like(band)
+        for xc in model.footprint_centres:
+            in_footprint |= np.abs(xe - xc) < model.footprint_half_width
+        col, soil = band & in_footprint & under_plate, band & ~in_footprint & under_plate
+        sigma_c = float(syy[col].sum() / area[col].sum())
+        sigma_s = float(syy[soil].sum() / area[soil].sum())
+    return TwinSolution(force, sigma_c, sigma_s, mesh.t.shape[1], basis.N, time.perf_counter() - t0)
+
+
+# ----------------------------------------------------------------------------- cases and study
+def case_result(cfg, case_name, element_size, footprint="dem"):
+    """One case at element size h (m): {case, column_radius_mm, column_length_mm, w_mm, n, seconds, elements}.
+
+    footprint: where n is read (:func:`stress_footprints`); w does not depend on it but for the
+    mesh lines the footprint adds.
+    """
+    model = twin_model(cfg, case_name, footprint)
+    sol = solve_unit_settlement(model, element_size)
+    w = plate_settlement(cfg["load"]["peak_load_N"], model.thickness, sol.force_per_unit_settlement)
+    n = (stress_concentration_ratio(sol.sigma_column, sol.sigma_soil) if model.footprint_centres
+         else float("nan"))
+    case = cfg["cases"][case_name]
+    return {"case": case_name, "column_radius_mm": case["column_radius_mm"],
+            "column_length_mm": case["column_length_mm"], "w_mm": m_to_mm(w), "n": n,
+            "seconds": sol.seconds, "elements": sol.elements}
+
+
+def study(cfg, element_size, footprint="dem"):
+    """Every case of ``cfg``, with w_over_control = w / w of the control (NaN without a control)."""
+    rows = [case_result(cfg, name, element_size, footprint) for name in cfg["cases"]]
+    controls = [r["w_mm"] for r in rows if r["column_radius_mm"] is None]
+    for r in rows:
+        r["w_over_control"] = r["w_mm"] / controls[0] if controls else float("nan")
+    return rows
+
+
+def write_table(rows, path):
+    """The study as CSV (CSV_COLUMNS); an empty cell for a missing radius/length."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w", newline="") as fh:
+        out = csv.writer(fh)
+        out.writerow(CSV_COLUMNS)
+        for r in rows:
+            out.writerow(["" if r[k] is None else ("%.6g" % r[k] if isinstance(r[k], float) else r[k])
+                          for k in CSV_COLUMNS])
+    return path
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.elastic_twin", description=__doc__.split("\n")[0])
+    ap.add_argument("--config", default=None, help="config file (default: the repository's config.yaml)")
+    ap.add_argument("--scale", default=None, help="scale of the config (default: its `scale`)")
+    ap.add_argument("--out", required=True, help="CSV: " + ", ".join(CSV_COLUMNS))
+    ap.add_argument("--h-mm", type=float, default=DEFAULT_ELEMENT_SIZE_MM, help="target element size (mm)")
+    ap.add_argument("--footprint", choices=FOOTPRINTS, default="dem",
+                    help="where n's column stress is read: the DEM's r + 2 r_g (default) or the bare column r")
+    a = ap.parse_args(argv)
+    cfg = load_config(a.config, scale=a.scale)
+    rows = study(cfg, a.h_mm * MM, a.footprint)
+    for r in rows:
+        sys.stdout.write("%-4s w = %.4f mm  n = %.3f  w/w_A = %.3f  (%d elements, %.1f s)\n"
+                         % (r["case"], r["w_mm"], r["n"], r["w_over_control"], r["elements"], r["seconds"]))
+    write_table(rows, a.out)
+
+
+if __name__ == "__main__":
+    main()
