@@ -395,3 +395,67 @@ def test_bare_and_a_bad_setting_are_refused_for_staged_cycles(built_D, nominal_c
     res = yade(SCRIPT, "--config", nominal_config, *staged(window_steps=0), "--scale", "smoke", "--case", "D",
                "--from-built", built_D, "--out", str(tmp_path / "run2"))
     assert res.returncode == 2 and "window_steps" in res.stderr and not os.path.exists(tmp_path / "run2")
+
+
+# ----------------------------------------------------------------------------- diagnostics of the build
+def test_every_disc_of_a_build_weighs_its_own_area(built_D, nominal_config, tmp_path):
+    """The mass of every disc is its density times its own area times t (the chain and the
+    aggregate: times their inertia scale, their weight kept), also for sand discs shrunk at a
+    column's edge; the region table of the ground state is made from the dump."""
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--dump-state", "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr[-3000:]
+    import pandas as pd
+    from analysis import ground_state
+    discs, contacts, info = ground_state.read_state(str(tmp_path))
+    assert set(discs["material"]) == {"sand", "aggregate", "encasement"}
+    weight, inertia = ground_state.disc_mass_errors(discs, info)
+    assert weight < 1e-5 and inertia < 1e-5, "mass off its area by %.3g (weight), %.3g (inertia)" % (weight, inertia)
+    table = ground_state.region_table(discs, contacts, info)
+    assert list(table["region"]) == list(ground_state.REGIONS)
+    assert table["area_fraction"].between(0.3, 0.91).all(), table
+    assert (table["sigma_v_kPa"] > 0).all() and isinstance(table, pd.DataFrame)
+
+
+def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, nominal_config, tmp_path):
+    ramp = 200
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--single-loading", str(ramp), "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr[-3000:]
+    rows = read_csv(os.path.join(str(tmp_path), "single_loading.csv"))
+    assert [r["phase"] for r in rows] == ["loading"] * 10 + ["unloading"] * 10 + ["rest"]
+    forces = [float(r["plate_force_N"]) for r in rows]
+    assert abs(forces[9] - 1500.0) < 1.0 and forces[-1] < 1.0
+    assert all(abs(forces[k] - 150.0 * (k + 1)) < 1.0 for k in range(10)), forces[:10]
+    summary = json.load(open(os.path.join(str(tmp_path), "single_loading.json")))
+    assert summary["complete"] and summary["ramp_steps"] == ramp and summary["rest_steps"] == ramp // 5
+    assert summary["settlement_peak_mm"] > summary["settlement_at_tenth_mm"] > 0
+    assert summary["max_inertial_number"] > 0
+    assert abs(summary["settlement_recovered_mm"] - (summary["settlement_peak_mm"]
+                                                     - summary["settlement_after_rest_mm"])) < 1e-9
+
+
+def test_a_material_swap_column_removes_no_sand(smoke_packing, nominal_config, tmp_path):
+    """The reference column: the footprint's sand discs become aggregate; none is erased or shrunk by
+    the build of the column, and there is no chain."""
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
+               "--set", "dem.zero_load_drift_max_windows=1", "--build-only", "--out", str(tmp_path / "b"))
+    assert res.returncode == 0, res.stderr[-3000:]
+    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D",
+               "--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
+               "--set", "dem.zero_load_drift_max_windows=1",
+               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--dump-state", "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr[-3000:]
+    from analysis import ground_state
+    discs, _, info = ground_state.read_state(str(tmp_path))
+    packed = [line.split() for line in open(smoke_packing) if line.strip() and not line.startswith("#")]
+    packed = [p for p in packed if len(p) >= 4]
+    assert len(discs) == len(packed), "%d discs in the build, %d in the packing" % (len(discs), len(packed))
+    assert set(discs["material"]) == {"sand", "aggregate"}
+    radii = sorted(round(float(p[3]) * 1000, 4) for p in packed)
+    assert sorted(round(r, 4) for r in discs["r_mm"]) == radii
+    aggregate = discs[discs["material"] == "aggregate"]
+    assert len(aggregate) > 0 and info["column_build"] == "material_swap"
+    weight, inertia = ground_state.disc_mass_errors(discs, info)
+    assert weight < 1e-5 and inertia < 1e-5

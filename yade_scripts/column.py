@@ -61,15 +61,17 @@ def encasement_material(cfg):
     return O.materials.append(mat), kn
 
 
-def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius):
+def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius, density, thickness):
     """Make room for a column: the sand inside the rectangle goes, the sand across its edge shrinks.
 
     A disc whose centre lies inside is erased. A disc that only reaches across the edge is
     shrunk until it touches the edge, and erased if that leaves it smaller than ``min_radius``:
     erasing every disc that touches the rectangle would leave voids of up to a grain's
-    diameter around the column, into which the aggregate leaks. Returns the erased ids.
+    diameter around the column, into which the aggregate leaks. A shrunk disc gets the mass and
+    inertia of its new radius (``density``, out-of-plane ``thickness``; SI), and its contacts are
+    made anew at that radius. Returns the erased ids.
     """
-    gone = []
+    gone, shrunk = [], []
     for i in list(sand_ids):
         b = O.bodies[i]
         if b is None:
@@ -89,7 +91,30 @@ def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius):
             gone.append(i)
         else:
             b.shape.radius = dist
+            dem2d.set_disc_mass(b, density, thickness)
+            shrunk.append(i)
+    # a contact's stiffness and rolling cap are set from the radii when it is created
+    dem2d.renew_contacts(shrunk)
     return gone
+
+
+def swap_material(xs, r, y_lo, y_hi, sand_ids, mat_id, density, thickness):
+    """The reference column: the sand discs whose centres lie in a footprint take the aggregate's material.
+
+    No disc is removed, moved or resized, so the ground around the column is left as it was;
+    there is no encasement. Footprints |x - x_c| <= r, y_lo <= y <= y_hi (m) for every centre in
+    ``xs``. The swapped discs get the aggregate's ``density`` (mass and inertia for the out-of-plane
+    ``thickness``). Returns their ids. It bounds what the encased build costs the column.
+    """
+    swapped = []
+    for i in sand_ids:
+        b = O.bodies[i]
+        x, y = b.state.pos[0], b.state.pos[1]
+        if y_lo <= y <= y_hi and any(abs(x - xc) <= r for xc in xs):
+            b.material = O.materials[mat_id]
+            dem2d.set_disc_mass(b, density, thickness)
+            swapped.append(i)
+    return swapped
 
 
 def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness):

@@ -60,6 +60,8 @@ CREEP_RECORD_EVERY = 500     # steps between the rows of creep.csv
 FINE_CHUNKS = 32
 CALIBRATION_TOLERANCE = 0.05   # the issue's 5 %
 BUILD_DAMPING = 0.9
+# run.json's layout: 1 before 2026-12-17 (no steps_per_cycle_source), 2 with it, 3 with format_version
+RUN_FORMAT_VERSION = 3
 
 
 # ----------------------------------------------------------------------------- arguments
@@ -88,6 +90,14 @@ def parse(argv):
     ap.add_argument("--creep-test", type=int, default=None, metavar="HOLD_STEPS",
                     help="diagnostic: raise the plate load to its peak over a quarter of a cycle, hold it this many"
                          " steps, write --out/creep.csv (settlement against steps) and stop")
+    ap.add_argument("--single-loading", type=int, default=None, metavar="RAMP_STEPS",
+                    help="diagnostic: the plate force up to its peak in RAMP_STEPS and back in as many, no cycles;"
+                         " writes --out/single_loading.csv and .json and stops")
+    ap.add_argument("--rest-steps", type=int, default=None,
+                    help="steps at zero load after the single loading (default: a fifth of RAMP_STEPS)")
+    ap.add_argument("--dump-state", action="store_true",
+                    help="write the built scene's discs and contacts (--out/state_discs.csv, state_contacts.csv,"
+                         " state.json) and stop; python -m analysis.ground_state reads them")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="override a config key for this run (dotted key, YAML value; validated like the file),"
                          " e.g. --set dem.loading_protocol=staged --set dem.staged_loading.rest_settlement_mm=0.002")
@@ -107,8 +117,14 @@ def parse(argv):
         ap.error("--case and --out are required")
     if args.build_only and (args.from_built or args.calibrate_steps or args.creep_test):
         ap.error("--build-only excludes --from-built, --calibrate-steps and --creep-test")
-    if args.calibrate_steps and args.creep_test:
-        ap.error("--calibrate-steps excludes --creep-test")
+    modes = [m for m in ("calibrate_steps", "creep_test", "single_loading", "dump_state") if getattr(args, m)]
+    if len(modes) > 1:
+        ap.error("--%s exclude each other" % " and --".join(m.replace("_", "-") for m in modes))
+    if args.build_only and (args.single_loading or args.dump_state):
+        ap.error("--build-only excludes --single-loading and --dump-state")
+    if args.single_loading is not None and args.single_loading < 2 * SINGLE_LOADING_RECORDS:
+        ap.error("--single-loading RAMP_STEPS = %d: must be at least %d" % (args.single_loading,
+                                                                          2 * SINGLE_LOADING_RECORDS))
     return args
 
 
@@ -227,14 +243,23 @@ def build(cfg, case_name, packing_file, seed):
 
     case = cfg["cases"][case_name]
     chains, pairs, aggregate, xs, radius = [], [], [], [], None
-    if case["column_radius_mm"] is not None:
+    if case["column_radius_mm"] is not None and cfg["columns"]["build"] == "material_swap":
+        radius = case["column_radius_mm"] * MM
+        xs = col.column_centres(cfg)
+        aggregate = col.swap_material(xs, radius, *col.column_extent(cfg, case), sand,
+                                      swap_material(cfg), mats["aggregate"]["density_kg_m3"], t)
+        sand = [i for i in sand if i not in set(aggregate)]
+        apply_mass_scaling(cfg, chains, aggregate)
+        dem2d.log("build: material-swap columns, %d sand discs given the aggregate's contact parameters"
+                  % len(aggregate))
+    elif case["column_radius_mm"] is not None:
         radius = case["column_radius_mm"] * MM
         rg = p["encasement_radius_mm"] * MM
         y_lo, y_hi = col.column_extent(cfg, case)
         xs = col.column_centres(cfg)
         for k, xc in enumerate(xs):
             col.clear_sand(xc - radius - 2 * rg, xc + radius + 2 * rg, y_lo - 2 * rg, y_hi, sand,
-                           0.5 * p["sand_radius_min_mm"] * MM)
+                           0.5 * p["sand_radius_min_mm"] * MM, mats["sand"]["density_kg_m3"], t)
             loop = col.build_chain(xc, radius, y_lo, y_hi, rg, mat["encasement"], mats["encasement"]["density_kg_m3"],
                                    t)
             chains += [(k, side, ids) for side, ids in loop]
@@ -249,7 +274,7 @@ def build(cfg, case_name, packing_file, seed):
     sand = [i for i in sand if O.bodies[i] is not None]
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
-    if aggregate:
+    if aggregate and chains:
         _stage("settled, no friction", t_start)
         set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), mat["aggregate"])
         settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
@@ -290,6 +315,16 @@ def build(cfg, case_name, packing_file, seed):
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
                  load_start_iter=None, load_start_time=None, loading_wall_s=0.0, resumed_from=[])
+
+
+def swap_material(cfg):
+    """The disc material of a material-swap column: the aggregate's micro-parameters, with its kn at
+    the sand's mean radius (the swapped discs are sand-sized: dem2d.mean_radius_stiffness)."""
+    m = cfg["materials"]["aggregate"]
+    return dem2d.make_granular_material(
+        "aggregate", m["density_kg_m3"], m["contact_friction_deg"], m["contact_normal_stiffness_N_per_m"],
+        m["contact_stiffness_ratio"], dem2d.gradation_mean_radius(cfg, "sand"), m["rolling_friction"],
+        m["rolling_stiffness_factor"])
 
 
 def set_aggregate_friction(aggregate, phi, mat_id):
@@ -610,7 +645,7 @@ def remove_record_copies(out, but=None):
 def restore_records(out, cycle):
     """The records of a run resumed from its checkpoint after ``cycle``, as they stood then.
 
-    From the copy kept with the checkpoint; a checkpoint without one (written before session 17)
+    From the copy kept with the checkpoint; a checkpoint without one (written before 2026-12-17)
     keeps the records it finds (they are truncated after ``cycle``), and without those the run
     cannot be resumed.
     """
@@ -918,6 +953,99 @@ def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
     return rows, positions, rise
 
 
+# ----------------------------------------------------------------------------- single loading
+SINGLE_LOADING_RECORDS = 10    # rows per ramp: every tenth of the peak load
+
+
+def inertial_number(plate_speed, plate_width, grain_diameter, density, pressure):
+    """I = gamma_dot d sqrt(rho / p) of the plate's loading (GDR MiDi 2004), dimensionless.
+
+    gamma_dot = v / D, the plate speed over its width (1/s); d the mean grain diameter (m); rho
+    the grain density (kg/m3); p the plate pressure (Pa). I << 1e-3: quasi-static.
+    """
+    if pressure <= 0:
+        return float("nan")
+    return abs(plate_speed) / plate_width * grain_diameter * math.sqrt(density / pressure)
+
+
+def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
+    """One slow loading of the built ground: the plate force up to the peak and back, no cycles.
+
+    The force rises linearly from zero to ``load.peak_load_N`` in ``ramp_steps``, falls back to zero
+    in as many, and stays at zero for ``rest_steps``. A row at every tenth of the load on the way
+    up and on the way down (and one after the rest): settlement, the head stresses and their
+    ratio n, the encasement's share of the columns' force, and the inertial number of the ramp
+    (:func:`inertial_number`, the plate speed over the last tenth). ``at_peak``: a function called
+    once, at the peak load (the state dump). Returns the rows.
+    """
+    F, t0 = cfg["load"]["peak_load_N"], O.time
+    T = ramp_steps * O.dt
+    install_plate_force(scene, [t0, t0 + T, t0 + 2 * T, t0 + 2 * T + (rest_steps + 1) * O.dt],
+                        [0.0, F, 0.0, 0.0], wrap=False)
+    geometry = stress_geometry(cfg, scene)
+    D, t = cfg["plate"]["width_mm"] * MM, cfg["model"]["out_of_plane_thickness_mm"] * MM
+    rmin, rmax = dem2d.gradation(cfg, "sand")
+    d, rho = rmin + rmax, cfg["materials"]["sand"]["density_kg_m3"]
+    every = max(1, ramp_steps // SINGLE_LOADING_RECORDS)
+    rows, w_prev, t_start = [], settlement_mm(scene), time.time()
+    plan = [("loading", k) for k in range(1, SINGLE_LOADING_RECORDS + 1)] + \
+        [("unloading", k) for k in range(1, SINGLE_LOADING_RECORDS + 1)]
+    for phase, k in plan:
+        O.run(every, True)
+        w = settlement_mm(scene)
+        speed = (w - w_prev) * MM / (every * O.dt)
+        w_prev = w
+        force = applied_force()
+        row = dict(peak_record(scene, geometry), phase=phase,
+                   load_fraction=k / SINGLE_LOADING_RECORDS if phase == "loading" else 1 - k / SINGLE_LOADING_RECORDS,
+                   steps=O.iter - scene.load_start_iter, model_time_s=O.time - t0,
+                   plate_speed_mm_per_s=speed / MM,
+                   inertial_number=inertial_number(speed, D, d, rho, force / (D * t)),
+                   unbalanced_force=utils.unbalancedForce())
+        rows.append(row)
+        if at_peak and phase == "loading" and k == SINGLE_LOADING_RECORDS:
+            at_peak()
+        wall = time.time() - t_start
+        done = len(rows) / (len(plan) + 1)
+        dem2d.log("single loading: %s %.1f of the peak, settlement %.4f mm, n %.2f, elapsed %.0f s, ETA %.0f s"
+                  % (phase, row["load_fraction"], w, row["stress_ratio"], wall, wall * (1 - done) / done))
+    O.run(max(1, rest_steps), True)
+    rows.append(dict(peak_record(scene, geometry), phase="rest", load_fraction=0.0, steps=O.iter - scene.load_start_iter,
+                     model_time_s=O.time - t0, plate_speed_mm_per_s=(settlement_mm(scene) - w_prev) / (
+                         max(1, rest_steps) * O.dt), inertial_number=float("nan"),
+                     unbalanced_force=utils.unbalancedForce()))
+    return rows
+
+
+def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
+    """single_loading.csv (one row per tenth of the load) and single_loading.json (the summary)."""
+    path = os.path.join(out, "single_loading.csv")
+    cols = ["phase", "load_fraction", "plate_force_N", "settlement_peak_mm", "pile_stress_kPa", "soil_stress_kPa",
+            "stress_ratio", "encasement_load_share", "steps", "model_time_s", "plate_speed_mm_per_s",
+            "inertial_number", "unbalanced_force"]
+    with open(path + ".tmp", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(path + ".tmp", path)
+    peak = [r for r in rows if r["phase"] == "loading"][-1]
+    tenth = [r for r in rows if r["phase"] == "loading"][0]
+    unloaded = [r for r in rows if r["phase"] == "unloading"][-1]
+    rest = rows[-1]
+    inertial = [r["inertial_number"] for r in rows if r["phase"] == "loading" and not math.isnan(r["inertial_number"])]
+    write_json(os.path.join(out, "single_loading.json"), {
+        "complete": True, "format_version": RUN_FORMAT_VERSION, "case": scene.case, "seed": scene.seed,
+        "scale": cfg["scale"], "column_build": cfg["columns"]["build"], "ramp_steps": ramp_steps,
+        "rest_steps": rest_steps, "dt_s": O.dt, "ramp_time_s": ramp_steps * O.dt,
+        "local_damping": O.engines[-1].damping,
+        "settlement_peak_mm": peak["settlement_peak_mm"], "settlement_at_tenth_mm": tenth["settlement_peak_mm"],
+        "settlement_unloaded_mm": unloaded["settlement_peak_mm"], "settlement_after_rest_mm": rest["settlement_peak_mm"],
+        "settlement_recovered_mm": peak["settlement_peak_mm"] - rest["settlement_peak_mm"],
+        "stress_ratio_peak": peak["stress_ratio"], "encasement_load_share_peak": peak["encasement_load_share"],
+        "max_inertial_number": max(inertial) if inertial else float("nan"),
+        "zero_load_drift_mm": scene.zero_load_drift_mm, "build_wall_s": scene.build_wall_s})
+
+
 def disc_materials(scene):
     """{id: 'sand' | 'aggregate' | 'encasement'} of every disc of the scene (not the plate, not the walls)."""
     groups = (("sand", scene.sand), ("aggregate", scene.aggregate), ("encasement", encasement_ids(scene.chains)))
@@ -1037,6 +1165,20 @@ def main(argv):
         if args.creep_test:
             write_creep(out, creep_test(cfg, scene, steps // 2, args.creep_test), scene, steps // 2, cfg)
             return
+        if args.dump_state:
+            import state_dump
+            state_dump.write_state(out, scene, cfg)
+            return
+        if args.single_loading:
+            rest = args.rest_steps if args.rest_steps is not None else args.single_loading // 5
+            scene.load_start_iter, scene.load_start_time = O.iter, O.time
+            import state_dump
+            peak_dir = os.path.join(out, "at_peak")
+            os.makedirs(peak_dir, exist_ok=True)
+            rows = single_loading(cfg, scene, args.single_loading, rest,
+                                  at_peak=lambda: state_dump.write_state(peak_dir, scene, cfg))
+            write_single_loading(out, rows, scene, cfg, args.single_loading, rest)
+            return
         start_loading(cfg, scene, steps)
     finished = run_cycles(cfg, scene, steps, n_cycles, out, bare=args.bare, stop_after=args.stop_after_cycle)
     if not finished:
@@ -1045,6 +1187,7 @@ def main(argv):
     loading_steps = O.iter - scene.load_start_iter
     chain_count = sum(len(c[2]) for c in scene.chains)
     report = {
+        "format_version": RUN_FORMAT_VERSION,
         "complete": True, "case": scene.case, "scale": cfg["scale"], "seed": seed, "cycles": n_cycles,
         "particles": {"sand": len(scene.sand), "aggregate": len(scene.aggregate), "encasement": chain_count,
                       "total": len(scene.sand) + len(scene.aggregate) + chain_count},

@@ -1,0 +1,289 @@
+"""The state of the built ground by region: packing density, contacts and stresses where they matter.
+
+    python -m analysis.ground_state RUN_DIR [RUN_DIR ...] [--out TABLE.csv]
+    python -m analysis.ground_state RUN_DIR [RUN_DIR ...] --profile BAND_MM BIN_MM
+
+
+RUN_DIR holds ``state_discs.csv``, ``state_contacts.csv`` and ``state.json``, written from a built
+scene by ``foundation.py --from-built FILE --dump-state --out RUN_DIR`` (yade_scripts/state_dump.py).
+Regions, all within the depth of the columns unless named otherwise:
+
+- ``column``: the aggregate, |x - x_c| <= r (in the control, the sand in the same footprints);
+- ``sand 0-1 d``, ``sand 1-2 d``, ``sand 2-4 d``, ``sand > 4 d``: the sand at that distance from the
+  encased column's outer edge, |x - x_c| - (r + 2 r_g), in mean sand-grain diameters d (the
+  control reads the same windows around the footprints of the study's widest and longest column);
+- ``cushion``: the cushion layer under the plate.
+
+Per region: the area fraction measured in place (the discs rasterised onto a grid of a twentieth
+of the smallest radius, clipped to the region: not the nominal value of the packing); the
+mechanical coordination (rattlers excluded: discs with fewer than two force-carrying contacts,
+removed until none is left, as is usual for frictional discs in 2D); the Love-Weber stresses
+sigma_v, sigma_h (compression positive, over the contacts whose contact point lies in the region)
+and K = sigma_h / sigma_v; and sigma_v of the overburden, rho_s phi g (H - y), for a check.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+import pandas as pd
+
+REGIONS = ("column", "sand 0-1 d", "sand 1-2 d", "sand 2-4 d", "sand > 4 d", "cushion")
+STRIPS = {"sand 0-1 d": (0.0, 1.0), "sand 1-2 d": (1.0, 2.0), "sand 2-4 d": (2.0, 4.0)}
+RATTLER_CONTACTS = 2
+GRID_FRACTION = 0.05          # grid spacing / smallest sand radius
+FORCE_FLOOR_N = 1e-9          # a contact carries force above this
+
+
+class IncompleteState(RuntimeError):
+    """A run directory without a complete state dump."""
+
+
+def read_state(run_dir):
+    """(discs, contacts, info) of a state dump: two DataFrames and the state.json dict."""
+    path = os.path.join(run_dir, "state.json")
+    if not os.path.exists(path):
+        raise IncompleteState("%s has no state.json: dump it with foundation.py --dump-state" % run_dir)
+    with open(path) as fh:
+        info = json.load(fh)
+    if not info.get("complete"):
+        raise IncompleteState("%s/state.json does not say complete" % run_dir)
+    discs = pd.read_csv(os.path.join(run_dir, "state_discs.csv"))
+    contacts = pd.read_csv(os.path.join(run_dir, "state_contacts.csv"))
+    return discs, contacts, info
+
+
+def disc_mass_errors(discs, info):
+    """Largest relative error of every disc's mass against rho pi r^2 t (its weight) and against that
+    times its group's mass scale (its inertia); a disc built right has both near zero."""
+    t = info["out_of_plane_thickness_mm"] * 1e-3
+    rho = discs["material"].map(info["density_kg_m3"])
+    scale = discs["material"].map(info["mass_scale"])
+    own = rho * math.pi * (discs["r_mm"] * 1e-3) ** 2 * t
+    weight = float((discs["weight_mass_kg"] / own - 1).abs().max())
+    inertia = float((discs["mass_kg"] / (own * scale) - 1).abs().max())
+    return weight, inertia
+
+
+def column_geometry(info, reference=None):
+    """(centres mm, r mm, outer half-width mm, y bottom mm, y top mm) of the columns, or of the
+    ``reference`` (r, l) for the control."""
+    r, l = info["column_radius_mm"], info["column_length_mm"]
+    if r is None:
+        if reference is None:
+            raise ValueError("case %s has no column: give the reference column (r, l) to read its windows"
+                             % info["case"])
+        r, l = reference
+    xs = info["column_x_mm"] or reference_centres(info)
+    top = info["height_mm"] - info["cushion_thickness_mm"]
+    return xs, r, r + 2 * info["encasement_radius_mm"], top - l, top
+
+
+def reference_centres(info):
+    """The control's column centres: those of the column cases (state.json's reference_column_x_mm)."""
+    if not info.get("reference_column_x_mm"):
+        raise ValueError("state.json of %s lists no reference column centres" % info["case"])
+    return info["reference_column_x_mm"]
+
+
+def region_rectangles(info, reference=None):
+    """{region: [(x0, x1, y0, y1), ...] in mm} (see the module docstring); ``> 4 d`` is what the
+    other rectangles leave of the columns' depth range."""
+    xs, r, edge, y0, y1 = column_geometry(info, reference)
+    d = sum(info["sand_radius_mm"])                     # mean diameter of a uniform gradation of radii
+    rects = {"column": [(xc - r, xc + r, y0, y1) for xc in xs]}
+    for name, (a, b) in STRIPS.items():
+        rects[name] = [box for xc in xs for box in ((xc - edge - b * d, xc - edge - a * d, y0, y1),
+                                                    (xc + edge + a * d, xc + edge + b * d, y0, y1))]
+    rects["sand > 4 d"] = _complement(xs, edge + 4 * d, 0.0, info["width_mm"], y0, y1)
+    half = 0.5 * info["plate_width_mm"]
+    rects["cushion"] = [(info["plate_x_mm"] - half, info["plate_x_mm"] + half, y1, info["height_mm"])]
+    return rects
+
+
+def _complement(xs, reach, x_min, x_max, y0, y1):
+    """The parts of [x_min, x_max] x [y0, y1] farther than ``reach`` from every centre."""
+    out, x = [], x_min
+    for xc in sorted(xs):
+        if xc - reach > x:
+            out.append((x, xc - reach, y0, y1))
+        x = max(x, xc + reach)
+    if x < x_max:
+        out.append((x, x_max, y0, y1))
+    return out
+
+
+def in_rectangles(x, y, rects):
+    """Boolean mask of the points (x, y) (arrays, mm) inside any rectangle."""
+    x, y = np.asarray(x), np.asarray(y)
+    inside = np.zeros(x.shape, dtype=bool)
+    for x0, x1, y0, y1 in rects:
+        inside |= (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
+    return inside
+
+
+def solid_raster(discs, width, height, h):
+    """Boolean grid (rows: y, columns: x) of cell centres covered by a disc; cell size h (mm)."""
+    nx, ny = int(math.ceil(width / h)), int(math.ceil(height / h))
+    grid = np.zeros((ny, nx), dtype=bool)
+    xc = (np.arange(nx) + 0.5) * h
+    yc = (np.arange(ny) + 0.5) * h
+    for x, y, r in discs[["x_mm", "y_mm", "r_mm"]].itertuples(index=False):
+        i0, i1 = max(0, int((x - r) / h)), min(nx, int((x + r) / h) + 2)
+        j0, j1 = max(0, int((y - r) / h)), min(ny, int((y + r) / h) + 2)
+        if i0 >= i1 or j0 >= j1:
+            continue
+        dx = xc[i0:i1][None, :] - x
+        dy = yc[j0:j1][:, None] - y
+        grid[j0:j1, i0:i1] |= dx * dx + dy * dy <= r * r
+    return grid, xc, yc
+
+
+def area_fraction(grid, xc, yc, rects):
+    """Solid fraction of the grid's cells whose centres lie in the rectangles (nan when none do)."""
+    covered = total = 0
+    for x0, x1, y0, y1 in rects:
+        i = (xc >= x0) & (xc <= x1)
+        j = (yc >= y0) & (yc <= y1)
+        cells = grid[np.ix_(j, i)]
+        covered += int(cells.sum())
+        total += cells.size
+    return covered / total if total else float("nan")
+
+
+def force_contacts(discs, contacts):
+    """Contacts per disc that carry force, with rattlers removed until none is left.
+
+    Returns (contacts per disc, rattler mask), both indexed like ``discs``. A disc's contacts with
+    walls and the plate count; a rattler's contacts are taken off its neighbours' counts.
+    """
+    carrying = contacts[np.hypot(contacts["fx_N"], contacts["fy_N"]) > FORCE_FLOOR_N]
+    index = {int(i): k for k, i in enumerate(discs["id"])}
+    a = np.array([index.get(int(i), -1) for i in carrying["id1"]])
+    b = np.array([index.get(int(i), -1) for i in carrying["id2"]])
+    alive = np.ones(len(discs), dtype=bool)
+    while True:
+        live = ((a < 0) | alive[np.maximum(a, 0)]) & ((b < 0) | alive[np.maximum(b, 0)])
+        count = np.bincount(a[live & (a >= 0)], minlength=len(discs)) + \
+            np.bincount(b[live & (b >= 0)], minlength=len(discs))
+        rattler = alive & (count < RATTLER_CONTACTS)
+        if not rattler.any():
+            return count, ~alive
+        alive &= ~rattler
+
+
+def love_weber_stress(contacts, rects, area_mm2, thickness_mm):
+    """(sigma_xx, sigma_yy) in kPa, compression positive: sum f l over the disc-disc contacts whose
+    contact point lies in the rectangles, over the region's area times the thickness."""
+    c = contacts[contacts["kind"] == "disc"]
+    inside = in_rectangles(c["cx_mm"], c["cy_mm"], rects)
+    c = c[inside]
+    volume = area_mm2 * thickness_mm * 1e-9                       # m3
+    sxx = float((c["fx_N"] * c["lx_mm"] * 1e-3).sum()) / volume
+    syy = float((c["fy_N"] * c["ly_mm"] * 1e-3).sum()) / volume
+    return sxx / 1e3, syy / 1e3
+
+
+def region_table(discs, contacts, info, reference=None):
+    """One row per region (:data:`REGIONS`): see the module docstring."""
+    h = GRID_FRACTION * info["sand_radius_mm"][0]
+    grid, xc, yc = solid_raster(discs, info["width_mm"], info["height_mm"], h)
+    count, rattler = force_contacts(discs, contacts)
+    rects = region_rectangles(info, reference)
+    rho = info["density_kg_m3"]["sand"]
+    g = info["gravity_m_per_s2"]
+    rows = []
+    for name in REGIONS:
+        boxes = rects[name]
+        area = sum((x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes)
+        phi = area_fraction(grid, xc, yc, boxes)
+        own = in_rectangles(discs["x_mm"], discs["y_mm"], boxes)
+        mech = own & ~rattler
+        sxx, syy = love_weber_stress(contacts, boxes, area, info["out_of_plane_thickness_mm"])
+        y_mid = sum(0.5 * (y0 + y1) * (x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes) / area if area else 0.0
+        rows.append({
+            "case": info["case"], "region": name, "area_mm2": area, "discs": int(own.sum()),
+            "area_fraction": phi,
+            "rattler_fraction": float(rattler[own].mean()) if own.any() else float("nan"),
+            "coordination": float(count[mech].mean()) if mech.any() else float("nan"),
+            "sigma_v_kPa": syy, "sigma_h_kPa": sxx, "K": sxx / syy if syy > 0 else float("nan"),
+            "sigma_v_overburden_kPa": rho * phi * g * (info["height_mm"] - y_mid) * 1e-3 / 1e3,
+        })
+    return pd.DataFrame(rows)
+
+
+def head_band_profile(contacts, info, band_mm, bin_mm):
+    """sigma_v (kPa) across the model in the band of ``band_mm`` below the column-head level, in bins of
+    ``bin_mm``: the Love-Weber average of each bin (the contacts whose contact point lies in it).
+    Returns a DataFrame ``x_mm`` (bin centre), ``sigma_v_kPa``, ``contacts``."""
+    top = info["height_mm"] - info["cushion_thickness_mm"]
+    edges = np.arange(0.0, info["width_mm"] + 0.5 * bin_mm, bin_mm)
+    rows = []
+    for x0, x1 in zip(edges[:-1], edges[1:]):
+        box = [(x0, x1, top - band_mm, top)]
+        _, syy = love_weber_stress(contacts, box, (x1 - x0) * band_mm, info["out_of_plane_thickness_mm"])
+        c = contacts[contacts["kind"] == "disc"]
+        rows.append({"x_mm": 0.5 * (x0 + x1), "sigma_v_kPa": syy,
+                     "contacts": int(in_rectangles(c["cx_mm"], c["cy_mm"], box).sum())})
+    return pd.DataFrame(rows)
+
+
+def reference_column(infos):
+    """(r, l) in mm of the widest, then longest, column among the dumps: the control's windows."""
+    cols = [(i["column_radius_mm"], i["column_length_mm"]) for i in infos if i["column_radius_mm"] is not None]
+    return max(cols) if cols else None
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.ground_state", description=__doc__.split("\n")[0])
+    ap.add_argument("runs", nargs="+", help="directories with a state dump (foundation.py --dump-state)")
+    ap.add_argument("--reference", nargs=2, type=float, metavar=("R_MM", "L_MM"),
+                    help="the column whose windows the control reads (default: the widest, longest dumped)")
+    ap.add_argument("--out", help="write the table as CSV here too")
+    ap.add_argument("--profile", type=float, nargs=2, metavar=("BAND_MM", "BIN_MM"),
+                    help="instead: sigma_v across the model in the band below the column heads, per bin")
+    args = ap.parse_args(argv)
+    try:
+        states = [read_state(d) for d in args.runs]
+    except IncompleteState as err:
+        sys.stderr.write("%s\n" % err)
+        return 2
+    if args.profile:
+        table = pd.concat([head_band_profile(c, i, *args.profile).assign(case=i["case"], run=d)
+                           for (_, c, i), d in zip(states, args.runs)], ignore_index=True)
+        wide = table.pivot_table(index="x_mm", columns="run", values="sigma_v_kPa")
+        if args.out:
+            table.to_csv(args.out, index=False, float_format="%.6g")
+        print(wide.to_string(float_format=lambda v: "%.2f" % v))
+        return 0
+    ref = tuple(args.reference) if args.reference else reference_column([s[2] for s in states])
+    tables = []
+    for discs, contacts, info in states:
+        if info["column_radius_mm"] is None and ref is None:
+            sys.stderr.write("%s: a control alone has no column windows; dump a column case beside it or give"
+                             " --reference R_MM L_MM\n" % info["case"])
+            return 2
+        table = region_table(discs, contacts, info, ref)
+        weight, inertia = disc_mass_errors(discs, info)
+        table["mass_error"] = max(weight, inertia)
+        table["column_build"] = info.get("column_build", "encased")
+        tables.append(table)
+    out = pd.concat(tables, ignore_index=True)
+    if args.out:
+        out.to_csv(args.out, index=False, float_format="%.6g")
+    print(out.to_markdown(index=False, floatfmt=".3f") if _has_tabulate() else out.to_string(index=False))
+    return 0
+
+
+def _has_tabulate():
+    try:
+        import tabulate  # noqa: F401
+        return True
+    except ImportError:
+        return False
+
+
+if __name__ == "__main__":
+    sys.exit(main())

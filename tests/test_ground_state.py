@@ -1,0 +1,101 @@
+"""The region table of a built ground (analysis/ground_state.py) on states with known answers."""
+import json
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis import ground_state as gs
+
+R = 2.0          # mm, every disc of the square lattice
+SHIFT = 1.0      # mm: no contact point on a region's edge
+F = 3.0          # N, the normal force of every vertical contact
+H_LATTICE = 10.0  # N, of every horizontal contact
+
+
+def lattice_state(tmp_path, nx=60, ny=40):
+    """A square lattice of touching equal discs filling a 240 x 160 mm box; vertical contacts carry F,
+    horizontal ones H_LATTICE, every disc of density 2000 kg/m3 at t = 1 m, one column in the middle."""
+    ids, rows = {}, []
+    for j in range(ny):
+        for i in range(nx):
+            k = len(rows)
+            ids[i, j] = k
+            rows.append({"id": k, "material": "sand", "x_mm": SHIFT + R + 2 * R * i,
+                         "y_mm": SHIFT + R + 2 * R * j, "r_mm": R})
+    discs = pd.DataFrame(rows)
+    mass = 2000 * math.pi * (R * 1e-3) ** 2 * 1.0
+    discs["mass_kg"] = mass
+    discs["weight_mass_kg"] = mass
+    contacts = []
+    for (i, j), a in ids.items():
+        if (i + 1, j) in ids:
+            contacts.append((a, ids[i + 1, j], "disc", SHIFT + 2 * R * i + 2 * R, SHIFT + R + 2 * R * j,
+                             H_LATTICE, 0.0, 2 * R, 0.0))
+        if (i, j + 1) in ids:
+            contacts.append((a, ids[i, j + 1], "disc", SHIFT + R + 2 * R * i, SHIFT + 2 * R * j + 2 * R,
+                             0.0, F, 0.0, 2 * R))
+    contacts = pd.DataFrame(contacts, columns=["id1", "id2", "kind", "cx_mm", "cy_mm", "fx_N", "fy_N", "lx_mm", "ly_mm"])
+    info = {"case": "D", "seed": 1, "scale": "test", "column_build": "material_swap", "width_mm": 2 * R * nx,
+            "height_mm": 2 * R * ny, "cushion_thickness_mm": 20.0, "out_of_plane_thickness_mm": 1000.0,
+            "plate_width_mm": 120.0, "plate_x_mm": R * nx, "gravity_m_per_s2": 9.81,
+            "column_x_mm": [R * nx], "reference_column_x_mm": [R * nx], "column_radius_mm": 10.0,
+            "column_length_mm": 100.0, "encasement_radius_mm": 1.0, "sand_radius_mm": [R, R],
+            "aggregate_radius_mm": [R, R], "density_kg_m3": {"sand": 2000.0, "aggregate": 2000.0, "encasement": 1000.0},
+            "mass_scale": {"sand": 1.0, "aggregate": 4.0, "encasement": 10.0}, "zero_load_drift_mm": 0.0,
+            "complete": True}
+    discs.to_csv(tmp_path / "state_discs.csv", index=False)
+    contacts.to_csv(tmp_path / "state_contacts.csv", index=False)
+    (tmp_path / "state.json").write_text(json.dumps(info))
+    return gs.read_state(str(tmp_path))
+
+
+def test_a_square_lattice_has_its_known_density_coordination_and_stresses(tmp_path):
+    discs, contacts, info = lattice_state(tmp_path)
+    table = gs.region_table(discs, contacts, info).set_index("region")
+    # pi r^2 / (2r)^2 = pi/4 in every region whose edges fall between grid lines
+    assert np.allclose(table["area_fraction"], math.pi / 4, atol=0.01), table["area_fraction"]
+    # interior discs of a lattice have four contacts, none is a rattler
+    assert table.loc["column", "coordination"] == pytest.approx(4.0)
+    assert table["rattler_fraction"].max() == 0
+    # Love-Weber: sigma_yy = F (2R) per contact, one vertical contact per (2R)^2 cell: F / (2R t)
+    expected_v = F / (2 * R * 1e-3 * 1.0) / 1e3
+    expected_h = H_LATTICE / (2 * R * 1e-3 * 1.0) / 1e3
+    for region in ("column", "sand > 4 d"):
+        assert table.loc[region, "sigma_v_kPa"] == pytest.approx(expected_v, rel=0.05)
+        assert table.loc[region, "sigma_h_kPa"] == pytest.approx(expected_h, rel=0.05)
+        assert table.loc[region, "K"] == pytest.approx(H_LATTICE / F, rel=0.07)
+
+
+def test_rattlers_are_removed_until_none_is_left():
+    # a chain 0-1-2 hanging off a well-connected disc 3 (three wall contacts): 0 has one contact and
+    # goes first, then 1 has one left and goes, then 2; 3 stays
+    discs = pd.DataFrame({"id": [0, 1, 2, 3]})
+    contacts = pd.DataFrame({"id1": [0, 1, 2, 3, 3, 3], "id2": [1, 2, 3, 100, 101, 102],
+                             "fx_N": [1.0] * 6, "fy_N": [0.0] * 6})
+    count, rattler = gs.force_contacts(discs, contacts)
+    assert list(rattler) == [True, True, True, False]
+    assert count[3] == 3
+
+
+def test_a_disc_whose_mass_is_not_its_own_area_is_seen(tmp_path):
+    discs, contacts, info = lattice_state(tmp_path, nx=10, ny=10)
+    assert gs.disc_mass_errors(discs, info) == pytest.approx((0.0, 0.0), abs=1e-12)
+    discs.loc[5, "r_mm"] = 0.5 * R            # shrunk, mass of the old radius kept
+    weight, inertia = gs.disc_mass_errors(discs, info)
+    assert weight == pytest.approx(3.0) and inertia == pytest.approx(3.0)
+
+
+def test_the_control_reads_the_windows_of_a_reference_column(tmp_path):
+    discs, contacts, info = lattice_state(tmp_path, nx=30, ny=30)
+    info = dict(info, case="A", column_x_mm=[], column_radius_mm=None, column_length_mm=None)
+    with pytest.raises(ValueError, match="reference"):
+        gs.region_rectangles(info)
+    rects = gs.region_rectangles(info, reference=(10.0, 50.0))
+    x0, x1, y0, y1 = rects["column"][0]
+    assert (x1 - x0, y1 - y0) == (20.0, 50.0) and 0.5 * (x0 + x1) == info["reference_column_x_mm"][0]
+    # the strips sit outside the outer edge r + 2 r_g and are one mean diameter (2R = 4 mm) wide
+    left, right = rects["sand 0-1 d"]
+    assert left[1] == pytest.approx(0.5 * (x0 + x1) - 12.0) and left[1] - left[0] == pytest.approx(4.0)
+    assert right[0] == pytest.approx(0.5 * (x0 + x1) + 12.0)
