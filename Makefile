@@ -52,6 +52,11 @@ dry-run: venv
 test: venv
 	$(VPY) -m pytest tests
 
+# docs/configuration.md, generated from the schema's descriptions (tests/test_docs.py checks it is current)
+.PHONY: docs
+docs:
+	$(PYTHON) -m gesc.config_doc
+
 # DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles.
 # The packing and the build of case D are their own (logged, resumable-by-file) steps: at the paper
 # scale they take hours. Micro-parameters: the scale's own calibration, else the quick study's.

@@ -54,7 +54,7 @@ materials:
                                               # phi: more of it. README)
     rolling_stiffness_factor: 0.5             # alpha (2.0 arrests the creep too, at a 1.5x smaller dt: README)
     # warm start of the biaxial search: the quick scale's calibrated values with rolling resistance
-    # (2026-12-15, session 5, README); the calibration still runs and checks every target
+    # (2026-12-15); the calibration still runs and checks every target
     calibration_start: {kn_N_per_m: 1.58e+7, ks_ratio: 0.42, friction_deg: 26.6}
   aggregate:
     youngs_modulus_MPa: 30.0 # E_a
@@ -95,6 +95,7 @@ calibration:                 # §2.2: numerical biaxial tests that set the micro
 columns:                     # arrangement of the encased stone columns under the plate (Fig 1)
   count_under_plate: 3       # a row of three columns under the plate: each unit cell is D/3 wide
   spacing_mm: 96.67          # centre-to-centre spacing (D/3, cells tile the plate)
+  build: encased             # encased | material_swap (reference column: sand discs in the footprint become aggregate)
 
 dem:                         # numerical settings of the YADE model (choices, stated in the README)
   local_damping: 0.7         # Cundall non-viscous damping in NewtonIntegrator
@@ -140,6 +141,7 @@ theory:                      # paper §3-4
   numeric_segments: 200      # segments of the numerical compatibility solution
   load_model: plate_pressure # how plate force and n become P and P_s (theory/load_model.py)
   material_properties: nominal   # E, nu, phi_a: 'nominal' (the values above, the paper's) or 'calibrated' (measured by the biaxial tests)
+  reading: consistent        # reading of the printed Eqs: 'consistent' (equilibrium, one kernel) or 'as_printed' (theory/README.md, switches)
 
 cases:                       # Table 1; adding a case is an entry here
   A: {column_radius_mm: null, column_length_mm: null, remark: "control group, pure sand"}

@@ -27,8 +27,16 @@ def read_run(run_dir):
 
 
 def steps_per_cycle_source(run):
-    """Where a run's steps per cycle came from, as its run.json says (runs before session 18 did not say)."""
-    return run.get("steps_per_cycle_source", "not recorded (run.json before session 18)")
+    """Where a run's steps per cycle came from, as its run.json says (format 1, before 2026-12-17, did not say)."""
+    return run.get("steps_per_cycle_source", "not recorded (run.json format %d)" % run_format_version(run))
+
+
+def run_format_version(run):
+    """The layout of a run.json: its ``format_version``; 2 for a file with the count's source but no
+    version, 1 for one with neither (written before 2026-12-17)."""
+    if "format_version" in run:
+        return int(run["format_version"])
+    return 2 if "steps_per_cycle_source" in run else 1
 
 
 def _history_csv(run_dir):
@@ -75,7 +83,7 @@ def read_stages(run_dir, run):
     """stages.csv of a finished staged run, or None for a continuous run (``run``: its run.json).
 
     A staged run without the file, or without the columns the readers use, is refused (runs
-    made before session 11 have no ``rest_tolerance_mm``, which nothing reads).
+    made before 2026-12-16 have no ``rest_tolerance_mm``, which nothing reads).
     """
     if run.get("loading_protocol") != "staged":
         return None

@@ -11,27 +11,30 @@ required: [scale, seeds, model, plate, load, packing, materials, calibration, co
 properties:
   scale: {type: string, description: "name of an entry of `scales`"}
   seeds:
+    description: "packing seeds; each seed is one realization of every case, several turn every number into mean ± sd over the seeds"
     type: array
     minItems: 1
     uniqueItems: true
     items: {type: integer, minimum: 0, maximum: 2147483647}
-  model: {allOf: [{$ref: "#/$defs/model"}, {required: [width_mm, height_mm, cushion_thickness_mm, underlying_layer_thickness_mm, out_of_plane_thickness_mm, gravity_m_per_s2]}]}
-  plate: {allOf: [{$ref: "#/$defs/plate"}, {required: [width_mm, thickness_mm, mass_kg]}]}
-  load: {allOf: [{$ref: "#/$defs/load"}, {required: [waveform, peak_load_N, frequency_Hz, cycles]}]}
-  packing: {allOf: [{$ref: "#/$defs/packing"}, {required: [particle_count, sand_radius_min_mm, sand_radius_max_mm, aggregate_radius_min_mm, aggregate_radius_max_mm, encasement_radius_mm, min_area_fraction, max_area_fraction]}]}
-  materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}]}
-  calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}]}
-  columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm]}]}
-  dem: {allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
+  model: {allOf: [{$ref: "#/$defs/model"}, {required: [width_mm, height_mm, cushion_thickness_mm, underlying_layer_thickness_mm, out_of_plane_thickness_mm, gravity_m_per_s2]}], description: "geometry of the plane model box (paper §2.1)"}
+  plate: {allOf: [{$ref: "#/$defs/plate"}, {required: [width_mm, thickness_mm, mass_kg]}], description: "the rigid loading plate (the 'clump' of PFC2D)"}
+  load: {allOf: [{$ref: "#/$defs/load"}, {required: [waveform, peak_load_N, frequency_Hz, cycles]}], description: "the cyclic plate load (paper §2.1)"}
+  packing: {allOf: [{$ref: "#/$defs/packing"}, {required: [particle_count, sand_radius_min_mm, sand_radius_max_mm, aggregate_radius_min_mm, aggregate_radius_max_mm, encasement_radius_mm, min_area_fraction, max_area_fraction]}], description: "the sand packing and the particle sizes; the packing is built once per scale and seed"}
+  materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}], description: "macro targets and contact micro-parameters of sand, aggregate and encasement (paper §2.2)"}
+  calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}], description: "the biaxial material calibration that sets the sand's and the aggregate's micro-parameters (paper §2.2)"}
+  columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm, build]}], description: "arrangement of the encased columns under the plate (Fig 1)"}
+  dem: {description: "numerical settings of the YADE model: damping, time step, steps per cycle, loading protocol, settling, recorders", allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
        {properties: {step_calibration: {required: [cycles, accumulation_from_cycle]},
                      staged_loading: {required: [levels_per_half_cycle, ramp_steps, window_steps, rest_settlement_mm, rest_fraction, max_unbalanced_force, max_steps_per_level]}}}]}
-  theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}]}
+  theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}], description: "constants and choices of the analytical settlement model (paper §3-4)"}
   cases:
+    description: "the foundation cases of Table 1, by name; a new case is a new entry"
     type: object
     minProperties: 1
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
     additionalProperties: {$ref: "#/$defs/case"}
   scales:
+    description: "named scales (smoke, quick, long, paper); each overrides only the keys it must"
     type: object
     minProperties: 1
     propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
@@ -43,50 +46,50 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      width_mm: {type: number, exclusiveMinimum: 0, maximum: 10000}
-      height_mm: {type: number, exclusiveMinimum: 0, maximum: 10000}
-      cushion_thickness_mm: {type: number, minimum: 0, maximum: 10000}
-      underlying_layer_thickness_mm: {type: number, minimum: 0, maximum: 10000}
-      out_of_plane_thickness_mm: {type: number, exclusiveMinimum: 0, maximum: 10000}
-      gravity_m_per_s2: {type: number, minimum: 0, maximum: 100}
+      width_mm: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "W, width of the model box, mm"}
+      height_mm: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "H, height of the model box, mm"}
+      cushion_thickness_mm: {type: number, minimum: 0, maximum: 10000, description: "l1 (printed I_1), sand cushion above the column heads, mm"}
+      underlying_layer_thickness_mm: {type: number, minimum: 0, maximum: 10000, description: "l2 (printed I_2), layer at the bottom of the box, mm"}
+      out_of_plane_thickness_mm: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "t, out-of-plane thickness of the plane model: sets the disc masses and the plate pressure, mm (PFC2D's unit thickness: 1000)"}
+      gravity_m_per_s2: {type: number, minimum: 0, maximum: 100, description: "gravity of the DEM's self-weight, m/s² (the theory ignores self-weight)"}
   plate:
     type: object
     additionalProperties: false
     properties:
-      width_mm: {type: number, exclusiveMinimum: 0}
-      thickness_mm: {type: number, exclusiveMinimum: 0}
-      mass_kg: {type: number, exclusiveMinimum: 0}
+      width_mm: {type: number, exclusiveMinimum: 0, description: "D, width of the loading plate, mm"}
+      thickness_mm: {type: number, exclusiveMinimum: 0, description: "thickness of the rigid plate body (contact geometry only), mm"}
+      mass_kg: {type: number, exclusiveMinimum: 0, description: "mass of the plate per out-of-plane thickness t, kg"}
   load:
     type: object
     additionalProperties: false
     properties:
-      waveform: {enum: [half_sine]}
-      peak_load_N: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
-      frequency_Hz: {type: number, exclusiveMinimum: 0, maximum: 1000}
-      cycles: {type: integer, minimum: 1, maximum: 100000}
+      waveform: {enum: [half_sine], description: "shape of a load cycle: half_sine, F(t) = F_peak |sin(pi f t)|, never negative"}
+      peak_load_N: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: "F_peak, peak plate force, N"}
+      frequency_Hz: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "the paper's loading frequency, Hz; recorded only: the DEM applies quasi-static cycles, not physical time"}
+      cycles: {type: integer, minimum: 1, maximum: 100000, description: "number of load cycles (paper: 1500)"}
   packing:
     type: object
     additionalProperties: false
     properties:
-      particle_count: {type: integer, minimum: 100, maximum: 2000000}
-      sand_radius_min_mm: {type: number, exclusiveMinimum: 0}
-      sand_radius_max_mm: {type: number, exclusiveMinimum: 0}
-      aggregate_radius_min_mm: {type: number, exclusiveMinimum: 0}
-      aggregate_radius_max_mm: {type: number, exclusiveMinimum: 0}
-      encasement_radius_mm: {type: number, exclusiveMinimum: 0}
-      min_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069}
-      max_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069}
+      particle_count: {type: integer, minimum: 100, maximum: 2000000, description: "number of sand discs in the box (paper: 22,286)"}
+      sand_radius_min_mm: {type: number, exclusiveMinimum: 0, description: "smallest sand radius, mm; radii uniform between min and max"}
+      sand_radius_max_mm: {type: number, exclusiveMinimum: 0, description: "largest sand radius, mm"}
+      aggregate_radius_min_mm: {type: number, exclusiveMinimum: 0, description: "smallest aggregate radius, mm; set apart from the sand's so that the narrowest column stays resolved"}
+      aggregate_radius_max_mm: {type: number, exclusiveMinimum: 0, description: "largest aggregate radius, mm"}
+      encasement_radius_mm: {type: number, exclusiveMinimum: 0, description: "radius of the bonded chain discs of the encasement, mm"}
+      min_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "smallest area fraction the sand's count and gradation must give in the box (checked before any job)"}
+      max_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "largest area fraction allowed (a random plane disc packing reaches about 0.86)"}
   granular_material:
     type: object
     additionalProperties: false
     properties:
-      youngs_modulus_MPa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
-      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5}
-      friction_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
-      density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000}
-      contact_normal_stiffness_N_per_m: {type: number, exclusiveMinimum: 0}
-      contact_stiffness_ratio: {type: number, exclusiveMinimum: 0, maximum: 10}
-      contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
+      youngs_modulus_MPa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: "E, macro Young's modulus: a target of the biaxial calibration and the theory's E, MPa"}
+      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: "nu, macro Poisson's ratio: a calibration target and the theory's nu"}
+      friction_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "phi, macro friction angle, degrees: the aggregate's calibration target and phi_a of Eq 2 (the paper gives none for the sand)"}
+      density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000, description: "grain density, kg/m³"}
+      contact_normal_stiffness_N_per_m: {type: number, exclusiveMinimum: 0, description: "kn, contact normal stiffness of two discs of the gradation's mean radius, N/m (used with calibration.micro_parameters: config)"}
+      contact_stiffness_ratio: {type: number, exclusiveMinimum: 0, maximum: 10, description: "ks/kn, contact shear over normal stiffness"}
+      contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "contact (Coulomb) friction angle, degrees"}
       rolling_friction: {type: number, minimum: 0, maximum: 2, description: "eta: largest rolling moment = eta min(R1, R2) Fn (0: discs roll freely)"}
       rolling_stiffness_factor: {type: number, minimum: 0, maximum: 100, description: "alpha: rolling stiffness kr = alpha ks R1 R2"}
       calibration_start:
@@ -94,136 +97,148 @@ $defs:
         additionalProperties: false
         description: "start of the biaxial calibration's search (default: the contact values above)"
         properties:
-          kn_N_per_m: {type: number, exclusiveMinimum: 0}
-          ks_ratio: {type: number, exclusiveMinimum: 0, maximum: 10}
-          friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
+          kn_N_per_m: {type: number, exclusiveMinimum: 0, description: "kn at which the search starts, N/m"}
+          ks_ratio: {type: number, exclusiveMinimum: 0, maximum: 10, description: "ks/kn at which the search starts"}
+          friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "contact friction at which the search starts, degrees"}
   encasement_material:
     type: object
     additionalProperties: false
     properties:
-      printed_linear_modulus: {type: number}
-      printed_stiffness_ratio: {type: number}
-      printed_bond_modulus: {type: number}
-      tensile_stiffness_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
-      tensile_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
-      shear_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
-      bending_stiffness_factor: {type: number, minimum: 0, maximum: 100}
+      printed_linear_modulus: {type: number, description: "the wrapping's linear modulus as printed ('2e7 MPa'); recorded, read as Pa in tensile_stiffness_kN_per_m"}
+      printed_stiffness_ratio: {type: number, description: "the wrapping's linear stiffness ratio kn/ks as printed; recorded"}
+      printed_bond_modulus: {type: number, description: "the bond modulus as printed (unit not stated); recorded, not used"}
+      tensile_stiffness_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, description: "J, tensile stiffness of the geosynthetic, kN/m; a chain bond gets kn = J t / (2 r_g)"}
+      tensile_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "T_ult, tensile strength of the encasement, kN/m; bond normal strength T_ult t"}
+      shear_strength_kN_per_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "shear strength of a chain bond, kN/m (times t)"}
+      bending_stiffness_factor: {type: number, minimum: 0, maximum: 100, description: "bond moment stiffness relative to kn R² (YADE's alphaKr)"}
       rolling_friction: {type: number, minimum: 0, maximum: 2, description: "eta of the chain's contacts with grains (the bonds carry their bending elastically)"}
-      contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90}
-      density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000}
+      contact_friction_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "friction of the chain against sand and aggregate, degrees"}
+      density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000, description: "density of the chain discs, kg/m³"}
   materials:
     type: object
     additionalProperties: false
     properties:
-      sand: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg, rolling_friction, rolling_stiffness_factor]}]}
-      aggregate: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, friction_angle_deg, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg, rolling_friction, rolling_stiffness_factor]}]}
-      encasement: {allOf: [{$ref: "#/$defs/encasement_material"}, {required: [tensile_stiffness_kN_per_m, tensile_strength_kN_per_m, shear_strength_kN_per_m, bending_stiffness_factor, rolling_friction, contact_friction_deg, density_kg_m3]}]}
+      sand: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg, rolling_friction, rolling_stiffness_factor]}], description: "the foundation sand (E_s, nu_s of §2.2)"}
+      aggregate: {allOf: [{$ref: "#/$defs/granular_material"}, {required: [youngs_modulus_MPa, poisson_ratio, friction_angle_deg, density_kg_m3, contact_normal_stiffness_N_per_m, contact_stiffness_ratio, contact_friction_deg, rolling_friction, rolling_stiffness_factor]}], description: "the column aggregate (E_a, nu_a, phi_a of §2.2)"}
+      encasement: {allOf: [{$ref: "#/$defs/encasement_material"}, {required: [tensile_stiffness_kN_per_m, tensile_strength_kN_per_m, shear_strength_kN_per_m, bending_stiffness_factor, rolling_friction, contact_friction_deg, density_kg_m3]}], description: "the geosynthetic encasement: a chain of discs bonded to their neighbours"}
   calibration:
     type: object
     additionalProperties: false
     properties:
       micro_parameters: {enum: [calibrated, config], description: "DEM micro-parameters from the biaxial calibration or as written in materials"}
       confining_stresses_kPa:
+        description: "sigma_3 of the biaxial tests, kPa; they span the stresses in the model"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0, maximum: 10000}
-      reference_confining_kPa: {type: number, exclusiveMinimum: 0, maximum: 10000}
-      sample_particles: {type: integer, minimum: 50, maximum: 200000}
-      sample_aspect_ratio: {type: number, minimum: 1, maximum: 4}
+      reference_confining_kPa: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "sigma_3 at which E and nu are read, kPa"}
+      sample_particles: {type: integer, minimum: 50, maximum: 200000, description: "discs in a biaxial sample (of the scale's gradation)"}
+      sample_aspect_ratio: {type: number, minimum: 1, maximum: 4, description: "sample height over width"}
       inertial_number: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "quasi-static below ~1e-3"}
-      max_axial_strain: {type: number, exclusiveMinimum: 0, maximum: 0.3}
-      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
-      max_iterations: {type: integer, minimum: 1, maximum: 50}
+      max_axial_strain: {type: number, exclusiveMinimum: 0, maximum: 0.3, description: "axial strain at which the shearing stops"}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, description: "relative tolerance of every targeted macro value (0.10: within ±10 %)"}
+      max_iterations: {type: integer, minimum: 1, maximum: 50, description: "search steps before the closest iteration is taken and flagged converged: false"}
       search_bounds:
+        description: "bounds of the searched micro-parameters, each [low, high]"
         type: object
         additionalProperties: false
         required: [kn_N_per_m, ks_ratio, friction_deg]
         properties:
-          kn_N_per_m: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}}
-          ks_ratio: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 10}}
-          friction_deg: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, exclusiveMaximum: 90}}
+          kn_N_per_m: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}, description: "[low, high] of kn, N/m"}
+          ks_ratio: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 10}, description: "[low, high] of ks/kn"}
+          friction_deg: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, exclusiveMaximum: 90}, description: "[low, high] of the contact friction, degrees"}
   columns:
     type: object
     additionalProperties: false
     properties:
-      count_under_plate: {type: integer, minimum: 1, maximum: 50}
-      spacing_mm: {type: number, exclusiveMinimum: 0}
+      count_under_plate: {type: integer, minimum: 1, maximum: 50, description: "number of columns in the row under the plate"}
+      spacing_mm: {type: number, exclusiveMinimum: 0, description: "centre-to-centre spacing of the columns, mm (D/3: three unit cells tile the plate)"}
+      build:
+        enum: [encased, material_swap]
+        description: "how a column enters the ground: encased (sand cleared, bonded chain, aggregate grown in)
+          or material_swap (the reference column: the sand discs inside the footprint take the aggregate's
+          contact parameters; no clearing, chain or growth)"
   dem:
     type: object
     additionalProperties: false
     properties:
-      local_damping: {type: number, minimum: 0, exclusiveMaximum: 1}
-      timestep_safety: {type: number, exclusiveMinimum: 0, maximum: 1.2}
-      encasement_mass_scale: {type: number, minimum: 1, maximum: 1000}
-      aggregate_mass_scale: {type: number, minimum: 1, maximum: 1000}
-      steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000}
+      local_damping: {type: number, minimum: 0, exclusiveMaximum: 1, description: "Cundall's non-viscous local damping of the loading (YADE's NewtonIntegrator)"}
+      timestep_safety: {type: number, exclusiveMinimum: 0, maximum: 1.2, description: "safety factor of YADE's GlobalStiffnessTimeStepper; dt is frozen after the build"}
+      encasement_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the chain discs' mass and inertia, so that they do not set dt (their weight is kept)"}
+      aggregate_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the aggregate discs' mass and inertia, likewise"}
+      steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000, description: "steps per continuous load cycle where no step calibration gives them (steps_per_cycle_source: config, or a run by hand)"}
       steps_per_cycle_source: {enum: [calibration, config], description: "calibration: the runs take the step calibration's count (steps.json); config: dem.steps_per_cycle, no step calibration"}
       steps_per_cycle_candidates:
+        description: "counts the step calibration tries, in order, up to the first that passes against twice as many"
         type: array
         minItems: 2
         items: {type: integer, minimum: 20, maximum: 1000000}
       loading_protocol: {enum: [continuous, staged], description: "continuous: half-sine in steps_per_cycle steps; staged: force levels held to rest, needs staged_loading"}
       staged_loading:
+        description: "settings of the staged protocol (loading_protocol: staged)"
         type: object
         additionalProperties: false
         properties:
-          levels_per_half_cycle: {type: integer, minimum: 1, maximum: 100}
-          ramp_steps: {type: integer, minimum: 1, maximum: 1000000}
-          window_steps: {type: integer, minimum: 10, maximum: 1000000}
-          rest_settlement_mm: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+          levels_per_half_cycle: {type: integer, minimum: 1, maximum: 100, description: "m: force levels F_peak sin(pi j / 2m), j = 1..2m; the peak is level m, the last is zero"}
+          ramp_steps: {type: integer, minimum: 1, maximum: 1000000, description: "steps from one level to the next (linear in time)"}
+          window_steps: {type: integer, minimum: 10, maximum: 1000000, description: "steps over which the plate's movement is checked for rest"}
+          rest_settlement_mm: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "largest plate movement over a window at rest, either way, mm (with rest_fraction > 0: the tolerance's floor)"}
           rest_fraction: {type: number, minimum: 0, maximum: 0.5, description: "0: the absolute tolerance rest_settlement_mm; > 0: this fraction of the level's own settlement, rest_settlement_mm its floor"}
-          max_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+          max_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "largest YADE unbalanced-force ratio at rest"}
           max_steps_per_level: {type: integer, minimum: 10, maximum: 100000000, description: "at least window_steps"}
       step_calibration:
+        description: "the step calibration's criterion: peak and accumulated settlement within 5 % of twice the count"
         type: object
         additionalProperties: false
         properties:
           cycles: {type: integer, minimum: 2, maximum: 1000, description: "cycles run at each candidate count"}
           accumulation_from_cycle: {type: integer, minimum: 1, maximum: 999, description: "the accumulated settlement is counted from this cycle's peak; less than cycles"}
-      settle_steps: {type: integer, minimum: 0, maximum: 10000000}
-      settle_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1}
+      settle_steps: {type: integer, minimum: 0, maximum: 10000000, description: "minimum steps of each settling stage of the build; a zero-load drift window is half of it"}
+      settle_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a settling stage may end once YADE's unbalanced-force ratio is below this"}
       settle_max_factor: {type: integer, minimum: 1, maximum: 100, description: "a settle stops after this many times settle_steps"}
-      zero_load_drift_limit_mm: {type: number, exclusiveMinimum: 0}
-      zero_load_drift_max_windows: {type: integer, minimum: 1, maximum: 1000}
-      stress_band_mm: {type: number, minimum: 1, maximum: 330}
-      checkpoint_every_cycles: {type: integer, minimum: 1}
-      threads: {type: integer, minimum: 1, maximum: 256}
-      fine_record_cycles: {type: array, items: {type: integer, minimum: 1}}
-      vtk: {type: boolean}
+      zero_load_drift_limit_mm: {type: number, exclusiveMinimum: 0, description: "largest plate drift under zero load per check window before loading starts, mm"}
+      zero_load_drift_max_windows: {type: integer, minimum: 1, maximum: 1000, description: "check windows before loading starts anyway (then run.json has zero_load_drift_ok: false)"}
+      stress_band_mm: {type: number, minimum: 1, maximum: 330, description: "depth of the band below the column-head level over which pile and soil stresses are averaged, mm"}
+      checkpoint_every_cycles: {type: integer, minimum: 1, description: "cycles between checkpoints; a killed run resumes from the last"}
+      threads: {type: integer, minimum: 1, maximum: 256, description: "OpenMP threads per DEM job"}
+      fine_record_cycles: {type: array, items: {type: integer, minimum: 1}, description: "cycles recorded 32 times within the cycle (fine.csv, Fig 7's inset)"}
+      vtk: {type: boolean, description: "write VTK snapshots for ParaView"}
   theory:
     type: object
     additionalProperties: false
     properties:
       beta_R: {type: number, minimum: 0.5, maximum: 1.0, description: "paper: 0.5 to 1.0"}
       xi_R: {type: number, minimum: 0.5, maximum: 1.0, description: "paper: 0.5 to 1.0"}
-      lambda: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+      lambda: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "lambda, correction coefficient of Eq 49 (w1 = lambda w12)"}
       cyclic_ratio_m:
+        description: "m of Eq 1: a number; from_control (case A: settlement after the last cycle over the first peak); or fit (least squares over the column cases)"
         oneOf:
           - {type: number, exclusiveMinimum: 0, maximum: 1000}
           - {enum: [from_control, fit]}
-      numeric_segments: {type: integer, minimum: 4, maximum: 5000}
-      load_model: {enum: [plate_pressure, plate_force]}
+      numeric_segments: {type: integer, minimum: 4, maximum: 5000, description: "segments of the numerical solution of the compatibility problem (theory/numeric.py)"}
+      load_model: {enum: [plate_pressure, plate_force], description: "how plate force and n become P and P_s (theory/load_model.py): plate_pressure, or plate_force (an upper bound)"}
       material_properties: {enum: [nominal, calibrated], description: "E, nu, phi of the theory: config.yaml's or the biaxial tests' measured values"}
+      reading: {enum: [consistent, as_printed], default: consistent, description: "reading of the printed equations (theory/readings.py, theory/README.md): consistent (equilibrium, one kernel) or as_printed (the print wherever it is dimensionally consistent)"}
   case:
     type: object
     additionalProperties: false
     required: [column_radius_mm, column_length_mm]
     properties:
-      column_radius_mm: {type: [number, "null"], exclusiveMinimum: 0}
-      column_length_mm: {type: [number, "null"], exclusiveMinimum: 0}
-      remark: {type: string}
+      column_radius_mm: {type: [number, "null"], exclusiveMinimum: 0, description: "r, column radius, mm; null for the control"}
+      column_length_mm: {type: [number, "null"], exclusiveMinimum: 0, description: "l, column length, mm; null for the control"}
+      remark: {type: string, description: "free text"}
   scale_override:
     type: object
     additionalProperties: false
     properties:
-      seeds: {$ref: "#/properties/seeds"}
-      model: {$ref: "#/$defs/model"}
-      plate: {$ref: "#/$defs/plate"}
-      load: {$ref: "#/$defs/load"}
-      packing: {$ref: "#/$defs/packing"}
-      calibration: {$ref: "#/$defs/calibration"}
-      columns: {$ref: "#/$defs/columns"}
-      dem: {$ref: "#/$defs/dem"}
-      theory: {$ref: "#/$defs/theory"}
+      seeds: {$ref: "#/properties/seeds", description: "the scale's own packing seeds"}
+      model: {$ref: "#/$defs/model", description: "keys of `model` this scale overrides"}
+      plate: {$ref: "#/$defs/plate", description: "keys of `plate` this scale overrides"}
+      load: {$ref: "#/$defs/load", description: "keys of `load` this scale overrides"}
+      packing: {$ref: "#/$defs/packing", description: "keys of `packing` this scale overrides"}
+      calibration: {$ref: "#/$defs/calibration", description: "keys of `calibration` this scale overrides"}
+      columns: {$ref: "#/$defs/columns", description: "keys of `columns` this scale overrides"}
+      dem: {$ref: "#/$defs/dem", description: "keys of `dem` this scale overrides"}
+      theory: {$ref: "#/$defs/theory", description: "keys of `theory` this scale overrides"}
       cases: {type: array, items: {type: string}, description: "subset of cases to run at this scale"}

@@ -268,7 +268,7 @@ def test_study_table_says_where_each_runs_steps_per_cycle_came_from(tmp_path):
     text = study_table(str(tmp_path))
     assert "| A |" in text and "| D |" in text
     assert text.rstrip().splitlines()[-1] == (
-        "steps per cycle from: --steps-per-cycle (A); not recorded (run.json before session 18) (D)")
+        "steps per cycle from: --steps-per-cycle (A); not recorded (run.json format 1) (D)")
 
 
 def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_path, capsys):
