@@ -59,15 +59,15 @@ docs:
 
 # DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles.
 # The packing and the build of case D are their own (logged, resumable-by-file) steps: at the paper
-# scale they take hours. Micro-parameters: the scale's own calibration, else the quick study's.
+# scale they take hours. Micro-parameters: the scale's own material calibration, else the quick study's.
 BENCH_SCALE := $(or $(SCALE),paper)
 BENCH := results/$(BENCH_SCALE)
 # threads of the benchmark scene's build (the benchmark itself runs one thread)
 BUILD_THREADS ?= 1
-BENCH_CALIBRATION ?= $(patsubst %/aggregate.json,%,$(firstword $(wildcard \
-  $(BENCH)/calibration/aggregate.json results/quick/calibration/aggregate.json)))
+BENCH_MATERIALS ?= $(patsubst %/aggregate.json,%,$(firstword $(wildcard \
+  $(BENCH)/materials/aggregate.json results/quick/materials/aggregate.json)))
 bench-dem: $(BENCH)/dem/D/seed1/built.yade.gz
-	set -o pipefail; yade -n -x -j1 yade_scripts/bench_dem.py --scale $(BENCH_SCALE) --calibration $(BENCH_CALIBRATION) \
+	set -o pipefail; yade -n -x -j1 yade_scripts/bench_dem.py --scale $(BENCH_SCALE) --materials $(BENCH_MATERIALS) \
 	  --from-built $< --out results/bench_dem_$(BENCH_SCALE).json 2>&1 | tee $(BENCH)/logs/bench_dem.log
 
 $(BENCH)/packing/seed1.txt: | venv
@@ -75,20 +75,20 @@ $(BENCH)/packing/seed1.txt: | venv
 	yade -n -x -j1 yade_scripts/packing.py --scale $(BENCH_SCALE) --seed 1 --out $@ > $(BENCH)/logs/packing_seed1.log 2>&1
 
 $(BENCH)/dem/D/seed1/built.yade.gz: $(BENCH)/packing/seed1.txt
-	@[ -n "$(BENCH_CALIBRATION)" ] || { echo "bench-dem: no calibration (run make study, or set BENCH_CALIBRATION=DIR)"; exit 2; }
+	@[ -n "$(BENCH_MATERIALS)" ] || { echo "bench-dem: no material calibration (run make study, or set BENCH_MATERIALS=DIR)"; exit 2; }
 	mkdir -p $(BENCH)/dem/D/seed1 $(BENCH)/logs
-	yade -n -x -j$(BUILD_THREADS) yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --packing $< \
-	  --calibration $(BENCH_CALIBRATION) --build-only --out $(BENCH)/dem/D/seed1 > $(BENCH)/logs/build_D_seed1.log 2>&1
+	yade -n -x -j$(BUILD_THREADS) yade_scripts/build_case.py --scale $(BENCH_SCALE) --case D --seed 1 --packing $< \
+	  --materials $(BENCH_MATERIALS) --out $(BENCH)/dem/D/seed1 > $(BENCH)/logs/build_D_seed1.log 2>&1
 
-# the step calibration of the benchmark scene: at the paper scale 3 cycles of 16,000, 32,000 (and
+# the steps-per-cycle search of the benchmark scene: at the paper scale 3 cycles of 16,000, 32,000 (and
 # 64,000) steps from the build above, hours on one core; bench-dem then projects with its count
-bench-steps: $(BENCH)/calibration/steps.json
-$(BENCH)/calibration/steps.json: $(BENCH)/dem/D/seed1/built.yade.gz
-	mkdir -p $(BENCH)/calibration/steps_run $(BENCH)/logs
-	yade -n -x -j1 yade_scripts/foundation.py --scale $(BENCH_SCALE) --case D --seed 1 --from-built $< \
-	  --calibration $(BENCH_CALIBRATION) --out $(BENCH)/calibration/steps_run --calibrate-steps --resume \
-	  > $(BENCH)/logs/calibrate_steps.log 2>&1
-	mv $(BENCH)/calibration/steps_run/steps.json $@
+bench-steps: $(BENCH)/steps_per_cycle.json
+$(BENCH)/steps_per_cycle.json: $(BENCH)/dem/D/seed1/built.yade.gz
+	mkdir -p $(BENCH)/steps_per_cycle_run $(BENCH)/logs
+	yade -n -x -j1 yade_scripts/steps_per_cycle.py --scale $(BENCH_SCALE) --case D --seed 1 --from-built $< \
+	  --materials $(BENCH_MATERIALS) --out $(BENCH)/steps_per_cycle_run --resume \
+	  > $(BENCH)/logs/steps_per_cycle.log 2>&1
+	mv $(BENCH)/steps_per_cycle_run/steps_per_cycle.json $@
 
 # the power-law extrapolation to 1500 cycles checked on runs that simulate all 1500 cycles
 # (scale `long`: the smoke model; `make -j2 validate-extrapolation` runs the cases side by side)
@@ -100,26 +100,26 @@ $(LONG)/packing/seed1.txt: | venv
 	mkdir -p $(LONG)/packing
 	yade -n -x -j1 yade_scripts/packing.py --scale long --seed 1 --out $@ > $(LONG)/packing/seed1.log 2>&1
 
-# each case built once (as the workflow does), then its own step calibration (the control's dt
+# each case built once (as the workflow does), then its own steps-per-cycle search (the control's dt
 # is 3x the column cases': the chain discs) and its 1500 cycles both start from that build. The
-# build has a directory of its own: a fresh --build-only clears the run files of its --out
+# build has a directory of its own: a fresh build clears the run files of its --out
 # directory, and must never touch a 1500-cycle run's history and checkpoint.
-.PRECIOUS: $(LONG)/build/%/built.yade.gz $(LONG)/calibration/steps_%.json   # (not intermediate files)
+.PRECIOUS: $(LONG)/build/%/built.yade.gz $(LONG)/steps_per_cycle_%.json   # (not intermediate files)
 $(LONG)/build/%/built.yade.gz: $(LONG)/packing/seed1.txt
 	mkdir -p $(LONG)/build/$*
-	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --packing $< \
-	  --build-only --out $(LONG)/build/$* > $(LONG)/build/$*/log.txt 2>&1
+	yade -n -x -j1 yade_scripts/build_case.py --scale long --case $* --seed 1 --packing $< \
+	  --out $(LONG)/build/$* > $(LONG)/build/$*/log.txt 2>&1
 
-$(LONG)/calibration/steps_%.json: $(LONG)/build/%/built.yade.gz
-	mkdir -p $(LONG)/calibration/steps_$*
-	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --from-built $< \
-	  --out $(LONG)/calibration/steps_$* --calibrate-steps --resume > $(LONG)/calibration/steps_$*/log.txt 2>&1
-	mv $(LONG)/calibration/steps_$*/steps.json $@
+$(LONG)/steps_per_cycle_%.json: $(LONG)/build/%/built.yade.gz
+	mkdir -p $(LONG)/steps_per_cycle_$*
+	yade -n -x -j1 yade_scripts/steps_per_cycle.py --scale long --case $* --seed 1 --from-built $< \
+	  --out $(LONG)/steps_per_cycle_$* --resume > $(LONG)/steps_per_cycle_$*/log.txt 2>&1
+	mv $(LONG)/steps_per_cycle_$*/steps_per_cycle.json $@
 
-$(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/calibration/steps_%.json
+$(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/steps_per_cycle_%.json
 	mkdir -p $(LONG)/dem/$*/seed1
-	yade -n -x -j1 yade_scripts/foundation.py --scale long --case $* --seed 1 --from-built $< \
-	  --steps-file $(LONG)/calibration/steps_$*.json --out $(LONG)/dem/$*/seed1 --resume \
+	yade -n -x -j1 yade_scripts/load_case.py --scale long --case $* --seed 1 --from-built $< \
+	  --steps-file $(LONG)/steps_per_cycle_$*.json --out $(LONG)/dem/$*/seed1 --resume \
 	  > $(LONG)/dem/$*/seed1/log.txt 2>&1
 	$(VPY) -m analysis.extrapolation_check --run $(LONG)/dem/$*/seed1 --fit-cycles 10 20 50 150 --target 1500 \
 	  --out $@ --figure $(LONG)/figures/extrapolation_$*.png

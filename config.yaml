@@ -81,7 +81,7 @@ materials:
     density_kg_m3: 1000.0
 
 calibration:                 # §2.2: numerical biaxial tests that set the micro-parameters (yade_scripts/biaxial.py)
-  micro_parameters: calibrated   # foundation runs use results/<scale>/calibration/*.json ('config': the values above)
+  micro_parameters: calibrated   # foundation runs use results/<scale>/materials/*.json ('config': the values above)
   confining_stresses_kPa: [5.0, 10.0, 20.0]  # span the stresses in the model (plate 5.2 kPa, self-weight ~7 kPa at the base)
   reference_confining_kPa: 10.0  # E and nu are read at this confining stress
   sample_particles: 2000     # discs in the biaxial sample (of the scale's gradation)
@@ -104,7 +104,7 @@ dem:                         # numerical settings of the YADE model (choices, st
   aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
   # where the continuous runs take their steps per cycle from. calibration: the study's own step
-  # calibration (steps.json); config: steps_per_cycle above, no step calibration run (for a count
+  # calibration (steps_per_cycle.json); config: steps_per_cycle above, no step calibration run (for a count
   # a calibration found before, e.g. on a cluster; run.json and Table 2 say which)
   steps_per_cycle_source: calibration
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000, 8000]  # searched in order by the step calibration, up to the first converged pair

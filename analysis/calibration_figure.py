@@ -1,7 +1,7 @@
 """The biaxial calibration of one material as a figure: stress-strain, volumetric strain, envelope.
 
-    python -m analysis.calibration_figure --calibration results/quick/calibration/sand.json \
-        --tests results/quick/calibration/sand_tests.csv --out results/quick/figures/calibration_sand.png
+    python -m analysis.calibration_figure --calibration results/quick/materials/sand.json \
+        --tests results/quick/materials/sand_tests.csv --out results/quick/figures/calibration_sand.png
 
 (a) deviator q against axial strain per confining stress, the secant E50 drawn at the reference
 confinement; (b) volumetric strain against axial strain (contraction positive); (c) Mohr circles at

@@ -1,4 +1,4 @@
-"""Creep under the held peak load (``foundation.py --creep-test``): how the settlement goes on.
+"""Creep under the held peak load (``yade_scripts/creep_test.py``): how the settlement goes on.
 
     python -m analysis.creep results/.../creep.csv [--field [--bin-mm 10] [--csv FILE]]
 

@@ -20,7 +20,7 @@ The model (SI inside; mm, N, MPa only in config.yaml and the output table):
 - linear: one solve at unit w, the plate's reaction integrated (the nodal reactions of the
   plate's degrees of freedom) and the solution scaled to `load.peak_load_N` on the out-of-plane
   thickness t = `model.out_of_plane_thickness_mm`;
-- n, matched to the DEM's measure (yade_scripts/foundation.py `stress_geometry`,
+- n, matched to the DEM's measure (yade_scripts/loading.py `stress_geometry`,
   yade_scripts/recorders.py `head_stresses`, read by analysis/stress_ratio.py): the mean sigma_yy
   over the band of `dem.stress_band_mm` below the column heads y = H - l1 (an area average, as
   the DEM's Love-Weber average is a volume average), over the footprints |x - x_c| <= r + 2 r_g
@@ -167,7 +167,7 @@ def column_centres(cfg):
 def reference_radius(cfg):
     """The largest column radius of the study (m), 0 without columns: case A's footprint radius.
 
-    As yade_scripts/foundation.py (`reference_radius`): the control reads the widest column's footprints.
+    As yade_scripts/scene.py (`reference_radius`): the control reads the widest column's footprints.
     """
     radii = [c["column_radius_mm"] for c in cfg["cases"].values() if c["column_radius_mm"] is not None]
     return mm_to_m(max(radii)) if radii else 0.0
@@ -180,7 +180,7 @@ def stress_footprints(cfg, case, footprint="dem"):
     """(centres, half-width) in m of the column footprints over which n's column stress is read.
 
     footprint "dem" (the default, what the table holds): the DEM's footprints
-    (yade_scripts/foundation.py `stress_geometry`, yade_scripts/recorders.py `head_stresses`):
+    (yade_scripts/loading.py `stress_geometry`, yade_scripts/recorders.py `head_stresses`):
     the encased column |x - x_c| <= r + 2 r_g, with r_g the encasement disc radius of the scale
     (`packing.encasement_radius_mm`), at the column centres; the soil is the rest of the width
     under the plate (outside the outer columns too, up to the plate's edges); both in the band of

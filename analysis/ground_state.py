@@ -5,7 +5,7 @@
 
 
 RUN_DIR holds ``state_discs.csv``, ``state_contacts.csv`` and ``state.json``, written from a built
-scene by ``foundation.py --from-built FILE --dump-state --out RUN_DIR`` (yade_scripts/state_dump.py).
+scene by ``yade_scripts/build_state.py --from-built FILE --out RUN_DIR`` (yade_scripts/state_dump.py).
 Regions, all within the depth of the columns unless named otherwise:
 
 - ``column``: the aggregate, |x - x_c| <= r (in the control, the sand in the same footprints);
@@ -45,7 +45,7 @@ def read_state(run_dir):
     """(discs, contacts, info) of a state dump: two DataFrames and the state.json dict."""
     path = os.path.join(run_dir, "state.json")
     if not os.path.exists(path):
-        raise IncompleteState("%s has no state.json: dump it with foundation.py --dump-state" % run_dir)
+        raise IncompleteState("%s has no state.json: dump it with yade_scripts/build_state.py" % run_dir)
     with open(path) as fh:
         info = json.load(fh)
     if not info.get("complete"):
@@ -238,7 +238,7 @@ def reference_column(infos):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m analysis.ground_state", description=__doc__.split("\n")[0])
-    ap.add_argument("runs", nargs="+", help="directories with a state dump (foundation.py --dump-state)")
+    ap.add_argument("runs", nargs="+", help="directories with a state dump (yade_scripts/build_state.py)")
     ap.add_argument("--reference", nargs=2, type=float, metavar=("R_MM", "L_MM"),
                     help="the column whose windows the control reads (default: the widest, longest dumped)")
     ap.add_argument("--out", help="write the table as CSV here too")

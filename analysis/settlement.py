@@ -1,7 +1,7 @@
 """Settlement of the plate against cycles (Fig 7), the final value and the reduction against case A."""
 import numpy as np
 
-from analysis.biaxial import inertial_number
+from gesc.biaxial import inertial_number
 
 
 def final_settlement(history):
@@ -65,7 +65,7 @@ def extrapolate(w1, b, cov, cycles):
 
 
 def loading_inertial_number(amplitude_m, half_period_s, depth_m, grain_diameter_m, grain_density, pressure):
-    """Inertial number (analysis.biaxial.inertial_number) of the ground under the plate in one load hump.
+    """Inertial number (gesc.biaxial.inertial_number) of the ground under the plate in one load hump.
 
     Not an equation of the paper: it compares the cyclic loading with the rate below which the
     calibrated sand is rate-independent. The strain rate is estimated as

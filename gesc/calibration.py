@@ -1,6 +1,6 @@
 """The biaxial calibration's results as the rest of the study uses them.
 
-``results/<scale>/calibration/<material>.json`` (written by yade_scripts/biaxial.py) holds the
+``results/<scale>/materials/<material>.json`` (written by yade_scripts/biaxial.py) holds the
 micro-parameters found and the macro values measured. The foundation runs take the micro
 values (:func:`with_micro_parameters`); the theory may take the measured macro values instead
 of the nominal ones (:func:`with_measured_macro`, ``theory.material_properties: calibrated``).

@@ -141,7 +141,7 @@ LOADING_RUN_KEYS = {
             "checkpoint_every_cycles", "loading_protocol", "staged_loading"),
 }
 # What only the step calibration reads (its candidates and criterion): the packing and the builds
-# leave these out too; a change reruns the step calibration and, through steps.json, the runs.
+# leave these out too; a change reruns the step calibration and, through steps_per_cycle.json, the runs.
 STEP_CALIBRATION_KEYS = {
     "dem": ("steps_per_cycle_candidates", "step_calibration"),
 }

@@ -33,15 +33,15 @@ def calibration_inputs(case=None):
     mats = ["sand"]
     if case is None or STUDY["cases"][case]["column_radius_mm"] is not None:
         mats.append("aggregate")
-    return [f"{RESULTS}/calibration/{m}.json" for m in mats]
+    return [f"{RESULTS}/materials/{m}.json" for m in mats]
 
 
 rule calibrate_material:
     input:
         fingerprint=f"{RESULTS}/config/material_{{material}}.json",
     output:
-        calibration=f"{RESULTS}/calibration/{{material}}.json",
-        tests=f"{RESULTS}/calibration/{{material}}_tests.csv",
+        calibration=f"{RESULTS}/materials/{{material}}.json",
+        tests=f"{RESULTS}/materials/{{material}}_tests.csv",
     params:
         # the full DEM config is read, but only what the fingerprint holds matters
         config=DEM_CONFIG,
@@ -62,8 +62,8 @@ rule calibrate_material:
 
 rule calibration_figure:
     input:
-        calibration=f"{RESULTS}/calibration/{{material}}.json",
-        tests=f"{RESULTS}/calibration/{{material}}_tests.csv",
+        calibration=f"{RESULTS}/materials/{{material}}.json",
+        tests=f"{RESULTS}/materials/{{material}}_tests.csv",
     output:
         figure=report(f"{RESULTS}/figures/calibration_{{material}}.png", caption="../report/calibration.rst",
                       category="Calibration"),

@@ -51,12 +51,12 @@ DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude
 
 # staged cycles (dem.loading_protocol): the runs need no step calibration (README, 'The staged cycle')
 STAGED = STUDY["dem"]["loading_protocol"] == "staged"
-# continuous cycles at the step calibration's count (steps.json), or at dem.steps_per_cycle as
+# continuous cycles at the step calibration's count (steps_per_cycle.json), or at dem.steps_per_cycle as
 # configured (dem.steps_per_cycle_source: config): then no step calibration runs
 CALIBRATED_STEPS = not STAGED and STUDY["dem"]["steps_per_cycle_source"] == "calibration"
 # which keys each stage leaves out of its fingerprint: gesc/config.py (LOADING_RUN_KEYS, read by the
 # loading runs only; STEP_CALIBRATION_KEYS, by the step calibration only), shared with the step
-# calibration's own resume check (yade_scripts/foundation.py)
+# search's own resume check (yade_scripts/steps_search.py)
 
 # the sand packing: only what it reads (gesc/config.py: PACKING_READS), so a build setting (the
 # settling, the zero-load drift check, the mass scales) rebuilds the cases from the same packing
@@ -119,8 +119,8 @@ def study_targets():
         f"{RESULTS}/figures/fig7_settlement.png",
         f"{RESULTS}/figures/fig8_settlement_vs_geometry.png",
         f"{RESULTS}/figures/stress_ratio.png",
-        f"{RESULTS}/calibration/sand.json",
-        f"{RESULTS}/calibration/aggregate.json",
+        f"{RESULTS}/materials/sand.json",
+        f"{RESULTS}/materials/aggregate.json",
         f"{RESULTS}/figures/calibration_sand.png",
         f"{RESULTS}/figures/calibration_aggregate.png",
     ]

@@ -12,7 +12,7 @@ rule tables:
         config=THEORY_CONFIG,
         summaries=summaries(),
         # measured macro values, when the theory is told to use them
-        materials=[f"{RESULTS}/calibration/{m}.json" for m in GRANULAR_MATERIALS]
+        materials=[f"{RESULTS}/materials/{m}.json" for m in GRANULAR_MATERIALS]
         if STUDY["theory"]["material_properties"] == "calibrated" else [],
     output:
         table2=report(f"{RESULTS}/table2.csv", caption="../report/table2.rst", category="Tables"),
@@ -29,7 +29,7 @@ rule tables:
         runtime=20,
     shell:
         "{PYTHON} -m analysis.tables --config {input.config} --summaries {input.summaries}"
-        " --calibration {RESULTS}/calibration --out-dir {RESULTS} > {log} 2>&1"
+        " --materials {RESULTS}/materials --out-dir {RESULTS} > {log} 2>&1"
 
 
 rule paper_trends:

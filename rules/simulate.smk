@@ -61,40 +61,40 @@ rule build_case:
         mem_mb=3000,
         runtime=240,
     shell:
-        "{YADE} -j1 yade_scripts/foundation.py --config {params.config} --case {wildcards.case}"
-        " --seed {wildcards.seed} --packing {input.packing} --calibration {RESULTS}/calibration"
-        " --out {params.out} --build-only > {log} 2>&1"
+        "{YADE} -j1 yade_scripts/build_case.py --config {params.config} --case {wildcards.case}"
+        " --seed {wildcards.seed} --packing {input.packing} --materials {RESULTS}/materials"
+        " --out {params.out} > {log} 2>&1"
 
 
-rule calibrate_steps_per_cycle:
+rule find_steps_per_cycle:
     input:
         fingerprint=step_calibration_fingerprint(calibration_case()),
         build_fingerprint=BUILD_FINGERPRINT[calibration_case()],
         built=f"{RESULTS}/dem/{calibration_case()}/seed{STUDY['seeds'][0]}/built.yade.gz",
         materials=calibration_inputs(),
     output:
-        steps=f"{RESULTS}/calibration/steps.json",
+        steps=f"{RESULTS}/steps_per_cycle.json",
     # every run waits for it: ahead of the remaining builds
     priority: 10
     params:
         config=CASE_CONFIG[calibration_case()],
         case=calibration_case(),
-        out=f"{RESULTS}/calibration/steps_run",
+        out=f"{RESULTS}/steps_per_cycle_run",
     log:
-        f"{RESULTS}/logs/calibrate_steps.log",
+        f"{RESULTS}/logs/steps_per_cycle.log",
     benchmark:
-        f"{RESULTS}/benchmarks/calibrate_steps.tsv"
+        f"{RESULTS}/benchmarks/steps_per_cycle.tsv"
     threads: 1
     resources:
         mem_mb=2000,
         runtime=240,
     shell:
-        # --resume: the candidates an interrupted attempt finished are kept (steps_run/), the one it
+        # --resume: the candidates an interrupted attempt finished are kept (steps_per_cycle_run/), the one it
         # was running goes on from its last cycle; files of another build or config are not used
-        "{YADE} -j1 yade_scripts/foundation.py --config {params.config} --case {params.case}"
-        " --seed {STUDY[seeds][0]} --from-built {input.built} --calibration {RESULTS}/calibration"
-        " --out {params.out} --calibrate-steps --resume > {log} 2>&1"
-        " && mv {params.out}/steps.json {output.steps}"
+        "{YADE} -j1 yade_scripts/steps_per_cycle.py --config {params.config} --case {params.case}"
+        " --seed {STUDY[seeds][0]} --from-built {input.built} --materials {RESULTS}/materials"
+        " --out {params.out} --resume > {log} 2>&1"
+        " && mv {params.out}/steps_per_cycle.json {output.steps}"
 
 
 rule simulate_case:
@@ -103,7 +103,7 @@ rule simulate_case:
         built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
         # continuous cycles: the step calibration's count (or the config's, dem.steps_per_cycle_source);
         # staged cycles hold each level to rest
-        steps=f"{RESULTS}/calibration/steps.json" if CALIBRATED_STEPS else [],
+        steps=f"{RESULTS}/steps_per_cycle.json" if CALIBRATED_STEPS else [],
         materials=lambda w: calibration_inputs(w.case),
     output:
         history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
@@ -113,7 +113,7 @@ rule simulate_case:
     params:
         out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
         # (else the script takes the staged levels, or dem.steps_per_cycle_source: config's count)
-        steps=f" --steps-file {RESULTS}/calibration/steps.json" if CALIBRATED_STEPS else "",
+        steps=f" --steps-file {RESULTS}/steps_per_cycle.json" if CALIBRATED_STEPS else "",
     log:
         f"{RESULTS}/logs/simulate_{{case}}_seed{{seed}}.log",
     benchmark:
@@ -124,7 +124,7 @@ rule simulate_case:
         runtime=24 * 60,
     shell:
         # --resume continues from the last checkpoint if an earlier attempt was interrupted
-        "{YADE} -j{threads} yade_scripts/foundation.py --config {input.config} --case {wildcards.case}"
+        "{YADE} -j{threads} yade_scripts/load_case.py --config {input.config} --case {wildcards.case}"
         " --seed {wildcards.seed} --from-built {input.built}{params.steps}"
-        " --calibration {RESULTS}/calibration --out {params.out}"
+        " --materials {RESULTS}/materials --out {params.out}"
         " --resume > {log} 2>&1"

@@ -168,7 +168,7 @@ $defs:
       encasement_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the chain discs' mass and inertia, so that they do not set dt (their weight is kept)"}
       aggregate_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the aggregate discs' mass and inertia, likewise"}
       steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000, description: "steps per continuous load cycle where no step calibration gives them (steps_per_cycle_source: config, or a run by hand)"}
-      steps_per_cycle_source: {enum: [calibration, config], description: "calibration: the runs take the step calibration's count (steps.json); config: dem.steps_per_cycle, no step calibration"}
+      steps_per_cycle_source: {enum: [calibration, config], description: "calibration: the runs take the step calibration's count (steps_per_cycle.json); config: dem.steps_per_cycle, no step calibration"}
       steps_per_cycle_candidates:
         description: "counts the step calibration tries, in order, up to the first that passes against twice as many"
         type: array

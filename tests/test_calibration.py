@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis import biaxial as bx
+from gesc import biaxial as bx
 from gesc import calibration as gcal
 from gesc.config import ConfigError, load_config
 

@@ -8,7 +8,12 @@ import pytest
 
 from tests.conftest import REPO, run
 
-SCRIPT = os.path.join(REPO, "yade_scripts", "foundation.py")
+def script(job):
+    """The entry script of one job on a case (yade_scripts/case_cli.py)."""
+    return os.path.join(REPO, "yade_scripts", {"build": "build_case.py", "steps_per_cycle": "steps_per_cycle.py",
+                                                "load": "load_case.py", "creep_test": "creep_test.py",
+                                                "single_loading": "single_loading.py",
+                                                "build_state": "build_state.py"}[job])
 # the issue's column lists, written out here so that a change to gesc.dem_files fails this test
 HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
            "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s"]
@@ -63,7 +68,7 @@ def test_packing_is_reproducible_from_its_seed(smoke_packing, tmp_path):
 @pytest.fixture(scope="module")
 def full_run(smoke_packing, nominal_config, tmp_path_factory):
     out = str(tmp_path_factory.mktemp("runD"))
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
                "--out", out, "--cycles", "3")
     assert res.returncode == 0, res.stderr[-4000:]
     return out
@@ -110,7 +115,7 @@ def test_physics_sanity(full_run):
 
 def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_path):
     out = str(tmp_path)
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
                "--out", out, "--cycles", "3",
                "--stop-after-cycle", "2")
     assert res.returncode == 0, res.stderr[-3000:]
@@ -119,7 +124,7 @@ def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_pa
     # the workflow deletes a job's outputs before it runs it again: the resume must not need them
     for f in ("history.csv", "fine.csv", "encasement.csv"):
         os.remove(os.path.join(out, f))
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
                "--out", out, "--cycles", "3",
                "--resume")
     assert res.returncode == 0, res.stderr[-3000:]
@@ -149,15 +154,15 @@ def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal
     # loads heavier columns than the run it calibrates
     built, cal, runs = (str(tmp_path / d) for d in ("built", "cal", "run"))
     common = ["--config", nominal_config, "--scale", "smoke", "--case", "D"]
-    res = yade(SCRIPT, *common, "--packing", smoke_packing, "--out", built, "--build-only")
+    res = yade(script("build"), *common, "--packing", smoke_packing, "--out", built)
     assert res.returncode == 0, res.stderr[-3000:]
     scene = os.path.join(built, "built.yade.gz")
-    res = yade(SCRIPT, *common, "--from-built", scene, "--out", cal, "--calibrate-steps")
+    res = yade(script("steps_per_cycle"), *common, "--from-built", scene, "--out", cal)
     assert res.returncode == 0, res.stderr[-3000:]
-    steps = json.load(open(os.path.join(cal, "steps.json")))
+    steps = json.load(open(os.path.join(cal, "steps_per_cycle.json")))
     first = min(steps["results"], key=int)
     peaks = steps["results"][first]["peaks_mm"]
-    res = yade(SCRIPT, *common, "--from-built", scene, "--out", runs, "--steps-per-cycle", first,
+    res = yade(script("load"), *common, "--from-built", scene, "--out", runs, "--steps-per-cycle", first,
                "--cycles", str(len(peaks)))
     assert res.returncode == 0, res.stderr[-3000:]
     hist = [float(r["settlement_peak_mm"]) for r in read_csv(os.path.join(runs, "history.csv"))]
@@ -171,26 +176,25 @@ def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal
 def test_an_interrupted_step_calibration_resumes(built_D, nominal_config, tmp_path):
     # a calibration to 128,000 steps per cycle outlasts a working day: it keeps the candidates
     # done and checkpoints the running one after every cycle, and --resume goes on from there
-    common = ["--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
-              "--calibrate-steps"]
+    common = ["--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D]
     whole, cut = str(tmp_path / "whole"), str(tmp_path / "cut")
-    res = yade(SCRIPT, *common, "--out", whole)
+    res = yade(script("steps_per_cycle"), *common, "--out", whole)
     assert res.returncode == 0, res.stderr[-3000:]
-    a = json.load(open(os.path.join(whole, "steps.json")))
+    a = json.load(open(os.path.join(whole, "steps_per_cycle.json")))
     first, second = sorted(a["results"], key=int)[:2]
     n = a["cycles"]
     # stopped in the second candidate's first cycle: no answer yet, the first candidate kept
-    res = yade(SCRIPT, *common, "--out", cut, "--stop-after-cycle", str(n + 1))
+    res = yade(script("steps_per_cycle"), *common, "--out", cut, "--stop-after-cycle", str(n + 1))
     assert res.returncode == 0, res.stderr[-3000:]
-    assert not os.path.exists(os.path.join(cut, "steps.json"))
+    assert not os.path.exists(os.path.join(cut, "steps_per_cycle.json"))
     assert os.path.exists(os.path.join(cut, "step_calibration_checkpoint.yade.gz"))
     kept = json.load(open(os.path.join(cut, "step_calibration_progress.json")))["results"]
     assert sorted(kept) == [first]
-    res = yade(SCRIPT, *common, "--out", cut, "--resume")
+    res = yade(script("steps_per_cycle"), *common, "--out", cut, "--resume")
     assert res.returncode == 0, res.stderr[-3000:]
     assert "%s steps/cycle done before" % first in res.stderr
     assert "resumed %s steps/cycle after cycle 1" % second in res.stderr
-    b = json.load(open(os.path.join(cut, "steps.json")))
+    b = json.load(open(os.path.join(cut, "steps_per_cycle.json")))
     assert b["resumed"] == [{"steps": int(second), "after_cycle": 1}] and not a["resumed"]
     assert sorted(b["results"], key=int) == sorted(a["results"], key=int)
     assert b["results"][first]["peaks_mm"] == a["results"][first]["peaks_mm"]    # read back, not rerun
@@ -202,10 +206,10 @@ def test_an_interrupted_step_calibration_resumes(built_D, nominal_config, tmp_pa
     for later in sorted(a["results"], key=int)[2:]:   # from the built model again: the same numbers
         assert b["results"][later]["peaks_mm"] == a["results"][later]["peaks_mm"]
     # a resume under another load is a fresh start, not a mix of two models
-    res = yade(SCRIPT, *common, "--out", cut, "--resume", "--set", "load.peak_load_N=1400", "--stop-after-cycle", "1")
+    res = yade(script("steps_per_cycle"), *common, "--out", cut, "--resume", "--set", "load.peak_load_N=1400", "--stop-after-cycle", "1")
     assert res.returncode == 0, res.stderr[-3000:]
     assert "of another build or config; starting afresh" in res.stderr
-    assert not os.path.exists(os.path.join(cut, "steps.json"))
+    assert not os.path.exists(os.path.join(cut, "steps_per_cycle.json"))
     assert "done before" not in res.stderr
 
 
@@ -213,7 +217,7 @@ def test_a_run_from_a_build_loads_at_the_damping_it_is_given(built_D, nominal_co
     # a saved scene keeps the damping it was saved with (the build's: the config's 0.7); a run
     # from it under another dem.local_damping must run at that one (it once ran at the file's)
     out = str(tmp_path / "run")
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
                "--out", out, "--cycles", "1", "--set", "dem.local_damping=0.35")
     assert res.returncode == 0, res.stderr[-3000:]
     assert json.load(open(os.path.join(out, "run.json")))["local_damping"] == 0.35
@@ -223,7 +227,7 @@ def test_a_build_is_refused_under_settings_it_was_not_built_with(built_D, nomina
     # the scaled masses (and dt, geometry, contacts) live in the saved scene: a run under another
     # mass scale would compensate the weight of masses the discs do not have
     out = str(tmp_path / "run")
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
                "--out", out, "--cycles", "1", "--set", "dem.aggregate_mass_scale=2.0")
     assert res.returncode == 2, res.stderr[-3000:]
     assert "built with dem.aggregate_mass_scale = 4.0, this config has 2.0" in res.stderr, res.stderr[-3000:]
@@ -231,7 +235,7 @@ def test_a_build_is_refused_under_settings_it_was_not_built_with(built_D, nomina
 
 
 def test_bad_case_is_refused_before_building(smoke_packing, nominal_config, tmp_path):
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "Z", "--packing", smoke_packing,
                "--out", str(tmp_path))
     assert res.returncode == 2
     assert "--case 'Z'" in res.stderr and not os.listdir(tmp_path)
@@ -285,8 +289,8 @@ def staged(**settings):
 @pytest.fixture(scope="module")
 def built_D(smoke_packing, nominal_config, tmp_path_factory):
     out = str(tmp_path_factory.mktemp("builtD"))
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
-               "--out", out, "--build-only")
+    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--out", out)
     assert res.returncode == 0, res.stderr[-3000:]
     return os.path.join(out, "built.yade.gz")
 
@@ -301,7 +305,7 @@ def staged_run(built_D, nominal_config, tmp_path_factory):
                                                  rest_settlement_mm=1.0, max_unbalanced_force=1.0,
                                                  max_steps_per_level=MAX_HELD)
     out = str(tmp_path_factory.mktemp("staged"))
-    res = yade(SCRIPT, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
+    res = yade(script("load"), *args, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out,
                "--cycles", "2")
     assert res.returncode == 0, res.stderr[-4000:]
     return args, out
@@ -342,7 +346,7 @@ def test_a_level_that_does_not_come_to_rest_ends_at_the_limit_and_is_counted(bui
     args = staged(levels_per_half_cycle=1, ramp_steps=RAMP, window_steps=WINDOW, rest_settlement_mm=1e-9,
                   max_unbalanced_force=1e-9, max_steps_per_level=2 * WINDOW)
     out = str(tmp_path / "run")
-    res = yade(SCRIPT, "--config", nominal_config, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+    res = yade(script("load"), "--config", nominal_config, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D,
                "--out", out, "--cycles", "1")
     assert res.returncode == 0, res.stderr[-3000:]
     stages = read_csv(os.path.join(out, "stages.csv"))
@@ -357,7 +361,7 @@ def test_a_relative_rest_tolerance_is_a_fraction_of_each_levels_own_settlement(b
     args = staged(levels_per_half_cycle=2, ramp_steps=RAMP, window_steps=WINDOW, rest_settlement_mm=floor,
                   rest_fraction=fraction, max_unbalanced_force=1.0, max_steps_per_level=MAX_HELD)
     out = str(tmp_path / "run")
-    res = yade(SCRIPT, "--config", nominal_config, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+    res = yade(script("load"), "--config", nominal_config, *args, "--scale", "smoke", "--case", "D", "--from-built", built_D,
                "--out", out, "--cycles", "1")
     assert res.returncode == 0, res.stderr[-3000:]
     stages = read_csv(os.path.join(out, "stages.csv"))
@@ -373,9 +377,9 @@ def test_a_staged_run_resumed_matches(staged_run, built_D, tmp_path):
     args, full = staged_run
     out = str(tmp_path)
     common = args + ["--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", out, "--cycles", "2"]
-    res = yade(SCRIPT, *common, "--stop-after-cycle", "1")
+    res = yade(script("load"), *common, "--stop-after-cycle", "1")
     assert res.returncode == 0, res.stderr[-3000:]
-    res = yade(SCRIPT, *common, "--resume")
+    res = yade(script("load"), *common, "--resume")
     assert res.returncode == 0, res.stderr[-3000:]
     assert "resumed from the checkpoint after cycle 1" in res.stderr
     a, b = read_csv(os.path.join(full, "stages.csv")), read_csv(os.path.join(out, "stages.csv"))
@@ -388,11 +392,11 @@ def test_a_staged_run_resumed_matches(staged_run, built_D, tmp_path):
 
 
 def test_bare_and_a_bad_setting_are_refused_for_staged_cycles(built_D, nominal_config, tmp_path):
-    res = yade(SCRIPT, "--config", nominal_config, *staged(), "--scale", "smoke", "--case", "D", "--from-built",
+    res = yade(script("load"), "--config", nominal_config, *staged(), "--scale", "smoke", "--case", "D", "--from-built",
                built_D, "--out", str(tmp_path / "run"), "--bare")
     assert res.returncode == 2 and "--bare" in res.stderr
     # and a bad --set is refused by name before anything runs
-    res = yade(SCRIPT, "--config", nominal_config, *staged(window_steps=0), "--scale", "smoke", "--case", "D",
+    res = yade(script("load"), "--config", nominal_config, *staged(window_steps=0), "--scale", "smoke", "--case", "D",
                "--from-built", built_D, "--out", str(tmp_path / "run2"))
     assert res.returncode == 2 and "window_steps" in res.stderr and not os.path.exists(tmp_path / "run2")
 
@@ -402,8 +406,7 @@ def test_every_disc_of_a_build_weighs_its_own_area(built_D, nominal_config, tmp_
     """The mass of every disc is its density times its own area times t (the chain and the
     aggregate: times their inertia scale, their weight kept), also for sand discs shrunk at a
     column's edge; the region table of the ground state is made from the dump."""
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
-               "--dump-state", "--out", str(tmp_path))
+    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D, "--out", str(tmp_path))
     assert res.returncode == 0, res.stderr[-3000:]
     import pandas as pd
     from analysis import ground_state
@@ -419,8 +422,8 @@ def test_every_disc_of_a_build_weighs_its_own_area(built_D, nominal_config, tmp_
 
 def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, nominal_config, tmp_path):
     ramp = 200
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
-               "--single-loading", str(ramp), "--out", str(tmp_path))
+    res = yade(script("single_loading"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--ramp-steps", str(ramp), "--out", str(tmp_path))
     assert res.returncode == 0, res.stderr[-3000:]
     rows = read_csv(os.path.join(str(tmp_path), "single_loading.csv"))
     assert [r["phase"] for r in rows] == ["loading"] * 10 + ["unloading"] * 10 + ["rest"]
@@ -438,14 +441,14 @@ def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, n
 def test_a_material_swap_column_removes_no_sand(smoke_packing, nominal_config, tmp_path):
     """The reference column: the footprint's sand discs become aggregate; none is erased or shrunk by
     the build of the column, and there is no chain."""
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
                "--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
-               "--set", "dem.zero_load_drift_max_windows=1", "--build-only", "--out", str(tmp_path / "b"))
+               "--set", "dem.zero_load_drift_max_windows=1", "--out", str(tmp_path / "b"))
     assert res.returncode == 0, res.stderr[-3000:]
-    res = yade(SCRIPT, "--config", nominal_config, "--scale", "smoke", "--case", "D",
+    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D",
                "--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
                "--set", "dem.zero_load_drift_max_windows=1",
-               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--dump-state", "--out", str(tmp_path))
+               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--out", str(tmp_path))
     assert res.returncode == 0, res.stderr[-3000:]
     from analysis import ground_state
     discs, _, info = ground_state.read_state(str(tmp_path))

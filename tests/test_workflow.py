@@ -56,21 +56,21 @@ def test_every_output_exists_and_parses(smoke_study):
         for k in ("w_priebe_mm", "w_balaam_booker_mm", "m"):
             assert float(x[k]) > 0
     for mat in ("sand", "aggregate"):
-        cal = yaml.safe_load(open(os.path.join(r, "calibration", "%s.json" % mat)))
+        cal = yaml.safe_load(open(os.path.join(r, "materials", "%s.json" % mat)))
         assert cal["material"] == mat and cal["iterations"]
         for k in cal["targets"]:
             assert cal["macro"][k] > 0
-        assert header(os.path.join(r, "calibration", "%s_tests.csv" % mat))[:2] == ["confining_kPa", "axial_strain"]
+        assert header(os.path.join(r, "materials", "%s_tests.csv" % mat))[:2] == ["confining_kPa", "axial_strain"]
     run_d = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "run.json")))
-    cal_d = yaml.safe_load(open(os.path.join(r, "calibration", "aggregate.json")))
+    cal_d = yaml.safe_load(open(os.path.join(r, "materials", "aggregate.json")))
     # the run loaded the scene its build job saved
     built_d = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "built.json")))
     assert run_d["build_wall_s"] == built_d["build_wall_s"] and run_d["zero_load_drift_mm"] == \
         built_d["zero_load_drift_mm"]
     # ... at the step calibration's count, and says so
-    steps_d = yaml.safe_load(open(os.path.join(r, "calibration", "steps.json")))
+    steps_d = yaml.safe_load(open(os.path.join(r, "steps_per_cycle.json")))
     assert run_d["steps_per_cycle"] == steps_d["steps_per_cycle"]
-    assert run_d["steps_per_cycle_source"] == "step calibration (results/smoke/calibration/steps.json)"
+    assert run_d["steps_per_cycle_source"] == "steps-per-cycle search (results/smoke/steps_per_cycle.json)"
     # the foundation ran with the calibrated micro-parameters
     assert run_d["micro_parameters"]["aggregate"]["kn_N_per_m"] == cal_d["micro"]["kn_N_per_m"]
     for fig in ("fig6_bulge.png", "fig7_settlement.png", "fig8_settlement_vs_geometry.png", "stress_ratio.png",
@@ -91,7 +91,7 @@ def test_dem_benchmark_runs_from_the_built_model(smoke_study):
     out = os.path.join(smoke_study, "bench.json")
     res = run(["yade", "-n", "-x", "-j1", "yade_scripts/bench_dem.py", "--scale", "smoke", "--case", "D",
                "--from-built", os.path.join(r, "dem", "D", "seed1", "built.yade.gz"),
-               "--calibration", os.path.join(r, "calibration"), "--steps", "1000", "--out", out],
+               "--materials", os.path.join(r, "materials"), "--steps", "1000", "--out", out],
               cwd=smoke_study, timeout=600)
     assert res.returncode == 0, res.stderr[-3000:]
     bench = yaml.safe_load(open(out))
@@ -99,8 +99,8 @@ def test_dem_benchmark_runs_from_the_built_model(smoke_study):
     assert bench["build_s"] == built["build_wall_s"] and bench["build_steps"] == built["build_steps"]
     for k in ("naive", "bare", "full"):
         assert bench[k]["steps_per_s"] > 0
-    assert bench["steps_per_cycle_source"] == "step calibration (results/smoke/calibration/steps.json)"
-    assert bench["micro_parameters"].startswith("calibration")
+    assert bench["steps_per_cycle_source"] == "steps-per-cycle search (results/smoke/steps_per_cycle.json)"
+    assert bench["micro_parameters"].startswith("material calibration")
     assert bench["projected_1500_cycles_h"] > 0
     assert len(bench["recorder_overhead_pct_each"]) == bench["repeats"] == 3
     assert 0 < bench["recorder_cpu_s_per_cycle"] and 0 < bench["recorder_share_of_cycle_pct"] < 100
@@ -116,9 +116,9 @@ def test_dem_benchmark_runs_from_the_built_model(smoke_study):
 def test_creep_test_holds_the_peak_load_from_the_built_model(smoke_study):
     r = os.path.join(smoke_study, "results", "smoke")
     out = os.path.join(smoke_study, "creep")
-    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/foundation.py", "--scale", "smoke", "--case", "D",
+    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/creep_test.py", "--scale", "smoke", "--case", "D",
                "--from-built", os.path.join(r, "dem", "D", "seed1", "built.yade.gz"), "--out", out,
-               "--creep-test", "2000"], cwd=smoke_study, timeout=600)
+               "--hold-steps", "2000"], cwd=smoke_study, timeout=600)
     assert res.returncode == 0, res.stderr[-3000:]
     creep = rows(os.path.join(out, "creep.csv"))
     assert [int(x["hold_steps"]) for x in creep] == [500, 1000, 1500, 2000]
@@ -183,7 +183,7 @@ def test_theory_change_reruns_no_dem_job(smoke_study):
         yaml.safe_dump(cfg, fh)
     jobs, out = _dry_run_jobs(smoke_study)
     assert "tables" in jobs, out[-2000:]
-    assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "simulate_case", "case_summary",
+    assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "simulate_case", "case_summary",
                        "calibrate_material"}, jobs
 
 
@@ -198,7 +198,7 @@ def test_a_new_case_runs_alone(smoke_study):
             rule = b.split(":", 1)[0]
             if rule in dem_jobs:
                 dem_jobs[rule] |= set(re.findall(r"case=(\w+)", b))
-            assert rule not in ("packing", "calibrate_steps_per_cycle", "calibrate_material"), out[-3000:]
+            assert rule not in ("packing", "find_steps_per_cycle", "calibrate_material"), out[-3000:]
         assert dem_jobs == {"build_case": {"G"}, "simulate_case": {"G"}}, out[-3000:]
 
 
@@ -212,7 +212,7 @@ def test_a_new_seed_runs_alone(smoke_study):
             rule = b.split(":", 1)[0]
             if rule in ("packing", "build_case", "simulate_case", "case_summary"):
                 seeds.setdefault(rule, set()).update(re.findall(r"seed=(\d+)", b))
-            assert rule not in ("calibrate_steps_per_cycle", "calibrate_material"), out[-3000:]
+            assert rule not in ("find_steps_per_cycle", "calibrate_material"), out[-3000:]
         assert seeds == {r: {"2"} for r in ("packing", "build_case", "simulate_case", "case_summary")}, seeds
 
 
@@ -235,7 +235,7 @@ def test_a_loading_run_setting_reruns_the_loading_runs_only(smoke_study):
     with edited_config(smoke_study, edit):
         jobs, out = _dry_run_jobs(smoke_study)
         assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
-        assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
+        assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "calibrate_material"}, jobs
 
 
 def test_a_staged_setting_reruns_no_continuous_run(smoke_study):
@@ -244,51 +244,51 @@ def test_a_staged_setting_reruns_no_continuous_run(smoke_study):
         cfg["dem"]["staged_loading"]["rest_settlement_mm"] = 0.5
     with edited_config(smoke_study, edit):
         jobs, out = _dry_run_jobs(smoke_study)
-        assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "simulate_case", "case_summary",
+        assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "simulate_case", "case_summary",
                            "calibrate_material"}, jobs
 
 
 def test_a_step_calibration_setting_reruns_it_and_the_runs_but_no_build(smoke_study):
     # the candidates and the criterion of the step calibration are read by it alone; its
-    # steps.json feeds every loading run (rules/common.smk: STEP_CALIBRATION_KEYS)
+    # steps_per_cycle.json feeds every loading run (rules/common.smk: STEP_CALIBRATION_KEYS)
     def edit(cfg):
         cfg["scales"]["smoke"]["dem"]["step_calibration"]["cycles"] += 1
     with edited_config(smoke_study, edit):
         jobs, out = _dry_run_jobs(smoke_study)
-        assert {"calibrate_steps_per_cycle", "simulate_case", "case_summary"} <= jobs, out[-3000:]
+        assert {"find_steps_per_cycle", "simulate_case", "case_summary"} <= jobs, out[-3000:]
         assert not jobs & {"packing", "build_case", "calibrate_material"}, jobs
 
 
 def test_staged_cycles_rerun_the_loading_runs_without_a_step_calibration(smoke_study):
-    # staged cycles hold each force level to rest: the runs read no steps.json, and the builds
+    # staged cycles hold each force level to rest: the runs read no steps_per_cycle.json, and the builds
     # do not depend on the protocol (rules/common.smk: STAGED, LOADING_RUN_KEYS)
     def edit(cfg):
         cfg["dem"]["loading_protocol"] = "staged"
-    steps = os.path.join(smoke_study, "results", "smoke", "calibration", "steps.json")
+    steps = os.path.join(smoke_study, "results", "smoke", "steps_per_cycle.json")
     os.rename(steps, steps + ".away")       # a staged study needs none
     try:
         with edited_config(smoke_study, edit):
             jobs, out = _dry_run_jobs(smoke_study)
             assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
-            assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
+            assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "calibrate_material"}, jobs
             assert "--from-built" in out and "--steps-file" not in out, out[-3000:]   # the runs, without a count
     finally:
         os.rename(steps + ".away", steps)
 
 
 def test_a_configured_count_reruns_the_loading_runs_without_a_step_calibration(smoke_study):
-    # dem.steps_per_cycle_source: config: the runs take dem.steps_per_cycle and need no steps.json;
+    # dem.steps_per_cycle_source: config: the runs take dem.steps_per_cycle and need no steps_per_cycle.json;
     # nothing upstream of the runs depends on the source (gesc/config.py: LOADING_RUN_KEYS)
     def edit(cfg):
         cfg["dem"]["steps_per_cycle_source"] = "config"
         cfg["scales"]["smoke"]["dem"]["steps_per_cycle"] = 640
-    steps = os.path.join(smoke_study, "results", "smoke", "calibration", "steps.json")
+    steps = os.path.join(smoke_study, "results", "smoke", "steps_per_cycle.json")
     os.rename(steps, steps + ".away")
     try:
         with edited_config(smoke_study, edit):
             jobs, out = _dry_run_jobs(smoke_study)
             assert {"simulate_case", "case_summary"} <= jobs, out[-3000:]
-            assert not jobs & {"packing", "build_case", "calibrate_steps_per_cycle", "calibrate_material"}, jobs
+            assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "calibrate_material"}, jobs
             # the script reads the source itself (next test): the runs are given no count
             assert "--from-built" in out, out[-3000:]
             assert "--steps-per-cycle" not in out and "--steps-file" not in out, out[-3000:]
@@ -298,9 +298,9 @@ def test_a_configured_count_reruns_the_loading_runs_without_a_step_calibration(s
 
 def test_a_configured_count_is_taken_over_the_step_calibration_in_results(smoke_study):
     # dem.steps_per_cycle_source: config: foundation.py takes dem.steps_per_cycle, not the scale's
-    # steps.json lying in results/, and says so in run.json
+    # steps_per_cycle.json lying in results/, and says so in run.json
     r = os.path.join(smoke_study, "results", "smoke")
-    with open(os.path.join(r, "calibration", "steps.json")) as fh:
+    with open(os.path.join(r, "steps_per_cycle.json")) as fh:
         calibrated = int(yaml.safe_load(fh)["steps_per_cycle"])
     configured = 640 if calibrated != 640 else 800
     with open(os.path.join(r, "config", "case_D.json")) as fh:
@@ -311,9 +311,9 @@ def test_a_configured_count_is_taken_over_the_step_calibration_in_results(smoke_
     with open(config, "w") as fh:
         yaml.safe_dump(cfg, fh)
     out = os.path.join(smoke_study, "configured_count")
-    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/foundation.py", "--config", config, "--case", "D",
+    res = run(["yade", "-n", "-x", "-j1", "yade_scripts/load_case.py", "--config", config, "--case", "D",
                "--seed", "1", "--from-built", os.path.join(r, "dem", "D", "seed1", "built.yade.gz"),
-               "--calibration", os.path.join(r, "calibration"), "--out", out, "--cycles", "1"],
+               "--materials", os.path.join(r, "materials"), "--out", out, "--cycles", "1"],
               cwd=smoke_study, timeout=600)
     assert res.returncode == 0, res.stderr[-3000:]
     with open(os.path.join(out, "run.json")) as fh:
@@ -329,7 +329,7 @@ def test_a_material_change_recalibrates_that_material_only(smoke_study):
         cfg["materials"]["aggregate"]["youngs_modulus_MPa"] = 25.0
     with edited_config(smoke_study, edit):
         _, out = _dry_run_jobs(smoke_study)
-        recalibrated = set(re.findall(r"calibration/(\w+)\.json", " ".join(
+        recalibrated = set(re.findall(r"materials/(\w+)\.json", " ".join(
             line for line in out.splitlines() if line.strip().startswith("output:"))))
         assert "aggregate" in recalibrated, out[-3000:]
         assert "sand" not in recalibrated, out[-3000:]

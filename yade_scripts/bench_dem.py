@@ -1,17 +1,17 @@
 """Benchmark of the DEM model: cost per step and per cycle, measured against baselines in one run.
 
     yade -n -x -j1 yade_scripts/bench_dem.py [--scale paper] [--case D] [--steps 2000] [--out FILE.json] \
-        [--calibration DIR] [--from-built results/<scale>/dem/D/seed1/built.yade.gz]
+        [--materials DIR] [--from-built results/<scale>/dem/D/seed1/built.yade.gz]
 
 Builds (or loads) the packing of the scale, builds the case (or loads the scene that
-``foundation.py --build-only`` saved: the paper-scale build is hours, worth doing once and as its
+``build_case.py`` saved: the paper-scale build is hours, worth doing once and as its
 own logged job), saves the scene in memory, then
 runs the same number of steps from that state:
 1. naive: YADE's default collider (targetInterv=100, verletDist=-0.5), ScGeom6D with rotation
    updates, time-step safety 0.8 (the mass scaling of the small particles stays: it is part
    of the built scene; its gain is the dt ratio printed by a run with dem.*_mass_scale = 1);
 2. bare: this project's engine settings, no recorders;
-3. full: the same cycle loop (``foundation.run_cycles``) with the recorders of a real run
+3. full: the same cycle loop (``loading.run_cycles``) with the recorders of a real run
    (stresses at the load peak, bond states, CSV rows once per cycle); checkpoints and the
    step-by-step cycles are left out (they cost per checkpoint, not per step).
 Steps are rounded to whole cycles for 2 and 3, which alternate ``--repeats`` times (default 3)
@@ -21,7 +21,6 @@ It prints steps/s, dt, the physical time simulated per wall second, the recorder
 (goal <= 5 %), seconds per cycle at the steps per cycle a run of the config takes, and the
 projected wall time of 1500 cycles. Timings on a shared machine vary by up to 2x: compare ratios within one run.
 """
-import argparse
 import glob
 import json
 import os
@@ -30,6 +29,8 @@ import sys
 import tempfile
 import time
 
+# `from yade import *` rebinds __name__ (to "yade"): whether this file runs as the script is read first
+AS_SCRIPT = __name__ == "__main__"
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
 for p in (REPO, os.path.join(REPO, "yade_scripts")):
     if p not in sys.path:
@@ -40,27 +41,22 @@ from yade import *  # noqa: E402,F401,F403
 import dem2d  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import ConfigError, load_config  # noqa: E402
+from checkpoints import load_scene, load_tmp  # noqa: E402
+from loading import install_load, peak_record, run_cycles, stress_geometry  # noqa: E402
+from scene import build  # noqa: E402
+from steps_search import steps_per_cycle  # noqa: E402
 
 
 
-def load_foundation():
-    """The functions of foundation.py, without running its main()."""
-    path = os.path.join(REPO, "yade_scripts", "foundation.py")
-    src = open(path).read()
-    ns = {"__name__": "foundation_for_bench", "__file__": path}
-    exec(compile(src[:src.index("try:\n    main(")], path, "exec"), ns)
-    return ns
-
-
-def recorder_seconds(f, cfg, scene, repeats=3):
+def recorder_seconds(cfg, scene, repeats=3):
     """CPU seconds of one cycle's recording (stresses at the peak, bonds, CSV rows), median of ``repeats``."""
     import recorders as rec
-    geometry = f["stress_geometry"](cfg, scene)
+    geometry = stress_geometry(cfg, scene)
     log = rec.CsvLog(os.path.join(tempfile.mkdtemp(prefix="bench_rec_"), "history.csv"), rec.HISTORY_COLUMNS)
     times = []
     for _ in range(repeats):
         c0 = time.process_time()
-        peak = f["peak_record"](scene, geometry)
+        peak = peak_record(scene, geometry)
         broken, _ = rec.bond_state(scene.pairs)
         log.append([dict(peak, cycle=1, settlement_residual_mm=0.0, broken_bonds=broken, elapsed_s=0.0)])
         times.append(time.process_time() - c0)
@@ -83,45 +79,44 @@ def main(argv):
     ap.add_argument("--repeats", type=int, default=3, help="bare and full runs, alternated (medians reported)")
     ap.add_argument("--out", default=None)
     ap.add_argument("--from-built", default=None,
-                    help="start from a scene saved by foundation.py --build-only (of this scale and case) instead"
+                    help="start from a scene saved by build_case.py (of this scale and case) instead"
                          " of building it here; the build's own wall time is then read from the file")
-    ap.add_argument("--calibration", default=None,
-                    help="calibration directory whose micro-parameters to use (default: results/<scale>/calibration;"
+    ap.add_argument("--materials", default=None,
+                    help="material calibration directory whose micro-parameters to use (default: results/<scale>/materials;"
                          " linear contacts of radius-independent stiffness carry over between gradations)")
     a = ap.parse_args(argv)
     cfg = load_config(None, a.scale)
-    cal_dir = a.calibration or os.path.join(REPO, "results", a.scale, "calibration")
+    cal_dir = a.materials or os.path.join(REPO, "results", a.scale, "materials")
     try:       # the calibrated micro-parameters when the scale has them, as a real run
         cfg, micro = with_micro_parameters(cfg, cal_dir)
-        micro_source = ("calibration %s" % cal_dir if cfg["calibration"]["micro_parameters"] == "calibrated"
+        micro_source = ("material calibration %s" % cal_dir if cfg["calibration"]["micro_parameters"] == "calibrated"
                         else "config")
     except ConfigError:
-        micro_source = "config (no calibration files in %s)" % cal_dir
+        micro_source = "config (no material calibration files in %s)" % cal_dir
     if a.repeats < 1:
         raise ConfigError(["--repeats %r: must be >= 1" % a.repeats])
     if a.from_built and not os.path.exists(a.from_built):
-        raise ConfigError(["--from-built %r: no such file (foundation.py --build-only writes it)" % a.from_built])
-    f = load_foundation()
+        raise ConfigError(["--from-built %r: no such file (build_case.py writes it)" % a.from_built])
     packing = os.path.join(REPO, "results", a.scale, "packing", "seed%d.txt" % a.seed)
     if not a.from_built and not os.path.exists(packing):
         dem2d.log("bench: building the %s packing first" % a.scale)
         os.system("yade -n -x -j1 %s --scale %s --seed %d --out %s > /dev/null 2>&1" % (
             os.path.join(REPO, "yade_scripts", "packing.py"), a.scale, a.seed, packing))
-    # the count a run of this config takes, chosen as foundation.py chooses it (dem.steps_per_cycle_source)
-    spc_choice = argparse.Namespace(steps_per_cycle=None, steps_file=None, calibrate_steps=False)
-    spc = f["steps_per_cycle"](cfg, spc_choice)
+    # the count a run of this config takes, chosen as a loading run chooses it (dem.steps_per_cycle_source)
+    spc_choice = argparse.Namespace(steps_per_cycle=None, steps_file=None)
+    spc = steps_per_cycle(cfg, spc_choice)
     spc_source = spc_choice.steps_per_cycle_source
     if a.from_built:
-        scene = f["load_scene"](a.from_built, cfg)
+        scene = load_scene(a.from_built, cfg)
         if scene.case != a.case or scene.seed != a.seed:
             raise ConfigError(["--from-built %s: holds case %s seed %d, not case %s seed %d"
                                % (a.from_built, scene.case, scene.seed, a.case, a.seed)])
         build_s = scene.build_wall_s
     else:
         t0 = time.time()
-        scene = f["build"](cfg, a.case, packing, a.seed)
+        scene = build(cfg, a.case, packing, a.seed)
         build_s = time.time() - t0
-    f["install_load"](cfg, scene, spc)
+    install_load(cfg, scene, spc)
     O.saveTmp("bench")
     n = a.steps
     particles = sum(1 for b in O.bodies if b.shape.__class__.__name__ == "Sphere")
@@ -140,7 +135,7 @@ def main(argv):
     naive_collider = coll.numAction - runs_before
 
     # 2. bare: this project's settings, the same cycle loop without recorders, and
-    # 3. full: the real cycle loop of foundation.py with its recorders (no checkpoints, no
+    # 3. full: the real cycle loop (loading.run_cycles) with its recorders (no checkpoints, no
     #    step-by-step cycles: those cost per checkpoint, not per step).
     # Both from the same saved state, --repeats times, in alternating order: on a shared machine one pair
     # of runs differs by several per cent by chance; the medians are reported.
@@ -149,22 +144,22 @@ def main(argv):
     bare_rates, full_rates, bare_cpu, full_cpu, bare_collider = [], [], [], [], None
     def bare_run():
         nonlocal bare_collider
-        f["load_tmp"]("bench", cfg, scene)
+        load_tmp("bench", cfg, scene)
         coll = O.engines[[e.label for e in O.engines].index("collider")]
         runs_before = coll.numAction
         scene.cycle, scene.loading_wall_s = 0, 0.0
         t_bare, c_bare = time.time(), time.process_time()
-        f["run_cycles"](cfg, scene, spc, cycles, None, bare=True)
+        run_cycles(cfg, scene, spc, cycles, None, bare=True)
         bare_rates.append(cycles * spc / (time.time() - t_bare))
         bare_cpu.append(cycles * spc / (time.process_time() - c_bare))
         if bare_collider is None:
             bare_collider = coll.numAction - runs_before
 
     def full_run():
-        f["load_tmp"]("bench", cfg, scene)
+        load_tmp("bench", cfg, scene)
         scene.cycle, scene.loading_wall_s = 0, 0.0
         t_start, c_start = time.time(), time.process_time()
-        f["run_cycles"](run_cfg, scene, spc, cycles, tempfile.mkdtemp(prefix="bench_"))
+        run_cycles(run_cfg, scene, spc, cycles, tempfile.mkdtemp(prefix="bench_"))
         full_rates.append(cycles * spc / (time.time() - t_start))
         full_cpu.append(cycles * spc / (time.process_time() - c_start))
 
@@ -175,7 +170,7 @@ def main(argv):
             rep + 1, a.repeats, bare_rates[-1], full_rates[-1], bare_cpu[-1], full_cpu[-1]))
     bare_rate, full_rate = statistics.median(bare_rates), statistics.median(full_rates)
     # the recorders' own work in one cycle, timed directly on the final state (no run-to-run noise)
-    rec_s = recorder_seconds(f, run_cfg, scene)
+    rec_s = recorder_seconds(run_cfg, scene)
 
     per_cycle = spc / full_rate
     report = {
@@ -203,7 +198,7 @@ def main(argv):
     }
     # the step counts other scales calibrated (a finer scale needs at least as many: more grain layers)
     others = {}
-    for path in sorted(glob.glob(os.path.join(REPO, "results", "*", "calibration", "steps.json"))):
+    for path in sorted(glob.glob(os.path.join(REPO, "results", "*", "steps_per_cycle.json"))):
         sc = os.path.basename(os.path.dirname(os.path.dirname(path)))
         if sc != a.scale:
             with open(path) as fh:
@@ -239,8 +234,9 @@ def main(argv):
             json.dump(report, fh, indent=1)
 
 
-try:
-    main(sys.argv[1:])
-except ConfigError as err:
-    sys.stderr.write(str(err) + "\n")
-    raise SystemExit(2)
+if AS_SCRIPT:
+    try:
+        main(sys.argv[1:])
+    except ConfigError as err:
+        sys.stderr.write(str(err) + "\n")
+        raise SystemExit(2)

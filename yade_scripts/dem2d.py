@@ -164,7 +164,7 @@ def engines(kn, ks, damping, gravity, timestep_safety, verlet=-0.5, target_inter
             label="interactionLoop"),
         GlobalStiffnessTimeStepper(active=True, timeStepUpdateInterval=1, timestepSafetyCoefficient=timestep_safety,
                                    defaultDt=1e-6, label="timestepper"),
-        # (foundation.install_load puts the plate's force engine here, before the integrator)
+        # (loading.install_load puts the plate's force engine here, before the integrator)
         NewtonIntegrator(damping=damping, gravity=(0, -gravity, 0), label="newton"),
     ]
 

@@ -17,7 +17,7 @@ set-resources:
   build_case:
     runtime: 1440          # a paper-scale build: settles of up to 8 x 4000 steps and the zero-load drift check
     mem_mb: 4000
-  calibrate_steps_per_cycle:
+  find_steps_per_cycle:
     runtime: 1440          # a few cycles at each candidate, from the built model
   calibrate_material:
     runtime: 720

@@ -1,0 +1,293 @@
+"""The biaxial sample of one material and its tests (paper §2.2): the sample grown in a box of four
+frictionless, stress-controlled platens, isotropic consolidation, shearing at a constant inertial
+number, the records. The calibration that drives it is yade_scripts/biaxial.py."""
+import math
+import time
+
+from yade import *  # noqa: F401,F403
+from yade import pack, utils
+from yade.minieigenHP import Vector3
+
+import dem2d
+from gesc import biaxial as bx
+from gesc.units import KPA, MM
+
+
+SHRINK = 0.6
+
+GROWTH_STAGES = 10
+
+STEPS_PER_STAGE = 200
+
+STRESS_TOLERANCE = 0.01   # consolidation ends when every platen stress is within 1 % of its goal ...
+
+FORCE_UPDATE_STEPS = 20   # the platen forces follow the platen lengths this often
+
+PLATEN_MASS_FACTOR = 0.1  # platen mass against the row of discs along it: light, or the lateral platens
+
+                          # lag behind the sample at the start of shearing (measured: at 2.0 the lateral
+                          # strain grew as t^2 over the first 0.3 % of axial strain and nu read 0.05)
+CONSOLIDATION_UNBALANCED = 0.01   # ... and the unbalanced force ratio is below this
+
+CONSOLIDATION_MAX_STEPS = 200000
+
+RECORDS_PER_TEST = 400    # records over the whole test ...
+
+FINE_STRAIN = 0.005        # ... and as many again over the first 0.5 % of axial strain, where E50 is read
+
+TEST_COLUMNS = ["confining_kPa", "axial_strain", "lateral_strain", "volumetric_strain", "axial_stress_kPa",
+                "lateral_stress_kPa", "deviator_kPa", "platen_imbalance", "inertial_number"]
+
+# ----------------------------------------------------------------------------- sample
+class Sample:
+    """Platen ids and the sample's reference size, kept in Python."""
+
+    def __init__(self, cfg, material):
+        c = cfg["calibration"]
+        self.t = cfg["model"]["out_of_plane_thickness_mm"] * MM
+        self.density = cfg["materials"][material]["density_kg_m3"]
+        self.rmin, self.rmax = dem2d.gradation(cfg, material)
+        self.r_ref = dem2d.gradation_mean_radius(cfg, material)
+        self.n = int(c["sample_particles"])
+        self.aspect = float(c["sample_aspect_ratio"])
+        mean_r2 = (self.rmax ** 3 - self.rmin ** 3) / (3 * (self.rmax - self.rmin)) if self.rmax > self.rmin \
+            else self.rmin ** 2
+        area = self.n * math.pi * mean_r2 / 0.86        # 86 %: beyond jamming, the growth compacts it
+        self.w0 = math.sqrt(area / self.aspect)
+        self.h0 = self.aspect * self.w0
+        self.d_mean = self.rmin + self.rmax
+        self.walls = {}
+
+    # platen geometry ------------------------------------------------------------------
+    def width(self):
+        return (O.bodies[self.walls["right"]].state.pos[0] - O.bodies[self.walls["left"]].state.pos[0]
+                - 2 * self.half_thick)
+
+    def height(self):
+        return (O.bodies[self.walls["top"]].state.pos[1] - O.bodies[self.walls["bottom"]].state.pos[1]
+                - 2 * self.half_thick)
+
+    def stresses(self):
+        """(sigma_axial, sigma_lateral, relative top/bottom force difference), plane stresses in Pa."""
+        w, h = self.width(), self.height()
+        ft, fb = contact_force(self, "top"), contact_force(self, "bottom")
+        fl, fr = contact_force(self, "left"), contact_force(self, "right")
+        s_ax = 0.5 * (ft + fb) / (w * self.t)
+        s_lat = 0.5 * (fl + fr) / (h * self.t)
+        imbalance = abs(ft - fb) / max(0.5 * (ft + fb), 1e-30)
+        return s_ax, s_lat, imbalance
+
+AXIS = {"top": 1, "bottom": 1, "left": 0, "right": 0}
+
+INWARD = {"top": -1.0, "bottom": 1.0, "left": 1.0, "right": -1.0}
+
+def engine(label):
+    return [e for e in O.engines if e.label == label][0]
+
+def contact_force(s, wall):
+    """The magnitude of the sample's force on a platen (its total force less the pushing engine's)."""
+    f = O.forces.f(s.walls[wall])[AXIS[wall]]
+    e = engine("push_" + wall)
+    if not e.dead:
+        f -= e.force[AXIS[wall]]
+    return abs(f)
+
+def build_sample(cfg, material, seed):
+    """Cloud, frictionless growth, frictionless isotropic compaction; returns the Sample (state saved)."""
+    s = Sample(cfg, material)
+    O.reset()
+    m = cfg["materials"][material]
+    mat = dem2d.granular_material(cfg, material, friction_deg=0.0)
+    wall_mat = dem2d.make_frict_material("platen", s.density, 0.0)
+    sp = pack.SpherePack()
+    placed = sp.makeCloud((0, 0, 0), (s.w0, s.h0, 0), rMean=SHRINK * 0.5 * (s.rmin + s.rmax),
+                          rRelFuzz=(s.rmax - s.rmin) / (s.rmax + s.rmin), num=s.n, seed=seed)
+    if placed != s.n:
+        raise SystemExit("biaxial: makeCloud placed %d of %d discs" % (placed, s.n))
+    ids = sp.toSimulation(material=mat)
+    for i in ids:
+        O.bodies[i].state.blockedDOFs = dem2d.BLOCKED_2D
+        dem2d.set_disc_mass(O.bodies[i], s.density, s.t)
+    thick = 4 * s.rmax
+    s.half_thick = thick / 2
+    half_z = 2 * s.rmax
+    big = 2 * max(s.w0, s.h0)
+    s.walls = {
+        "bottom": dem2d.make_box((s.w0 / 2, -thick / 2, 0), (big, thick / 2, half_z), wall_mat),
+        "top": dem2d.make_box((s.w0 / 2, s.h0 + thick / 2, 0), (big, thick / 2, half_z), wall_mat),
+        "left": dem2d.make_box((-thick / 2, s.h0 / 2, 0), (thick / 2, big, half_z), wall_mat),
+        "right": dem2d.make_box((s.w0 + thick / 2, s.h0 / 2, 0), (thick / 2, big, half_z), wall_mat),
+    }
+    kn = m["contact_normal_stiffness_N_per_m"]
+    kn_mm, ks_mm = dem2d.stiffness_matchmakers([], kn, kn * m["contact_stiffness_ratio"])
+    eng = dem2d.engines(kn_mm, ks_mm, damping=cfg["dem"]["local_damping"], gravity=0.0, timestep_safety=0.8)
+    pushers = [ForceEngine(ids=[s.walls[w]], force=(0, 0, 0), dead=True, label="push_" + w) for w in s.walls]
+    O.engines = eng[:-1] + pushers + [eng[-1],
+                                      PyRunner(command="follow_lengths()", iterPeriod=FORCE_UPDATE_STEPS,
+                                               label="lengthRunner"),
+                                      PyRunner(command="record()", iterPeriod=1000, dead=True, label="recordRunner")]
+    m_disc = s.density * math.pi * (0.5 * s.d_mean) ** 2 * s.t
+    for w, i in s.walls.items():
+        length = s.w0 if AXIS[w] == 1 else s.h0
+        O.bodies[i].dynamic = True      # integrated by Newton; blockedDOFs say along what
+        O.bodies[i].state.mass = PLATEN_MASS_FACTOR * m_disc * length / s.d_mean
+    O.dt = 1e-7
+    s.mat = mat
+    s.ids = list(ids)
+    grow = (1.0 / SHRINK) ** (1.0 / GROWTH_STAGES)
+    BOUNDARY.sample = s
+    BOUNDARY.set({})                       # platens fixed while the radii grow
+    for _ in range(GROWTH_STAGES):      # (a few O.run calls: each costs ~40 ms)
+        utils.growParticles(grow, updateMass=False, dynamicOnly=True)
+        for i in ids:
+            dem2d.set_disc_mass(O.bodies[i], s.density, s.t)
+        dem2d.refresh_contacts()
+        O.run(STEPS_PER_STAGE, True)
+    sigma_lo = min(cfg["calibration"]["confining_stresses_kPa"]) * KPA
+    consolidate(s, 0.5 * sigma_lo)
+    s.area_fraction = sum(math.pi * O.bodies[i].shape.radius ** 2 for i in ids) / (s.width() * s.height())
+    return s
+
+# ----------------------------------------------------------------------------- platens
+class _Boundary:
+    """Which platen is stress-controlled (free, pushed by sigma L t), moved at a set velocity, or fixed."""
+
+    def __init__(self):
+        self.sample = None
+        self.goals = {}
+
+    def set(self, goals, velocities=None):
+        """Stress goals {wall: Pa}; velocities {wall: m/s, positive outward}; every other platen is fixed."""
+        s = self.sample
+        self.goals = dict(goals)
+        for wall, body_id in s.walls.items():
+            b = O.bodies[body_id]
+            e = engine("push_" + wall)
+            if wall in self.goals:
+                b.state.blockedDOFs = "yzXYZ" if AXIS[wall] == 0 else "xzXYZ"
+                e.dead = False
+            else:
+                b.state.blockedDOFs = "xyzXYZ"
+                e.dead = True
+                v = -INWARD[wall] * (velocities or {}).get(wall, 0.0)
+                b.state.vel = Vector3(0, v, 0) if AXIS[wall] == 1 else Vector3(v, 0, 0)
+        self.follow()
+
+    def follow(self):
+        """Each pushing force = goal x current platen length x t, pointing into the sample."""
+        s = self.sample
+        if s is None or not self.goals:
+            return
+        w, h = s.width(), s.height()
+        for wall, goal in self.goals.items():
+            f = INWARD[wall] * goal * (w if AXIS[wall] == 1 else h) * s.t
+            engine("push_" + wall).force = Vector3(0, f, 0) if AXIS[wall] == 1 else Vector3(f, 0, 0)
+
+BOUNDARY = _Boundary()
+
+def follow_lengths():
+    BOUNDARY.follow()
+
+def consolidate(s, sigma, chunk=2000):
+    """All four platens stress-controlled at ``sigma`` until it holds and the sample is at rest.
+
+    (Each ``O.run`` call costs about 40 ms of overhead in this YADE: run in chunks of thousands.)
+    """
+    BOUNDARY.set({w: sigma for w in s.walls})
+    done = 0
+    while done < CONSOLIDATION_MAX_STEPS:
+        O.run(chunk, True)
+        done += chunk
+        s_ax, s_lat, _ = s.stresses()
+        if (abs(s_ax - sigma) < STRESS_TOLERANCE * sigma and abs(s_lat - sigma) < STRESS_TOLERANCE * sigma
+                and utils.unbalancedForce() < CONSOLIDATION_UNBALANCED):
+            dem2d.log("biaxial: consolidated to %.2f kPa in %d steps" % (sigma / KPA, done))
+            return done
+    raise SystemExit("biaxial: consolidation to %.1f kPa did not converge in %d steps (axial %.2f, lateral %.2f kPa)"
+                     % (sigma / KPA, done, s_ax / KPA, s_lat / KPA))
+
+def set_micro(s, kn, ks_ratio, friction_deg):
+    """Contact stiffnesses and friction for new contacts (material, Ip2 MatchMaker) and existing ones.
+
+    kn is the stiffness of a contact of two discs of the mean radius (dem2d.make_granular_material);
+    the rolling resistance is the config's, not searched.
+    """
+    loop = [e for e in O.engines if e.label == "interactionLoop"][0]
+    ip2 = [f for f in loop.physDispatcher.functors if f.label == "ip2frict"][0]
+    ip2.kn, ip2.ks = dem2d.stiffness_matchmakers([], kn, kn * ks_ratio)      # disc-platen contacts
+    mat = O.materials[s.mat]
+    mat.young, mat.poisson = dem2d.mean_radius_stiffness(kn, s.r_ref), ks_ratio
+    mat.frictionAngle = math.radians(friction_deg)
+    tan_phi = math.tan(math.radians(friction_deg))
+    for i in O.interactions:
+        if not i.isReal:
+            continue
+        b1, b2 = O.bodies[i.id1], O.bodies[i.id2]
+        platen = b1.shape.__class__.__name__ == "Box" or b2.shape.__class__.__name__ == "Box"
+        if platen:
+            i.phys.kn, i.phys.ks = kn, kn * ks_ratio
+        else:
+            dem2d.granular_contact_stiffness(i.phys, b1.shape.radius, b2.shape.radius, mat)
+        i.phys.tangensOfFrictionAngle = 0.0 if platen else tan_phi
+
+# ----------------------------------------------------------------------------- one test
+def shear_test(cfg, s, sigma3, kn, ks_ratio, friction_deg):
+    """Consolidate to sigma3 with the given micro-parameters, then shear; returns the records."""
+    c = cfg["calibration"]
+    O.loadTmp("sample")
+    BOUNDARY.sample = s
+    set_micro(s, kn, ks_ratio, friction_deg)
+    BOUNDARY.set({})
+    dem2d.freeze_timestep(60)          # dt of this stiffness, frozen for the test
+    consolidate(s, sigma3)
+    w0, h0 = s.width(), s.height()
+    rate = bx.strain_rate_at_inertial_number(c["inertial_number"], s.d_mean, s.density, sigma3)   # axial, 1/s
+    v = 0.5 * rate * h0
+    BOUNDARY.set({"left": sigma3, "right": sigma3}, {"top": -v, "bottom": -v})
+    eps_max = c["max_axial_strain"]
+    total_steps = int(math.ceil(eps_max / (rate * O.dt)))
+    fine_steps = min(total_steps, int(math.ceil(FINE_STRAIN / (rate * O.dt))))
+    O.run(1, True)      # the platen forces of a step under the new control before the first record
+    rows = [_record(s, sigma3, w0, h0, rate)]
+    RECORDER.update(sample=s, sigma3=sigma3, w0=w0, h0=h0, rate=rate, rows=rows)
+    # records are taken in the simulation loop (a PyRunner); two O.run calls: fine, then coarse records
+    runner = engine("recordRunner")
+    for steps in (fine_steps - 1, total_steps - fine_steps):
+        if steps <= 0:
+            continue
+        runner.iterPeriod, runner.iterLast, runner.dead = max(1, steps // RECORDS_PER_TEST), O.iter, False
+        O.run(steps, True)
+    runner.dead = True
+    rows.append(_record(s, sigma3, w0, h0, rate))
+    return rows, {"steps": total_steps, "dt_s": O.dt, "axial_strain_rate_per_s": rate,
+                  "sample_width_mm": w0 / MM, "sample_height_mm": h0 / MM}
+
+RECORDER = {}
+
+def record():
+    r = RECORDER
+    r["rows"].append(_record(r["sample"], r["sigma3"], r["w0"], r["h0"], r["rate"]))
+
+def _record(s, sigma3, w0, h0, rate):
+    s_ax, s_lat, imb = s.stresses()
+    e_ax = (h0 - s.height()) / h0
+    e_lat = (w0 - s.width()) / w0
+    e_vol = 1.0 - (s.width() * s.height()) / (w0 * h0)
+    inertial = bx.inertial_number(rate, s.d_mean, s.density, max(s_lat, 1e-9))
+    return {"confining_kPa": sigma3 / KPA, "axial_strain": e_ax, "lateral_strain": e_lat, "volumetric_strain": e_vol,
+            "axial_stress_kPa": s_ax / KPA, "lateral_stress_kPa": s_lat / KPA, "deviator_kPa": (s_ax - s_lat) / KPA,
+            "platen_imbalance": imb, "inertial_number": inertial}
+
+def run_tests(cfg, s, micro):
+    """The tests at every confining stress; returns (records by confinement, macro values, test info)."""
+    c = cfg["calibration"]
+    records, info = {}, {}
+    for sigma_kpa in c["confining_stresses_kPa"]:
+        t0 = time.time()
+        rows, meta = shear_test(cfg, s, sigma_kpa * KPA, micro["kn_N_per_m"], micro["ks_ratio"],
+                                micro["friction_deg"])
+        meta["wall_time_s"] = time.time() - t0
+        records[sigma_kpa] = rows
+        info[sigma_kpa] = meta
+    macro = bx.macro_properties({k: bx.as_arrays(v) for k, v in records.items()}, c["reference_confining_kPa"])
+    return records, macro, info
