@@ -38,6 +38,7 @@ packing:                     # the sand packing, built once per (scale, seed) an
   encasement_radius_mm: 0.75     # radius of the bonded chain particles of the encasement
   min_area_fraction: 0.78    # the gradation and count must fill the box at least this densely ...
   max_area_fraction: 0.86    # ... and no more than a random 2D disc packing can reach
+  deposit: frictional        # frictional | frictionless_first: how the packing settles under gravity
 
 materials:
   sand:                      # paper §2.2 (macro targets of the biaxial calibration)

@@ -30,10 +30,10 @@ import sys
 import numpy as np
 import pandas as pd
 
+from gesc import packing_state as ps
+
 REGIONS = ("column", "sand 0-1 d", "sand 1-2 d", "sand 2-4 d", "sand > 4 d", "cushion")
 STRIPS = {"sand 0-1 d": (0.0, 1.0), "sand 1-2 d": (1.0, 2.0), "sand 2-4 d": (2.0, 4.0)}
-RATTLER_CONTACTS = 2
-GRID_FRACTION = 0.05          # grid spacing / smallest sand radius
 FORCE_FLOOR_N = 1e-9          # a contact carries force above this
 
 
@@ -124,54 +124,15 @@ def in_rectangles(x, y, rects):
     return inside
 
 
-def solid_raster(discs, width, height, h):
-    """Boolean grid (rows: y, columns: x) of cell centres covered by a disc; cell size h (mm)."""
-    nx, ny = int(math.ceil(width / h)), int(math.ceil(height / h))
-    grid = np.zeros((ny, nx), dtype=bool)
-    xc = (np.arange(nx) + 0.5) * h
-    yc = (np.arange(ny) + 0.5) * h
-    for x, y, r in discs[["x_mm", "y_mm", "r_mm"]].itertuples(index=False):
-        i0, i1 = max(0, int((x - r) / h)), min(nx, int((x + r) / h) + 2)
-        j0, j1 = max(0, int((y - r) / h)), min(ny, int((y + r) / h) + 2)
-        if i0 >= i1 or j0 >= j1:
-            continue
-        dx = xc[i0:i1][None, :] - x
-        dy = yc[j0:j1][:, None] - y
-        grid[j0:j1, i0:i1] |= dx * dx + dy * dy <= r * r
-    return grid, xc, yc
-
-
-def area_fraction(grid, xc, yc, rects):
-    """Solid fraction of the grid's cells whose centres lie in the rectangles (nan when none do)."""
-    covered = total = 0
-    for x0, x1, y0, y1 in rects:
-        i = (xc >= x0) & (xc <= x1)
-        j = (yc >= y0) & (yc <= y1)
-        cells = grid[np.ix_(j, i)]
-        covered += int(cells.sum())
-        total += cells.size
-    return covered / total if total else float("nan")
-
-
 def force_contacts(discs, contacts):
-    """Contacts per disc that carry force, with rattlers removed until none is left.
-
-    Returns (contacts per disc, rattler mask), both indexed like ``discs``. A disc's contacts with
-    walls and the plate count; a rattler's contacts are taken off its neighbours' counts.
-    """
+    """Contacts per disc that carry force, with rattlers removed until none is left
+    (gesc.packing_state.mechanical_contacts). Returns (contacts per disc, rattler mask), both
+    indexed like ``discs``; a disc's contacts with walls and the plate count."""
     carrying = contacts[np.hypot(contacts["fx_N"], contacts["fy_N"]) > FORCE_FLOOR_N]
     index = {int(i): k for k, i in enumerate(discs["id"])}
-    a = np.array([index.get(int(i), -1) for i in carrying["id1"]])
-    b = np.array([index.get(int(i), -1) for i in carrying["id2"]])
-    alive = np.ones(len(discs), dtype=bool)
-    while True:
-        live = ((a < 0) | alive[np.maximum(a, 0)]) & ((b < 0) | alive[np.maximum(b, 0)])
-        count = np.bincount(a[live & (a >= 0)], minlength=len(discs)) + \
-            np.bincount(b[live & (b >= 0)], minlength=len(discs))
-        rattler = alive & (count < RATTLER_CONTACTS)
-        if not rattler.any():
-            return count, ~alive
-        alive &= ~rattler
+    a = [index.get(int(i), -1) for i in carrying["id1"]]
+    b = [index.get(int(i), -1) for i in carrying["id2"]]
+    return ps.mechanical_contacts(len(discs), a, b)
 
 
 def love_weber_stress(contacts, rects, area_mm2, thickness_mm):
@@ -188,8 +149,9 @@ def love_weber_stress(contacts, rects, area_mm2, thickness_mm):
 
 def region_table(discs, contacts, info, reference=None):
     """One row per region (:data:`REGIONS`): see the module docstring."""
-    h = GRID_FRACTION * info["sand_radius_mm"][0]
-    grid, xc, yc = solid_raster(discs, info["width_mm"], info["height_mm"], h)
+    h = ps.GRID_FRACTION * info["sand_radius_mm"][0]
+    grid, xc, yc = ps.solid_raster(discs["x_mm"], discs["y_mm"], discs["r_mm"], 0.0, 0.0, info["width_mm"],
+                                   info["height_mm"], h)
     count, rattler = force_contacts(discs, contacts)
     rects = region_rectangles(info, reference)
     rho = info["density_kg_m3"]["sand"]
@@ -198,16 +160,15 @@ def region_table(discs, contacts, info, reference=None):
     for name in REGIONS:
         boxes = rects[name]
         area = sum((x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes)
-        phi = area_fraction(grid, xc, yc, boxes)
+        phi = ps.covered_fraction(grid, xc, yc, boxes)
         own = in_rectangles(discs["x_mm"], discs["y_mm"], boxes)
-        mech = own & ~rattler
         sxx, syy = love_weber_stress(contacts, boxes, area, info["out_of_plane_thickness_mm"])
         y_mid = sum(0.5 * (y0 + y1) * (x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes) / area if area else 0.0
         rows.append({
             "case": info["case"], "region": name, "area_mm2": area, "discs": int(own.sum()),
             "area_fraction": phi,
             "rattler_fraction": float(rattler[own].mean()) if own.any() else float("nan"),
-            "coordination": float(count[mech].mean()) if mech.any() else float("nan"),
+            "coordination": ps.coordination(count, rattler, own),
             "sigma_v_kPa": syy, "sigma_h_kPa": sxx, "K": sxx / syy if syy > 0 else float("nan"),
             "sigma_v_overburden_kPa": rho * phi * g * (info["height_mm"] - y_mid) * 1e-3 / 1e3,
         })

@@ -121,7 +121,7 @@ def effective_config(config, scale=None):
 PACKING_READS = {
     "scale": None,
     "model": None,
-    "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm"),
+    "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm", "deposit"),
     "materials": ("sand",),
 }
 

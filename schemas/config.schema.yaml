@@ -79,6 +79,7 @@ $defs:
       encasement_radius_mm: {type: number, exclusiveMinimum: 0, description: "radius of the bonded chain discs of the encasement, mm"}
       min_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "smallest area fraction the sand's count and gradation must give in the box (checked before any job)"}
       max_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "largest area fraction allowed (a random plane disc packing reaches about 0.86)"}
+      deposit: {enum: [frictional, frictionless_first], description: "how the grown packing settles under gravity once its lid is removed: frictional (friction on at once) or frictionless_first (settled frictionless, then friction on: the biaxial samples' way)"}
   granular_material:
     type: object
     additionalProperties: false

@@ -99,3 +99,14 @@ def test_the_control_reads_the_windows_of_a_reference_column(tmp_path):
     left, right = rects["sand 0-1 d"]
     assert left[1] == pytest.approx(0.5 * (x0 + x1) - 12.0) and left[1] - left[0] == pytest.approx(4.0)
     assert right[0] == pytest.approx(0.5 * (x0 + x1) + 12.0)
+
+
+def test_the_area_fraction_in_place_of_known_discs():
+    from gesc import packing_state as ps
+    # one disc of radius 1 centred in a 4 x 4 square: pi / 16, to the raster's resolution
+    assert ps.area_fraction([2.0], [2.0], [1.0], (0.0, 4.0, 0.0, 4.0), h=0.01) == pytest.approx(math.pi / 16, rel=2e-3)
+    # half the disc outside the rectangle counts only its inside half
+    assert ps.area_fraction([0.0], [2.0], [1.0], (0.0, 4.0, 0.0, 4.0), h=0.01) == pytest.approx(
+        math.pi / 32, rel=5e-3)
+    # the coordination of the discs that are not rattlers
+    assert ps.coordination(np.array([4, 1, 3]), np.array([False, True, False])) == pytest.approx(3.5)

@@ -45,6 +45,7 @@ import os
 import sys
 import time
 
+
 # `from yade import *` rebinds __name__ (to "yade"): whether this file runs as the script is read first
 AS_SCRIPT = __name__ == "__main__"
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
@@ -81,6 +82,7 @@ def parse(argv):
     ap.add_argument("--friction-deg", type=float, default=None, help="start contact friction angle (deg)")
     return ap.parse_args(argv)
 
+
 def check_inputs(cfg, args):
     problems = []
     if args.material not in MATERIALS:
@@ -94,6 +96,7 @@ def check_inputs(cfg, args):
     if problems:
         raise ConfigError(problems)
 
+
 # ----------------------------------------------------------------------------- calibration search
 def targets(cfg, material):
     m = cfg["materials"][material]
@@ -101,6 +104,7 @@ def targets(cfg, material):
     if "friction_angle_deg" in m:
         t["friction_angle_deg"] = m["friction_angle_deg"]
     return t
+
 
 def calibrate(cfg, material, s, start, search=True):
     c = cfg["calibration"]
@@ -130,6 +134,7 @@ def calibrate(cfg, material, s, start, search=True):
             break
         micro = bx.next_micro(history, goal, bounds=c["search_bounds"])
     return best, iterations
+
 
 def write_outputs(out, cfg, material, s, best, iterations, wall):
     worst, entry, records = best
@@ -163,6 +168,7 @@ def write_outputs(out, cfg, material, s, best, iterations, wall):
         json.dump(result, fh, indent=1, sort_keys=True)
     os.replace(tmp, out)
     return result
+
 
 def main(argv):
     args = parse(argv)

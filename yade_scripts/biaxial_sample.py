@@ -10,6 +10,7 @@ from yade.minieigenHP import Vector3
 
 import dem2d
 from gesc import biaxial as bx
+from gesc import packing_state
 from gesc.units import KPA, MM
 
 
@@ -37,6 +38,7 @@ FINE_STRAIN = 0.005        # ... and as many again over the first 0.5 % of axial
 
 TEST_COLUMNS = ["confining_kPa", "axial_strain", "lateral_strain", "volumetric_strain", "axial_stress_kPa",
                 "lateral_stress_kPa", "deviator_kPa", "platen_imbalance", "inertial_number"]
+
 
 # ----------------------------------------------------------------------------- sample
 class Sample:
@@ -77,12 +79,15 @@ class Sample:
         imbalance = abs(ft - fb) / max(0.5 * (ft + fb), 1e-30)
         return s_ax, s_lat, imbalance
 
+
 AXIS = {"top": 1, "bottom": 1, "left": 0, "right": 0}
 
 INWARD = {"top": -1.0, "bottom": 1.0, "left": 1.0, "right": -1.0}
 
+
 def engine(label):
     return [e for e in O.engines if e.label == label][0]
+
 
 def contact_force(s, wall):
     """The magnitude of the sample's force on a platen (its total force less the pushing engine's)."""
@@ -91,6 +96,7 @@ def contact_force(s, wall):
     if not e.dead:
         f -= e.force[AXIS[wall]]
     return abs(f)
+
 
 def build_sample(cfg, material, seed):
     """Cloud, frictionless growth, frictionless isotropic compaction; returns the Sample (state saved)."""
@@ -148,6 +154,7 @@ def build_sample(cfg, material, seed):
     s.area_fraction = sum(math.pi * O.bodies[i].shape.radius ** 2 for i in ids) / (s.width() * s.height())
     return s
 
+
 # ----------------------------------------------------------------------------- platens
 class _Boundary:
     """Which platen is stress-controlled (free, pushed by sigma L t), moved at a set velocity, or fixed."""
@@ -183,10 +190,13 @@ class _Boundary:
             f = INWARD[wall] * goal * (w if AXIS[wall] == 1 else h) * s.t
             engine("push_" + wall).force = Vector3(0, f, 0) if AXIS[wall] == 1 else Vector3(f, 0, 0)
 
+
 BOUNDARY = _Boundary()
+
 
 def follow_lengths():
     BOUNDARY.follow()
+
 
 def consolidate(s, sigma, chunk=2000):
     """All four platens stress-controlled at ``sigma`` until it holds and the sample is at rest.
@@ -205,6 +215,27 @@ def consolidate(s, sigma, chunk=2000):
             return done
     raise SystemExit("biaxial: consolidation to %.1f kPa did not converge in %d steps (axial %.2f, lateral %.2f kPa)"
                      % (sigma / KPA, done, s_ax / KPA, s_lat / KPA))
+
+
+def consolidated_state(s):
+    """The sample after consolidation, measured as the ground is (gesc.packing_state): the area
+    fraction inside the platens, the mechanical coordination and the share of rattlers."""
+    index = {i: k for k, i in enumerate(s.ids)}
+    a, b = [], []
+    for it in O.interactions:
+        if it.isReal and (it.phys.normalForce + it.phys.shearForce).norm() > 0:
+            a.append(index.get(it.id1, -1))
+            b.append(index.get(it.id2, -1))
+    count, rattler = packing_state.mechanical_contacts(len(s.ids), a, b)
+    bodies = [O.bodies[i] for i in s.ids]
+    left = O.bodies[s.walls["left"]].state.pos[0] + s.half_thick
+    bottom = O.bodies[s.walls["bottom"]].state.pos[1] + s.half_thick
+    phi = packing_state.area_fraction([d.state.pos[0] for d in bodies], [d.state.pos[1] for d in bodies],
+                                      [d.shape.radius for d in bodies],
+                                      (left, left + s.width(), bottom, bottom + s.height()))
+    return {"area_fraction": phi, "coordination": packing_state.coordination(count, rattler),
+            "rattler_fraction": float(rattler.mean())}
+
 
 def set_micro(s, kn, ks_ratio, friction_deg):
     """Contact stiffnesses and friction for new contacts (material, Ip2 MatchMaker) and existing ones.
@@ -230,6 +261,7 @@ def set_micro(s, kn, ks_ratio, friction_deg):
             dem2d.granular_contact_stiffness(i.phys, b1.shape.radius, b2.shape.radius, mat)
         i.phys.tangensOfFrictionAngle = 0.0 if platen else tan_phi
 
+
 # ----------------------------------------------------------------------------- one test
 def shear_test(cfg, s, sigma3, kn, ks_ratio, friction_deg):
     """Consolidate to sigma3 with the given micro-parameters, then shear; returns the records."""
@@ -240,6 +272,9 @@ def shear_test(cfg, s, sigma3, kn, ks_ratio, friction_deg):
     BOUNDARY.set({})
     dem2d.freeze_timestep(60)          # dt of this stiffness, frozen for the test
     consolidate(s, sigma3)
+    state = consolidated_state(s)
+    dem2d.log("biaxial: consolidated at %.2f kPa: area fraction %.3f, coordination %.2f, rattlers %.1f %%" % (
+        sigma3 / KPA, state["area_fraction"], state["coordination"], 100 * state["rattler_fraction"]))
     w0, h0 = s.width(), s.height()
     rate = bx.strain_rate_at_inertial_number(c["inertial_number"], s.d_mean, s.density, sigma3)   # axial, 1/s
     v = 0.5 * rate * h0
@@ -260,13 +295,16 @@ def shear_test(cfg, s, sigma3, kn, ks_ratio, friction_deg):
     runner.dead = True
     rows.append(_record(s, sigma3, w0, h0, rate))
     return rows, {"steps": total_steps, "dt_s": O.dt, "axial_strain_rate_per_s": rate,
-                  "sample_width_mm": w0 / MM, "sample_height_mm": h0 / MM}
+                  "sample_width_mm": w0 / MM, "sample_height_mm": h0 / MM, "consolidated": state}
+
 
 RECORDER = {}
+
 
 def record():
     r = RECORDER
     r["rows"].append(_record(r["sample"], r["sigma3"], r["w0"], r["h0"], r["rate"]))
+
 
 def _record(s, sigma3, w0, h0, rate):
     s_ax, s_lat, imb = s.stresses()
@@ -277,6 +315,7 @@ def _record(s, sigma3, w0, h0, rate):
     return {"confining_kPa": sigma3 / KPA, "axial_strain": e_ax, "lateral_strain": e_lat, "volumetric_strain": e_vol,
             "axial_stress_kPa": s_ax / KPA, "lateral_stress_kPa": s_lat / KPA, "deviator_kPa": (s_ax - s_lat) / KPA,
             "platen_imbalance": imb, "inertial_number": inertial}
+
 
 def run_tests(cfg, s, micro):
     """The tests at every confining stress; returns (records by confinement, macro values, test info)."""

@@ -20,10 +20,12 @@ def save_scene(scene, path):
     O.save(tmp)
     os.replace(tmp, path)
 
+
 # the per-cycle records of a run; a copy as they stood at the last checkpoint is kept beside it
 RECORD_FILES = ("history.csv", "fine.csv", "encasement.csv", "stages.csv")
 
 RECORDS_AT, RECORDS_GLOB = "records_at_cycle_%d", "records_at_cycle_*"
+
 
 def checkpoint(scene, out):
     """The scene, and beside it a copy of the records as they stand (``records_at_cycle_K/``).
@@ -46,10 +48,12 @@ def checkpoint(scene, out):
     save_scene(scene, os.path.join(out, "checkpoint.yade.gz"))
     remove_record_copies(out, but=keep)
 
+
 def remove_record_copies(out, but=None):
     for d in glob.glob(os.path.join(out, RECORDS_GLOB)):
         if d != but:
             shutil.rmtree(d, ignore_errors=True)
+
 
 def restore_records(out, cycle):
     """The records of a run resumed from its checkpoint after ``cycle``, as they stood then.
@@ -68,6 +72,7 @@ def restore_records(out, cycle):
         raise SystemExit("cannot resume %s: the checkpoint after cycle %d has no copy of the records (%s) and"
                          " history.csv is gone; start afresh without --resume" % (out, cycle, RECORDS_AT % cycle))
 
+
 def _flat(data, prefix=""):
     """Nested dicts as {dotted key: value} (lists stay values)."""
     if not isinstance(data, dict):
@@ -76,6 +81,7 @@ def _flat(data, prefix=""):
     for key, value in data.items():
         flat.update(_flat(value, "%s.%s" % (prefix, key) if prefix else str(key)))
     return flat
+
 
 def check_build_settings(cfg, scene, path):
     """Refuse to load a scene under a config that differs from the one it was built with.
@@ -96,6 +102,7 @@ def check_build_settings(cfg, scene, path):
                            for k in differ] + ["build the case again with this config (--build-only), or run"
                                                " with the config it was built with"])
 
+
 def load_scene(path, cfg):
     """A scene saved by :func:`save_scene`, with what lives only in Python and the cycles' damping."""
     O.load(path)
@@ -104,6 +111,7 @@ def load_scene(path, cfg):
     restore_weight_compensation(cfg, scene)
     set_cycle_damping(cfg)
     return scene
+
 
 def load_tmp(name, cfg, scene):
     """O.loadTmp(name) with the permanent forces set again: like a file, a saved scene holds none.
@@ -114,6 +122,7 @@ def load_tmp(name, cfg, scene):
     O.loadTmp(name)
     restore_weight_compensation(cfg, scene)
 
+
 def resume(out, cfg):
     path = os.path.join(out, "checkpoint.yade.gz")
     if not os.path.exists(path):
@@ -122,6 +131,7 @@ def resume(out, cfg):
     scene.resumed_from = list(scene.resumed_from) + [scene.cycle]
     dem2d.log("resumed from the checkpoint after cycle %d" % scene.cycle)
     return scene
+
 
 def save_built(scene, cfg, out):
     """The equilibrated scene before any load (built.yade.gz) and its build report (built.json)."""
@@ -133,6 +143,7 @@ def save_built(scene, cfg, out):
         "drift_window_steps": scene.drift_window_steps,
         "particles": {"sand": len(scene.sand), "aggregate": len(scene.aggregate),
                       "encasement": sum(len(c[2]) for c in scene.chains)}, "bonds": len(scene.pairs)})
+
 
 def write_json(path, data):
     tmp = path + ".tmp"

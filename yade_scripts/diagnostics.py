@@ -20,6 +20,7 @@ from scene import encasement_ids
 
 CREEP_RECORD_EVERY = 500     # steps between the rows of creep.csv
 
+
 def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
     """Settlement under the peak plate load held constant: does the built ground stop settling?
 
@@ -50,7 +51,9 @@ def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
     positions.append(disc_positions(scene))
     return rows, positions, rise
 
+
 SINGLE_LOADING_RECORDS = 10    # rows per ramp: every tenth of the peak load
+
 
 def plate_inertial_number(plate_speed, plate_width, grain_diameter, density, pressure):
     """I of the plate's loading (gesc.biaxial.inertial_number): the shear rate v / D, the plate speed
@@ -108,6 +111,7 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
                      unbalanced_force=utils.unbalancedForce()))
     return rows
 
+
 def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
     """single_loading.csv (one row per tenth of the load) and single_loading.json (the summary)."""
     path = os.path.join(out, "single_loading.csv")
@@ -136,14 +140,17 @@ def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
         "max_inertial_number": max(inertial) if inertial else float("nan"),
         "zero_load_drift_mm": scene.zero_load_drift_mm, "build_wall_s": scene.build_wall_s})
 
+
 def disc_materials(scene):
     """{id: 'sand' | 'aggregate' | 'encasement'} of every disc of the scene (not the plate, not the walls)."""
     groups = (("sand", scene.sand), ("aggregate", scene.aggregate), ("encasement", encasement_ids(scene.chains)))
     return {i: name for name, ids in groups for i in ids}
 
+
 def disc_positions(scene):
     """{id: (x, y)} of every disc of :func:`disc_materials`, m."""
     return {i: (O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) for i in disc_materials(scene)}
+
 
 def creep_geometry(cfg, scene):
     """Where the creep test's displacement field is read, mm: the surface, the plate, the column
@@ -152,6 +159,7 @@ def creep_geometry(cfg, scene):
     return {"surface_y_mm": cfg["model"]["height_mm"], "plate_x_mm": scene.plate_x / MM, "plate_width_mm": D / MM,
             "column_x_mm": [x / MM for x in xs] if scene.column_x else [],
             "column_half_width_mm": half_width / MM if scene.column_x else None}
+
 
 def write_creep_field(out, scene, positions):
     """creep_field.csv: each disc's position before the load and its displacement during the rise
@@ -167,6 +175,7 @@ def write_creep_field(out, scene, positions):
             w.writerow([i, kind[i], "%.6f" % (x0 / MM), "%.6f" % (y0 / MM), "%.6f" % ((x1 - x0) / MM),
                         "%.6f" % ((y1 - y0) / MM), "%.6f" % ((x2 - x1) / MM), "%.6f" % ((y2 - y1) / MM)])
     os.replace(path + ".tmp", path)
+
 
 def write_creep(out, test, scene, ramp_steps, cfg):
     rows, positions, rise = test

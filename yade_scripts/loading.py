@@ -21,11 +21,13 @@ FORCE_TABLE_POINTS = 64
 
 FINE_CHUNKS = 32
 
+
 def sine_table(t0, duration, peak, phase_span):
     """(times, magnitudes): F = peak sin(pi * phase_span * k / n) over [t0, t0 + duration], n = FORCE_TABLE_POINTS."""
     n = FORCE_TABLE_POINTS
     return ([t0 + duration * k / n for k in range(n + 1)],
             [peak * math.sin(math.pi * phase_span * k / n) for k in range(n + 1)])
+
 
 def install_plate_force(scene, times, magnitudes, wrap):
     """The plate's downward force as a table in time, in C++ (before the integrator).
@@ -37,11 +39,13 @@ def install_plate_force(scene, times, magnitudes, wrap):
     others = [e for e in O.engines if e.label != "plateLoad"]
     O.engines = others[:-1] + [eng] + [others[-1]]
 
+
 def install_load(cfg, scene, steps):
     """Half-sine plate force, one hump per cycle, in C++: F = F_peak sin(pi * phase)."""
     t0 = O.time
     install_plate_force(scene, *sine_table(t0, steps * O.dt, cfg["load"]["peak_load_N"], 1.0), wrap=True)
     scene.load_start_iter, scene.load_start_time = O.iter, t0
+
 
 def start_loading(cfg, scene, steps):
     """The continuous protocol's force table, or (staged) zero force until the first level."""
@@ -51,9 +55,11 @@ def start_loading(cfg, scene, steps):
     else:
         install_load(cfg, scene, steps)
 
+
 def staged(cfg):
     """True when the cycles are staged (dem.loading_protocol: staged; gesc/staged_loading.py)."""
     return cfg["dem"]["loading_protocol"] == "staged"
+
 
 def hold_until_rest(scene, st, level_start_mm):
     """Run check windows at the present force until the plate is at rest (staged cycle).
@@ -75,6 +81,7 @@ def hold_until_rest(scene, st, level_start_mm):
         if held >= st["max_steps_per_level"]:
             return held, False, tolerance
         w = w_now
+
 
 def run_staged_cycle(cfg, scene, geometry, k):
     """Cycle ``k`` as force levels of the half-sine, each ramped to in ``ramp_steps`` and held to rest.
@@ -104,14 +111,17 @@ def run_staged_cycle(cfg, scene, geometry, k):
         previous = force
     return peak, rows, steps
 
+
 def settlement_mm(scene):
     return (scene.y_ref - O.bodies[scene.plate].state.pos[1]) / MM
+
 
 def applied_force():
     for e in O.engines:
         if e.label == "plateLoad":
             return abs(e.force[1])
     return 0.0
+
 
 def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
     """Apply cycles scene.cycle+1 .. n_cycles, recording and checkpointing."""
@@ -189,6 +199,7 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
     scene.loading_wall_s = wall_before + time.time() - t_wall
     return True
 
+
 def stress_geometry(cfg, scene):
     """Where the stresses at the load peak are read, SI: (column-head level y, band height below it,
     footprint centres, footprint half-width, plate width, out-of-plane thickness, encasement disc ids).
@@ -205,6 +216,7 @@ def stress_geometry(cfg, scene):
     return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, cfg["dem"]["stress_band_mm"] * MM, xs,
             radius + 2 * rg, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM, chain)
 
+
 def peak_record(scene, geometry):
     """The history.csv entries read at the load peak (settlement, force, stresses, their ratio)."""
     y_h, band, xs, half_width, D, t, chain = geometry
@@ -213,6 +225,7 @@ def peak_record(scene, geometry):
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,
             "stress_ratio": sc / ss if ss and ss > 0 else float("nan"), "encasement_load_share": share}
+
 
 def _vtk(out, k):
     from yade import export

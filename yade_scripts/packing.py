@@ -87,11 +87,20 @@ def build_packing(cfg, seed):
         O.run(STEPS_PER_STAGE, True)
     dem2d.log("packing: grown to full size in %.1f s" % (time.time() - t0))
     O.bodies.erase(walls["top"])
+    newton = O.engines[-1]
+    newton.gravity = (0, -m["gravity_m_per_s2"], 0)
+    if p.get("deposit", "frictional") == "frictionless_first":
+        # the deposit settles under gravity frictionless first, as the biaxial samples are compacted
+        # frictionless: a denser, better connected network, then friction holds it
+        for chunk in range(SETTLE_MAX_CHUNKS):
+            O.run(SETTLE_CHUNK, True)
+            if utils.unbalancedForce() < UNBALANCED_LIMIT and chunk >= 2:
+                break
+        dem2d.log("packing: settled frictionless, unbalanced force %.4f after %d steps"
+                  % (utils.unbalancedForce(), O.iter))
     O.materials[sand_id].frictionAngle = math.radians(sand["contact_friction_deg"])
     for inter in O.interactions:
         inter.phys.tangensOfFrictionAngle = math.tan(math.radians(sand["contact_friction_deg"]))
-    newton = O.engines[-1]
-    newton.gravity = (0, -m["gravity_m_per_s2"], 0)
     unbalanced = None
     for chunk in range(SETTLE_MAX_CHUNKS):
         O.run(SETTLE_CHUNK, True)

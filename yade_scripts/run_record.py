@@ -13,6 +13,7 @@ from loading import settlement_mm, staged
 # run.json's layout: 1 before 2026-12-17 (no steps_per_cycle_source), 2 with it, 3 with format_version
 RUN_FORMAT_VERSION = 3
 
+
 def run_report(cfg, scene, steps, n_cycles, seed, bare, steps_source, micro_source):
     """run.json of a finished loading run: what was run, how, what it cost, and checks of the contact law."""
     broken, tension = rec.bond_state(scene.pairs)
@@ -50,9 +51,11 @@ def run_report(cfg, scene, steps, n_cycles, seed, bare, steps_source, micro_sour
     }
     return report
 
+
 def _cohesive_interactions():
     """Interactions that carry a bond (adhesion > 0): must be exactly the chain-neighbour pairs."""
     return sum(1 for i in O.interactions if i.isReal and getattr(i.phys, "normalAdhesion", 0.0) > 0)
+
 
 def _rolling_resistance(cfg):
     """How the disc-disc contacts resist rolling at the end of a run (checks the contact law).
@@ -79,6 +82,7 @@ def _rolling_resistance(cfg):
         moment += i.phys.moment_bending.norm() > 0
     return {"unbonded_capped": capped, "unbonded_other": other, "unbonded_with_moment": moment,
             "bonds_uncapped": bonds}
+
 
 def _max_excursion(cfg):
     """How far (mm) any disc lies outside the model box (0 when every disc is inside)."""

@@ -15,6 +15,7 @@ from gesc.units import MM
 
 BUILD_DAMPING = 0.9
 
+
 class Scene:
     """Ids and geometry that live in Python; saved into O.tags for resumes."""
 
@@ -27,6 +28,7 @@ class Scene:
     @classmethod
     def from_json(cls, text):
         return cls(**json.loads(text))
+
 
 def materials(cfg):
     """Material ids, the MatchMaker stiffnesses of the disc-box contacts, the bond kn.
@@ -52,6 +54,7 @@ def materials(cfg):
         (ids["plate"], ids["aggregate"], kn_a, ks_a),
     ]
     return ids, dem2d.stiffness_matchmakers(pairs, kn_s, ks_s), bond_kn
+
 
 def build(cfg, case_name, packing_file, seed):
     """Build and equilibrate the scene of one case; returns a :class:`Scene`."""
@@ -153,6 +156,7 @@ def build(cfg, case_name, packing_file, seed):
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
                  load_start_iter=None, load_start_time=None, loading_wall_s=0.0, resumed_from=[])
 
+
 def swap_material(cfg):
     """The disc material of a material-swap column: the aggregate's micro-parameters, with its kn at
     the sand's mean radius (the swapped discs are sand-sized: dem2d.mean_radius_stiffness)."""
@@ -161,6 +165,7 @@ def swap_material(cfg):
         "aggregate", m["density_kg_m3"], m["contact_friction_deg"], m["contact_normal_stiffness_N_per_m"],
         m["contact_stiffness_ratio"], dem2d.gradation_mean_radius(cfg, "sand"), m["rolling_friction"],
         m["rolling_stiffness_factor"])
+
 
 def set_aggregate_friction(aggregate, phi, mat_id):
     """Give the aggregate its friction angle, for new contacts and for the existing ones."""
@@ -172,14 +177,17 @@ def set_aggregate_friction(aggregate, phi, mat_id):
             phi_o = O.bodies[other].material.frictionAngle
             inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
 
+
 def encasement_ids(chains):
     """Ids of every encasement disc, from the (column, side, ids) chains of a scene."""
     return [i for _, _, ids in chains for i in ids]
+
 
 def mass_scaled_groups(cfg, chains, aggregate):
     """[(ids, factor)]: the chain and the aggregate discs with their ``dem.*_mass_scale``."""
     return [(encasement_ids(chains), cfg["dem"]["encasement_mass_scale"]),
             (aggregate, cfg["dem"]["aggregate_mass_scale"])]
+
 
 def apply_mass_scaling(cfg, chains, aggregate):
     """Scale the inertia of the chain and the aggregate, weight kept (dem2d.scale_inertia)."""
@@ -188,12 +196,14 @@ def apply_mass_scaling(cfg, chains, aggregate):
         for i in ids:
             dem2d.scale_inertia(O.bodies[i], factor, g)
 
+
 def restore_weight_compensation(cfg, scene):
     """Permanent forces are not part of a checkpoint: set them again after loading one."""
     g = cfg["model"]["gravity_m_per_s2"]
     for ids, factor in mass_scaled_groups(cfg, scene.chains, scene.aggregate):
         for i in ids:
             dem2d.compensate_weight(O.bodies[i], O.bodies[i].state.mass / factor, factor, g)
+
 
 def settle(min_steps, limit=0.02, chunk=500, max_factor=8):
     """Run at least ``min_steps`` and until the unbalanced force falls below ``limit``."""
@@ -205,15 +215,18 @@ def settle(min_steps, limit=0.02, chunk=500, max_factor=8):
     dem2d.log("build: settle %d steps, unbalanced force %.4f (limit %g)" % (done, utils.unbalancedForce(), limit))
     return done
 
+
 def _stage(what, t_start):
     z, worst, vmax = dem2d.packing_state()
     dem2d.log("build: %-16s step %7d  coordination %.2f  max overlap/r %.3f  max speed %.3g m/s  dt %.3g s"
               "  (%.0f s)" % (what, O.iter, z, worst, vmax, O.dt, time.time() - t_start))
 
+
 def reference_radius(cfg):
     """Footprint radius for the control case's stresses: the largest column of the study."""
     radii = [c["column_radius_mm"] for c in cfg["cases"].values() if c["column_radius_mm"] is not None]
     return max(radii) * MM if radii else 0.0
+
 
 # the dem settings a build bakes into its scene (dt, the scaled masses, the equilibration); with the
 # model, plate, packing, columns, materials and case sections they are what a run loaded from the
@@ -222,12 +235,14 @@ BUILD_DEM_KEYS = ("timestep_safety", "encasement_mass_scale", "aggregate_mass_sc
                   "settle_unbalanced_force", "settle_max_factor", "zero_load_drift_limit_mm",
                   "zero_load_drift_max_windows")
 
+
 def build_settings(cfg, case_name):
     """The config a build of ``case_name`` is made from (as JSON would hold it)."""
     settings = {section: cfg[section] for section in ("model", "plate", "packing", "columns", "materials")}
     settings["dem"] = {k: cfg["dem"][k] for k in BUILD_DEM_KEYS}
     settings["cases"] = {case_name: cfg["cases"][case_name]}
     return json.loads(json.dumps(settings))
+
 
 def set_cycle_damping(cfg):
     """The local damping of the load cycles (``dem.local_damping``) on the NewtonIntegrator.

@@ -23,11 +23,13 @@ STEPS_FILE = "steps_per_cycle.json"
 
 CALIBRATION_TOLERANCE = 0.05   # a count passes within 5 % of twice as many steps
 
+
 # what the step calibration keeps in --out while it runs, so that an interrupted one resumes
 # (``--resume``): the results of the candidates done, and the candidate running, cycle by cycle
 CALIBRATION_PROGRESS = "step_calibration_progress.json"
 
 CALIBRATION_CHECKPOINT = "step_calibration_checkpoint.yade.gz"
+
 
 def calibration_identity(cfg, scene):
     """What a candidate's peaks depend on: the built scene, what it was built from (with the
@@ -41,6 +43,7 @@ def calibration_identity(cfg, scene):
     settings.update(without_keys({"load": cfg["load"], "dem": cfg["dem"]}, *CANDIDATE_IGNORES))
     return hashlib.sha256(json.dumps({"config": settings, "built_scene": json.loads(scene.to_json())},
                                      sort_keys=True, default=str).encode()).hexdigest()
+
 
 def calibration_progress(out, identity, resume):
     """The candidates done so far ({steps: result}) and the running candidate's checkpoint (or None).
@@ -62,6 +65,7 @@ def calibration_progress(out, identity, resume):
             if os.path.exists(f):
                 os.remove(f)
     return done, (ck if resume and os.path.exists(ck) else None)
+
 
 def calibration_candidate(cfg, scene, steps, n_cycles, identity, out, checkpoint_path, budget):
     """Run (or go on with) one candidate of the step calibration: ``n_cycles`` cycles of ``steps``.
@@ -99,6 +103,7 @@ def calibration_candidate(cfg, scene, steps, n_cycles, identity, out, checkpoint
                                                           "peaks_mm": peaks, "wall_s": wall})
             save_scene(s, os.path.join(out, CALIBRATION_CHECKPOINT))
     return peaks, s, time.time() - t_wall, resumed_after, run
+
 
 def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
     """Smallest steps per cycle whose settlement is within 5 % of the count twice as large.
@@ -176,6 +181,7 @@ def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
             "cycles": n_cycles, "accumulation_from_cycle": k0, "case": scene.case,
             "results": {str(k): v for k, v in results.items()}, "dt_s": O.dt,
             "local_damping": O.engines[-1].damping, "resumed": resumed}
+
 
 def percent(change):
     return "n/a" if change is None else "%+.1f %%" % (100 * change)
