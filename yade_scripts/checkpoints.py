@@ -99,7 +99,7 @@ def check_build_settings(cfg, scene, path):
     differ = sorted(k for k in set(was) | set(now) if was.get(k) != now.get(k))
     if differ:
         raise ConfigError(["%s: built with %s = %r, this config has %r" % (path, k, was.get(k), now.get(k))
-                           for k in differ] + ["build the case again with this config (--build-only), or run"
+                           for k in differ] + ["build the case again with this config (build_case.py), or run"
                                                " with the config it was built with"])
 
 

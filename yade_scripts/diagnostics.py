@@ -63,6 +63,12 @@ def plate_inertial_number(plate_speed, plate_width, grain_diameter, density, pre
     return inertial_number(abs(plate_speed) / plate_width, grain_diameter, density, pressure)
 
 
+def plate_contacts(scene):
+    """How many discs the plate bears on now (its contacts that carry a force)."""
+    return sum(1 for i in O.bodies[scene.plate].intrs()
+               if i.isReal and (i.phys.normalForce + i.phys.shearForce).norm() > 0)
+
+
 def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
     """One slow loading of the built ground: the plate force up to the peak and back, no cycles.
 
@@ -96,7 +102,7 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
                    steps=O.iter - scene.load_start_iter, model_time_s=O.time - t0,
                    plate_speed_mm_per_s=speed / MM,
                    inertial_number=plate_inertial_number(speed, D, d, rho, force / (D * t)),
-                   unbalanced_force=utils.unbalancedForce())
+                   unbalanced_force=utils.unbalancedForce(), plate_contacts=plate_contacts(scene))
         rows.append(row)
         if at_peak and phase == "loading" and k == SINGLE_LOADING_RECORDS:
             at_peak()
@@ -108,7 +114,7 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
     rows.append(dict(peak_record(scene, geometry), phase="rest", load_fraction=0.0, steps=O.iter - scene.load_start_iter,
                      model_time_s=O.time - t0, plate_speed_mm_per_s=(settlement_mm(scene) - w_prev) / (
                          max(1, rest_steps) * O.dt), inertial_number=float("nan"),
-                     unbalanced_force=utils.unbalancedForce()))
+                     unbalanced_force=utils.unbalancedForce(), plate_contacts=plate_contacts(scene)))
     return rows
 
 
@@ -117,7 +123,7 @@ def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
     path = os.path.join(out, "single_loading.csv")
     cols = ["phase", "load_fraction", "plate_force_N", "settlement_peak_mm", "pile_stress_kPa", "soil_stress_kPa",
             "stress_ratio", "encasement_load_share", "steps", "model_time_s", "plate_speed_mm_per_s",
-            "inertial_number", "unbalanced_force"]
+            "inertial_number", "unbalanced_force", "plate_contacts"]
     with open(path + ".tmp", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=cols, extrasaction="ignore")
         w.writeheader()
@@ -135,7 +141,11 @@ def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
         "local_damping": O.engines[-1].damping,
         "settlement_peak_mm": peak["settlement_peak_mm"], "settlement_at_tenth_mm": tenth["settlement_peak_mm"],
         "settlement_unloaded_mm": unloaded["settlement_peak_mm"], "settlement_after_rest_mm": rest["settlement_peak_mm"],
-        "settlement_recovered_mm": peak["settlement_peak_mm"] - rest["settlement_peak_mm"],
+        # the plate may go on settling after the peak load (a lagging, yielding ground): the rebound
+        # is read from the largest settlement, not from the one at the peak
+        "settlement_max_mm": max(r["settlement_peak_mm"] for r in rows),
+        "settlement_recovered_mm": max(r["settlement_peak_mm"] for r in rows) - rest["settlement_peak_mm"],
+        "plate_contacts_peak": peak["plate_contacts"],
         "stress_ratio_peak": peak["stress_ratio"], "encasement_load_share_peak": peak["encasement_load_share"],
         "max_inertial_number": max(inertial) if inertial else float("nan"),
         "zero_load_drift_mm": scene.zero_load_drift_mm, "build_wall_s": scene.build_wall_s})
