@@ -17,6 +17,7 @@ Every error names the key, the value and what is allowed, and all errors are rep
 import copy
 import math
 import os
+import sys
 
 import yaml
 
@@ -37,6 +38,16 @@ class ConfigError(ValueError):
         lines = "\n".join("  - " + p for p in self.problems)
         super().__init__("invalid configuration (%d problem%s):\n%s" % (
             len(self.problems), "" if len(self.problems) == 1 else "s", lines))
+
+
+def exit_on_config_error(main, *args):
+    """Run an entry script's ``main(*args)``; a :class:`ConfigError` goes to stderr with exit status 2
+    (before any job has started: bad input never leaves a half-written result)."""
+    try:
+        return main(*args)
+    except ConfigError as err:
+        sys.stderr.write(str(err) + "\n")
+        raise SystemExit(2)
 
 
 def read_yaml(path):

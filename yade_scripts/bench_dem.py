@@ -40,7 +40,7 @@ from yade import *  # noqa: E402,F401,F403
 
 import dem2d  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
-from gesc.config import ConfigError, load_config  # noqa: E402
+from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: E402
 from checkpoints import load_scene, load_tmp  # noqa: E402
 from loading import install_load, peak_record, run_cycles, stress_geometry  # noqa: E402
 from scene import build  # noqa: E402
@@ -235,8 +235,4 @@ def main(argv):
 
 
 if AS_SCRIPT:
-    try:
-        main(sys.argv[1:])
-    except ConfigError as err:
-        sys.stderr.write(str(err) + "\n")
-        raise SystemExit(2)
+    exit_on_config_error(main, sys.argv[1:])

@@ -59,7 +59,7 @@ from yade import *  # noqa: E402,F401,F403
 import dem2d  # noqa: E402
 from gesc import biaxial as bx  # noqa: E402
 from gesc.calibration import calibration_start  # noqa: E402
-from gesc.config import ConfigError, load_config  # noqa: E402
+from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: E402
 from gesc.units import MM  # noqa: E402
 # the PyRunners of the sample call follow_lengths() and record() in this, the main, namespace
 from biaxial_sample import TEST_COLUMNS, build_sample, follow_lengths, record, run_tests  # noqa: E402,F401
@@ -193,8 +193,4 @@ def main(argv):
 
 
 if AS_SCRIPT:
-    try:
-        main(sys.argv[1:])
-    except ConfigError as err:
-        sys.stderr.write(str(err) + "\n")
-        raise SystemExit(2)
+    exit_on_config_error(main, sys.argv[1:])

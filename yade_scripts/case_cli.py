@@ -15,7 +15,7 @@ from yade import utils
 
 import dem2d
 from gesc.calibration import with_micro_parameters
-from gesc.config import ConfigError, load_config
+from gesc.config import ConfigError, exit_on_config_error, load_config
 from checkpoints import RECORD_FILES, load_scene, remove_record_copies, restore_records, resume, save_built, write_json
 from diagnostics import (CREEP_RECORD_EVERY, SINGLE_LOADING_RECORDS, creep_test, single_loading, write_creep,
                          write_single_loading)
@@ -222,9 +222,4 @@ def finish_loading(cfg, args, scene, steps, seed, micro_source):
 
 def main(job, argv, description):
     """An entry script's body: :func:`run`, a ConfigError reported on stderr with exit status 2."""
-    import sys
-    try:
-        run(job, argv, description)
-    except ConfigError as err:
-        sys.stderr.write(str(err) + "\n")
-        raise SystemExit(2)
+    exit_on_config_error(run, job, argv, description)
