@@ -462,8 +462,9 @@ def test_a_material_swap_column_removes_no_sand(smoke_packing, nominal_config, t
     packed = [p for p in packed if len(p) >= 4]
     assert len(discs) == len(packed), "%d discs in the build, %d in the packing" % (len(discs), len(packed))
     assert set(discs["material"]) == {"sand", "aggregate"}
-    radii = sorted(round(float(p[3]) * 1000, 4) for p in packed)
-    assert sorted(round(r, 4) for r in discs["r_mm"]) == radii
+    radii = sorted(float(p[3]) * 1000 for p in packed)
+    # every radius kept (state_discs.csv holds them to 1e-6 mm)
+    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), radii)) < 1e-5
     aggregate = discs[discs["material"] == "aggregate"]
     assert len(aggregate) > 0 and info["column_build"] == "material_swap"
     weight, inertia = ground_state.disc_mass_errors(discs, info)
