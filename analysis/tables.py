@@ -122,13 +122,14 @@ def main(argv=None):
     ap.add_argument("--config", required=True)
     ap.add_argument("--summaries", nargs="+", required=True)
     ap.add_argument("--out-dir", required=True)
-    ap.add_argument("--calibration", default=None, help="calibration directory (theory.material_properties: calibrated)")
+    ap.add_argument("--materials", default=None,
+                    help="material calibration directory (theory.material_properties: calibrated)")
     a = ap.parse_args(argv)
     cfg = load_config(a.config)
     if cfg["theory"]["material_properties"] == "calibrated":
-        if not a.calibration:
-            raise SystemExit("theory.material_properties = calibrated needs --calibration DIR")
-        cfg = with_measured_macro(cfg, a.calibration)
+        if not a.materials:
+            raise SystemExit("theory.material_properties = calibrated needs --materials DIR")
+        cfg = with_measured_macro(cfg, a.materials)
     summaries = []
     for p in a.summaries:
         with open(p) as fh:
