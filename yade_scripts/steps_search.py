@@ -6,18 +6,21 @@ import json
 import os
 import time
 
-from yade import *  # noqa: F401,F403
-
-import dem2d
-from gesc.config import CANDIDATE_IGNORES, without_keys
-from gesc.convergence import accumulated_settlement, relative_change
-from checkpoints import load_scene, load_tmp, save_scene, write_json
-from loading import install_load, settlement_mm
-from scene import Scene, build_settings
-
-
-# the repository, under which results/<scale>/ lies, and the search's result file in it
+# the repository, under which results/<scale>/ lies (read before `from yade import *`, which
+# rebinds __file__ to YADE's own)
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+from yade import *  # noqa: E402,F401,F403
+
+import dem2d  # noqa: E402
+from gesc.config import CANDIDATE_IGNORES, without_keys  # noqa: E402
+from gesc.convergence import accumulated_settlement, relative_change  # noqa: E402
+from checkpoints import load_scene, load_tmp, save_scene, write_json  # noqa: E402
+from loading import install_load, settlement_mm  # noqa: E402
+from scene import Scene, build_settings  # noqa: E402
+
+
+# the search's result file
 STEPS_FILE = "steps_per_cycle.json"
 
 
