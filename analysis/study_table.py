@@ -4,7 +4,7 @@
 
 Reads table3.csv and, for the first seed of each case, dem/<case>/seed<k>/run.json and
 analysis/<case>/seed<k>/summary.json; prints one row per case with what the
-DEM issue asks for (final settlement, stress ratio, broken bonds, steps per cycle, wall time)
+DEM study reports (final settlement, stress ratio, broken bonds, steps per cycle, wall time)
 and the loading's inertial number. A study still running has no table3.csv yet: then the rows
 are the cases whose summary.json exists, from it alone (the theory and the paper's DEM left blank).
 """

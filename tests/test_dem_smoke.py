@@ -14,7 +14,7 @@ def script(job):
                                                 "load": "load_case.py", "creep_test": "creep_test.py",
                                                 "single_loading": "single_loading.py",
                                                 "build_state": "build_state.py"}[job])
-# the column lists, written out here so that a change to gesc.dem_files fails this test
+# the documented column lists, written out here so that a change to gesc.dem_files fails this test
 HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
            "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s"]
 ENCASEMENT = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]

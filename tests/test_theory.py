@@ -227,7 +227,7 @@ def test_consistent_reading_gives_the_numbers_of_before(table):
 
 
 def test_as_printed_reproduces_the_paper_and_beats_the_constant_predictor(table):
-    """Must-show of issue 30: rms <= 5 %, max <= 10 %, one m, rms at most half the constant's."""
+    """The as_printed target: rms <= 5 %, max <= 10 %, one m, rms at most half the constant's."""
     rows, summary = table
     rms, mx = summary["rms_err_pct"], summary["max_abs_err_pct"]
     assert rms["constant"] == pytest.approx(8.6, abs=0.05) and mx["constant"] == pytest.approx(14.0, abs=0.05)
