@@ -17,18 +17,13 @@ import os
 from yade import *  # noqa: F401,F403
 
 import column
+from diagnostics import disc_materials
 from gesc.units import MM
-
-
-def _material_groups(scene):
-    groups = (("sand", scene.sand), ("aggregate", scene.aggregate),
-              ("encasement", [i for _, _, ids in scene.chains for i in ids]))
-    return {i: name for name, ids in groups for i in ids}
 
 
 def write_state(out, scene, cfg):
     """Write state_discs.csv, state_contacts.csv and state.json of the scene now (SI in, mm and N out)."""
-    kind = _material_groups(scene)
+    kind = disc_materials(scene)
     g = cfg["model"]["gravity_m_per_s2"]
     rows = [(i, kind[i], O.bodies[i].state.pos[0], O.bodies[i].state.pos[1], O.bodies[i].shape.radius,
              O.bodies[i].state.mass) for i in sorted(kind)]
