@@ -39,6 +39,8 @@ packing:                     # the sand packing, built once per (scale, seed) an
   min_area_fraction: 0.78    # the gradation and count must fill the box at least this densely ...
   max_area_fraction: 0.86    # ... and no more than a random 2D disc packing can reach
   deposit: frictional        # frictional | frictionless_first (as the biaxial samples)
+  surface: free              # free | levelled (a lid presses the surface flat while it settles)
+  levelling_pressure_kPa: 0.5  # the levelling lid's pressure
 
 materials:
   sand:                      # paper §2.2 (macro targets of the biaxial calibration)

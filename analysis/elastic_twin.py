@@ -316,11 +316,29 @@ class TwinSolution:
     seconds: float
 
 
-def solve_unit_settlement(model, element_size):
-    """Solve the twin at plate settlement w = 1 m (linear: any w is a multiple of it).
+@dataclass(frozen=True)
+class TwinField:
+    """The twin solved at plate settlement w = 1 m, SI: what the stresses are computed from.
 
-    Returns a :class:`TwinSolution`. The plate's force is the sum of the vertical nodal
-    reactions (K u) of the plate's degrees of freedom, edge nodes included.
+    mesh (skfem.MeshQuad), basis (vector Q1), u the nodal displacements (m, per m of w),
+    lam and mu the Lamé constants (Pa) per element and quadrature point, column the aggregate
+    elements' mask, force_per_unit_settlement the plate's force per thickness and unit w (Pa).
+    """
+    mesh: object
+    basis: object
+    u: np.ndarray
+    lam: np.ndarray
+    mu: np.ndarray
+    column: np.ndarray
+    force_per_unit_settlement: float
+    seconds: float
+
+
+def solve_unit_field(model, element_size):
+    """Solve the twin at plate settlement w = 1 m (linear: any w is a multiple of it): a :class:`TwinField`.
+
+    The plate's force is the sum of the vertical nodal reactions (K u) of the plate's degrees of
+    freedom, edge nodes included.
     """
     t0 = time.perf_counter()
     mesh = twin_mesh(model, element_size)
@@ -345,7 +363,18 @@ def solve_unit_settlement(model, element_size):
     u[dofs_y[plate]] = -1.0
     u = solve(*condense(K, np.zeros(basis.N), x=u, D=fixed))
     force = -float((K @ u)[dofs_y[plate]].sum())      # the plate pushes down: reaction upward on it
+    return TwinField(mesh, basis, u, lam, mu, column, force, time.perf_counter() - t0)
 
+
+def solve_unit_settlement(model, element_size):
+    """Solve the twin at plate settlement w = 1 m (linear: any w is a multiple of it).
+
+    Returns a :class:`TwinSolution` (:func:`solve_unit_field`, then the band stresses).
+    """
+    t0 = time.perf_counter()
+    field = solve_unit_field(model, element_size)
+    mesh, basis, u, lam, mu = field.mesh, field.basis, field.u, field.lam, field.mu
+    half = 0.5 * model.plate_width
     sigma_c = sigma_s = float("nan")
     if model.footprint_centres:
         ub = basis.interpolate(u)
@@ -360,7 +389,8 @@ def solve_unit_settlement(model, element_size):
         col, soil = band & in_footprint & under_plate, band & ~in_footprint & under_plate
         sigma_c = float(syy[col].sum() / area[col].sum())
         sigma_s = float(syy[soil].sum() / area[soil].sum())
-    return TwinSolution(force, sigma_c, sigma_s, mesh.t.shape[1], basis.N, time.perf_counter() - t0)
+    return TwinSolution(field.force_per_unit_settlement, sigma_c, sigma_s, mesh.t.shape[1], basis.N,
+                        time.perf_counter() - t0)
 
 
 # ----------------------------------------------------------------------------- cases and study

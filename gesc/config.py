@@ -132,7 +132,8 @@ def effective_config(config, scale=None):
 PACKING_READS = {
     "scale": None,
     "model": None,
-    "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm", "deposit"),
+    "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm", "deposit", "surface",
+                "levelling_pressure_kPa"),
     "materials": ("sand",),
 }
 

@@ -80,6 +80,8 @@ $defs:
       min_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "smallest area fraction the sand's count and gradation must give in the box (checked before any job)"}
       max_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "largest area fraction allowed (a random plane disc packing reaches about 0.86)"}
       deposit: {enum: [frictional, frictionless_first], description: "how the grown packing settles under gravity once its lid is removed: frictional (friction on at once) or frictionless_first (settled frictionless, then friction on: the biaxial samples' way)"}
+      surface: {enum: [free, levelled], description: "the deposit's surface: free (the lid removed before the deposit settles; the surface keeps a relief of about a grain) or levelled (the lid stays on, free to move down at levelling_pressure_kPa, until the deposit is at rest: the top layer is flat and the plate bears on all of it)"}
+      levelling_pressure_kPa: {type: number, exclusiveMinimum: 0, maximum: 100, description: "pressure of the levelling lid on the deposit's surface, kPa (packing.surface: levelled)"}
   granular_material:
     type: object
     additionalProperties: false

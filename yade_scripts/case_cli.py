@@ -61,8 +61,12 @@ def parser(job, description):
         ap.add_argument("--hold-steps", type=int, required=True,
                         help="the peak load, reached over half a cycle's steps, is held this many steps")
     if job == "single_loading":
-        ap.add_argument("--ramp-steps", type=int, required=True,
-                        help="steps from zero to the peak load, and as many back")
+        ramp = ap.add_mutually_exclusive_group(required=True)
+        ramp.add_argument("--ramp-steps", type=int, default=None,
+                          help="steps from zero to the peak load, and as many back")
+        ramp.add_argument("--ramp-seconds", type=float, default=None,
+                          help="model time from zero to the peak load (steps = this / the built model's time step:"
+                               " one loading rate for every case)")
         ap.add_argument("--rest-steps", type=int, default=None,
                         help="steps at zero load after the unloading (default: a fifth of --ramp-steps)")
     return ap
@@ -106,7 +110,10 @@ def check_inputs(cfg, args, steps):
         problems.append("--from-built %r: no such file (build it with build_case.py)" % args.from_built)
     if args.job == "creep_test" and not CREEP_RECORD_EVERY <= args.hold_steps <= 10 ** 8:
         problems.append("--hold-steps %r: must be in [%d, 1e8]" % (args.hold_steps, CREEP_RECORD_EVERY))
-    if args.job == "single_loading" and not 2 * SINGLE_LOADING_RECORDS <= args.ramp_steps <= 10 ** 8:
+    if args.job == "single_loading" and args.ramp_seconds is not None and not 0 < args.ramp_seconds <= 100:
+        problems.append("--ramp-seconds %r: must be in (0, 100]" % args.ramp_seconds)
+    if args.job == "single_loading" and args.ramp_steps is not None and \
+            not 2 * SINGLE_LOADING_RECORDS <= args.ramp_steps <= 10 ** 8:
         problems.append("--ramp-steps %r: must be in [%d, 1e8]" % (args.ramp_steps, 2 * SINGLE_LOADING_RECORDS))
     if args.job == "single_loading" and args.rest_steps is not None and args.rest_steps < 0:
         problems.append("--rest-steps %r: must be >= 0" % args.rest_steps)
@@ -192,13 +199,18 @@ def run(job, argv, description):
         state_dump.write_state(out, scene, cfg)
     elif job == "single_loading":
         import state_dump
-        rest = args.rest_steps if args.rest_steps is not None else args.ramp_steps // 5
+        ramp_steps = args.ramp_steps
+        if ramp_steps is None:
+            ramp_steps = max(2 * SINGLE_LOADING_RECORDS, int(round(args.ramp_seconds / scene.dt)))
+            dem2d.log("single loading: %.3f s of model time at dt %.3e s: %d steps" % (args.ramp_seconds, scene.dt,
+                                                                                       ramp_steps))
+        rest = args.rest_steps if args.rest_steps is not None else ramp_steps // 5
         scene.load_start_iter, scene.load_start_time = O.iter, O.time
         peak_dir = os.path.join(out, "at_peak")
         os.makedirs(peak_dir, exist_ok=True)
-        rows = single_loading(cfg, scene, args.ramp_steps, rest,
+        rows = single_loading(cfg, scene, ramp_steps, rest,
                               at_peak=lambda: state_dump.write_state(peak_dir, scene, cfg))
-        write_single_loading(out, rows, scene, cfg, args.ramp_steps, rest)
+        write_single_loading(out, rows, scene, cfg, ramp_steps, rest)
     else:
         start_loading(cfg, scene, steps)
         finish_loading(cfg, args, scene, steps, seed, micro_source)

@@ -7,7 +7,11 @@ cloud is far slower):
 1. a random cloud of the gradation at 60 % of its radii in the closed model box (seeded:
    ``makeCloud(seed=...)``; one thread makes every later step bit-identical too);
 2. the radii grown back to full size in stages, frictionless and without gravity;
-3. the lid removed, friction and gravity switched on, settled until the unbalanced force is small;
+3. gravity switched on and the deposit settled, frictionless first or with friction at once
+   (``packing.deposit``); with ``packing.surface: levelled`` the lid stays on, free to move down,
+   pressing the surface at ``packing.levelling_pressure_kPa`` (a screed: the surface grains
+   conform to a flat plane, so that the plate later bears on the whole top layer), and is
+   removed once the deposit has friction and is at rest; with ``free`` it is removed at once;
 4. grains standing above the model height removed.
 The file holds x, y, r of every disc (``SpherePack.save``); ``<out>.json`` the statistics.
 """
@@ -86,9 +90,17 @@ def build_packing(cfg, seed):
             dem2d.set_disc_mass(O.bodies[i], sand["density_kg_m3"], t)
         O.run(STEPS_PER_STAGE, True)
     dem2d.log("packing: grown to full size in %.1f s" % (time.time() - t0))
-    O.bodies.erase(walls["top"])
     newton = O.engines[-1]
     newton.gravity = (0, -m["gravity_m_per_s2"], 0)
+    levelled = p.get("surface", "free") == "levelled"
+    if levelled:
+        lid = O.bodies[walls["top"]]
+        lid.state.blockedDOFs = "xzXYZ"
+        lid.dynamic = True
+        # the lid's weight is the levelling pressure over the box's top (force per thickness t)
+        lid.state.mass = p["levelling_pressure_kPa"] * 1e3 * W * t / m["gravity_m_per_s2"]
+    else:
+        O.bodies.erase(walls["top"])
     if p.get("deposit", "frictional") == "frictionless_first":
         # the deposit settles under gravity frictionless first, as the biaxial samples are compacted
         # frictionless: a denser, better connected network, then friction holds it
@@ -108,6 +120,16 @@ def build_packing(cfg, seed):
         if unbalanced < UNBALANCED_LIMIT and chunk >= 2:
             break
     dem2d.log("packing: settled, unbalanced force %.4f after %d steps" % (unbalanced, O.iter))
+    if levelled:
+        surface = O.bodies[walls["top"]].state.pos[1] - thick / 2
+        O.bodies.erase(walls["top"])
+        for chunk in range(SETTLE_MAX_CHUNKS):
+            O.run(SETTLE_CHUNK, True)
+            unbalanced = utils.unbalancedForce()
+            if unbalanced < UNBALANCED_LIMIT and chunk >= 1:
+                break
+        dem2d.log("packing: lid at %.2f mm removed, settled again, unbalanced force %.4f after %d steps"
+                  % (surface / MM, unbalanced, O.iter))
     # grains standing above the model height are not part of the model
     for i in ids:
         b = O.bodies[i]
