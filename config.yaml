@@ -38,8 +38,8 @@ packing:                     # the sand packing, built once per (scale, seed) an
   encasement_radius_mm: 0.75     # radius of the bonded chain particles of the encasement
   min_area_fraction: 0.78    # the gradation and count must fill the box at least this densely ...
   max_area_fraction: 0.86    # ... and no more than a random 2D disc packing can reach
-  deposit: frictional        # frictional | frictionless_first (as the biaxial samples)
-  surface: free              # free | levelled (a lid presses the surface flat while it settles)
+  deposit: frictionless_first  # frictionless_first (as the biaxial samples) | frictional
+  surface: levelled          # levelled (a lid presses the surface flat while it settles) | free
   levelling_pressure_kPa: 0.5  # the levelling lid's pressure
 
 materials:
@@ -149,7 +149,8 @@ cases:                       # Table 1; adding a case is an entry here
 scales:                      # each overrides only what it must
   smoke:                     # CI: a few thousand particles, a few cycles, seconds per case
     packing: &smoke_packing {particle_count: 2500, sand_radius_min_mm: 3.0, sand_radius_max_mm: 6.0,
-              aggregate_radius_min_mm: 1.5, aggregate_radius_max_mm: 2.1, encasement_radius_mm: 1.0}
+              aggregate_radius_min_mm: 1.5, aggregate_radius_max_mm: 2.1, encasement_radius_mm: 1.0,
+              deposit: frictional}   # levelled, friction at once: a third of the CPU time
     load: {cycles: 3}
     calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 1.0e-3, max_axial_strain: 0.03}  # pipeline check only
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, settle_max_factor: 3,

@@ -12,7 +12,7 @@ Regions, all within the depth of the columns unless named otherwise:
 - ``sand 0-1 d``, ``sand 1-2 d``, ``sand 2-4 d``, ``sand > 4 d``: the sand at that distance from the
   encased column's outer edge, |x - x_c| - (r + 2 r_g), in mean sand-grain diameters d (the
   control reads the same windows around the footprints of the study's widest and longest column);
-- ``cushion``: the cushion layer under the plate.
+- ``cushion``: the cushion layer under the plate, from the columns' heads to the plate's underside.
 
 Per region: the area fraction measured in place (the discs rasterised onto a grid of a twentieth
 of the smallest radius, clipped to the region: not the nominal value of the packing); the
@@ -99,7 +99,8 @@ def region_rectangles(info, reference=None):
                                                     (xc + edge + a * d, xc + edge + b * d, y0, y1))]
     rects["sand > 4 d"] = _complement(xs, edge + 4 * d, 0.0, info["width_mm"], y0, y1)
     half = 0.5 * info["plate_width_mm"]
-    rects["cushion"] = [(info["plate_x_mm"] - half, info["plate_x_mm"] + half, y1, info["height_mm"])]
+    surface = info.get("surface_mm", info["height_mm"])   # the plate's underside (older dumps: the box top)
+    rects["cushion"] = [(info["plate_x_mm"] - half, info["plate_x_mm"] + half, y1, surface)]
     return rects
 
 

@@ -1,7 +1,9 @@
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -9,6 +11,33 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, REPO)
 
 DEBIAN_PYTHON = "/usr/bin/python3"
+
+# ----------------------------------------------------------------------------- the `dem` marker
+# `dem`: the test runs YADE or Snakemake jobs (not a dry run). Set here, not by hand: every test
+# of the modules below, and every test using a fixture below (directly or through another
+# fixture). `make test-fast` runs the others (`pytest -m "not dem"`). A test elsewhere that runs
+# YADE itself must use one of these fixtures or carry @pytest.mark.dem: run() below refuses a
+# yade or a Snakemake job in a test not marked dem, so a missing mark fails instead of slowing
+# the fast tests down.
+DEM_MODULES = {"test_dem_smoke.py", "test_workflow.py"}
+DEM_FIXTURES = {"smoke_packing", "smoke_biaxial", "smoke_study"}
+_DEM_ALLOWED = "GESC_TEST_DEM_ALLOWED"     # "1" in a dem test, "0" in another, unset outside pytest
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "dem: runs YADE or Snakemake jobs (minutes); `-m 'not dem'` leaves them out")
+
+
+@pytest.hookimpl(tryfirst=True)      # before -m deselects by mark
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if item.path.name in DEM_MODULES or DEM_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.dem)
+
+
+@pytest.hookimpl(tryfirst=True)      # before the test's fixtures are set up
+def pytest_runtest_setup(item):
+    os.environ[_DEM_ALLOWED] = "1" if item.get_closest_marker("dem") else "0"
 
 
 @pytest.fixture(scope="session")
@@ -32,5 +61,88 @@ def copy_workflow(dest):
     return dest
 
 
+def runs_dem(cmd):
+    """Whether ``cmd`` runs YADE or Snakemake jobs (a dry run, -n, runs none)."""
+    exe = os.path.basename(str(cmd[0]))
+    return exe == "yade" or (exe == "snakemake" and not {"-n", "--dry-run", "--dryrun"} & set(cmd))
+
+
 def run(cmd, cwd=None, timeout=600, env=None):
+    if runs_dem(cmd) and os.environ.get(_DEM_ALLOWED) == "0":
+        raise AssertionError("%s runs in a test not marked dem: use a fixture of tests/conftest.py DEM_FIXTURES"
+                             " or mark it @pytest.mark.dem (make test-fast must not run it)" % " ".join(cmd[:2]))
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def yade(*args, timeout=600):
+    """``yade -n -x -j1 ARGS`` in the repository (a missing yade is a failure)."""
+    exe = shutil.which("yade")
+    assert exe, "yade is not installed (make test installs it with apt-get)"
+    return run([exe, "-n", "-x", "-j1"] + list(args), cwd=REPO, timeout=timeout)
+
+
+# ----------------------------------------------------------------------------- shared DEM work
+@pytest.fixture(scope="session")
+def smoke_packing(tmp_path_factory):
+    """The smoke packing of seed 1 (packing.py straight from config.yaml), shared by tests/test_dem_smoke.py
+    and tests/test_workflow.py (which checks that the workflow's own packing of seed 1 is this one)."""
+    out = str(tmp_path_factory.mktemp("packing") / "seed1.txt")
+    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke", "--seed", "1", "--out", out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return out
+
+
+SMOKE_STUDY = ["--profile", "profiles/default", "--cores", "2", "--config", "scale=smoke"]
+SMOKE_STUDY_TIMEOUT_S = 3000     # (1500 s when it ran alone; now it shares the two cores with the other tests)
+
+
+def _stop(proc):
+    """Stop a process started in a session of its own, and what it started."""
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        if proc.poll() is None:
+            os.killpg(proc.pid, sig)
+            try:
+                proc.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                pass
+
+
+@pytest.fixture(scope="session", autouse=True)
+def smoke_study_started(request, tmp_path_factory):
+    """The smoke study of tests/test_workflow.py, started in the background as the first test begins.
+
+    The study is the suite's longest job (about 8 minutes on two cores) and leaves a core idle in
+    its one-job stages, while the other DEM tests run one single-thread yade at a time: side by
+    side they share both cores. Started only when a test selected needs it (not with -m "not dem");
+    with GESC_TEST_SERIAL=1 it runs when tests/test_workflow.py needs it, as before.
+    Yields (work directory, process, log file, start time) or None; the study is stopped if the
+    tests end first.
+    """
+    if os.environ.get("GESC_TEST_SERIAL") == "1" or \
+            not any("smoke_study" in getattr(item, "fixturenames", ()) for item in request.session.items):
+        yield None
+        return
+    work = copy_workflow(str(tmp_path_factory.mktemp("study")))
+    log = os.path.join(work, "pytest_smoke_study.log")
+    with open(log, "w") as fh:
+        proc = subprocess.Popen([snakemake_exe()] + SMOKE_STUDY, cwd=work, stdout=fh, stderr=subprocess.STDOUT,
+                                start_new_session=True)
+    yield work, proc, log, time.time()
+    _stop(proc)
+
+
+def smoke_study_result(started, tmp_path_factory):
+    """(work directory, exit status, output) of the smoke study: the one started in the background
+    (waited for), else run now."""
+    if started is None:
+        work = copy_workflow(str(tmp_path_factory.mktemp("study")))
+        res = run([snakemake_exe()] + SMOKE_STUDY, cwd=work, timeout=1500)
+        return work, res.returncode, res.stdout[-4000:] + res.stderr[-4000:]
+    work, proc, log, t0 = started
+    try:
+        rc = proc.wait(timeout=max(60.0, SMOKE_STUDY_TIMEOUT_S - (time.time() - t0)))
+    except subprocess.TimeoutExpired:
+        _stop(proc)
+        rc = "stopped after %d s" % SMOKE_STUDY_TIMEOUT_S
+    with open(log) as fh:
+        return work, rc, fh.read()[-8000:]

@@ -1,6 +1,7 @@
 """config.yaml and its validation: the shipped config is valid; bad values are refused early."""
 import copy
 import os
+from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 import yaml
@@ -118,12 +119,35 @@ def test_loader_refuses_bad_config_naming_the_key(what, key, value, named):
     assert named in str(err.value), "expected %r in: %s" % (named, err.value)
 
 
+@pytest.fixture(scope="module")
+def bad_config_dry_runs(request, tmp_path_factory):
+    """{what: (workflow copy, result)}: `snakemake -n` on each bad config of the tests selected below,
+    run side by side, one per core (each is a second or two of Snakemake's start-up)."""
+    selected = {item.callspec.params["what"] for item in request.session.items
+                if getattr(item, "originalname", None) == "test_snakemake_refuses_bad_config_before_any_job"}
+    works = {}
+    for what, key, value, _ in BAD:
+        if what in selected:
+            works[what] = copy_workflow(str(tmp_path_factory.mktemp("bad_config")))
+            with open(os.path.join(works[what], "config.yaml"), "w") as fh:
+                yaml.safe_dump(_bad_config(key, value), fh)
+
+    def dry_run(work):
+        try:
+            return run([snakemake_exe(), "-n", "--cores", "1"], cwd=work, timeout=120)
+        except Exception as err:        # (a timeout): that test's failure, not the others'
+            return err
+
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        results = list(pool.map(dry_run, works.values()))
+    return {what: (works[what], res) for what, res in zip(works, results)}
+
+
 @pytest.mark.parametrize("what,key,value,named", BAD, ids=[b[0] for b in BAD])
-def test_snakemake_refuses_bad_config_before_any_job(tmp_path, what, key, value, named):
-    work = copy_workflow(str(tmp_path))
-    with open(os.path.join(work, "config.yaml"), "w") as fh:
-        yaml.safe_dump(_bad_config(key, value), fh)
-    res = run([snakemake_exe(), "-n", "--cores", "1"], cwd=work, timeout=120)
+def test_snakemake_refuses_bad_config_before_any_job(bad_config_dry_runs, what, key, value, named):
+    work, res = bad_config_dry_runs[what]
+    if isinstance(res, Exception):
+        raise res
     out = res.stdout + res.stderr
     assert res.returncode != 0, "snakemake accepted a bad config (%s):\n%s" % (what, out[-2000:])
     assert named in out, "expected %r in snakemake's message:\n%s" % (named, out[-3000:])

@@ -2,11 +2,10 @@
 import csv
 import json
 import os
-import shutil
 
 import pytest
 
-from tests.conftest import REPO, run
+from tests.conftest import REPO, yade
 
 def script(job):
     """The entry script of one job on a case (yade_scripts/case_cli.py)."""
@@ -18,13 +17,6 @@ def script(job):
 HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
            "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s"]
 ENCASEMENT = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
-
-
-def yade(*args, timeout=600):
-    exe = shutil.which("yade")
-    assert exe, "yade is not installed (make test installs it with apt-get)"
-    res = run([exe, "-n", "-x", "-j1"] + list(args), cwd=REPO, timeout=timeout)
-    return res
 
 
 @pytest.fixture(scope="module")
@@ -42,25 +34,14 @@ def nominal_config(tmp_path_factory):
     return str(path)
 
 
-@pytest.fixture(scope="module")
-def smoke_packing(tmp_path_factory):
-    out = str(tmp_path_factory.mktemp("packing") / "seed1.txt")
-    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke", "--seed", "1", "--out", out)
-    assert res.returncode == 0, res.stderr[-3000:]
-    return out
-
-
 def read_csv(path):
     with open(path) as fh:
         return list(csv.DictReader(fh))
 
 
-def test_packing_is_reproducible_from_its_seed(smoke_packing, tmp_path):
-    again = str(tmp_path / "again.txt")
-    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke", "--seed", "1", "--out", again)
-    assert res.returncode == 0, res.stderr[-3000:]
-    with open(smoke_packing) as a, open(again) as b:
-        assert a.read() == b.read(), "the same seed gave different particles"
+def test_the_packing_fills_the_box(smoke_packing):
+    # (smoke_packing, tests/conftest.py: packing.py of seed 1; that the seed gives the same particles
+    # again is checked against the workflow's own packing, tests/test_workflow.py)
     stats = json.load(open(smoke_packing + ".json"))
     assert 0.75 < stats["area_fraction"] < 0.9069
 
@@ -113,9 +94,40 @@ def test_physics_sanity(full_run):
     assert roll["bonds_uncapped"] == run_["cohesive_interactions"], roll
 
 
-def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_path):
+@pytest.fixture(scope="module")
+def built_D(smoke_packing, nominal_config, tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("builtD"))
+    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--out", out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return os.path.join(out, "built.yade.gz")
+
+
+# the runs below start from the module's one build of case D (built_D), as the workflow's runs start
+# from its builds; full_run above builds in memory (load_case.py --packing)
+@pytest.fixture(scope="module")
+def run_from_built_D(built_D, nominal_config, tmp_path_factory):
+    """3 cycles from built_D, uninterrupted: the reference of the resumed run."""
+    out = str(tmp_path_factory.mktemp("runD_from_built"))
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
+               "--out", out, "--cycles", "3")
+    assert res.returncode == 0, res.stderr[-4000:]
+    return out
+
+
+@pytest.fixture(scope="module")
+def steps_search_D(built_D, nominal_config, tmp_path_factory):
+    """The step calibration on built_D, uninterrupted (its output directory)."""
+    out = str(tmp_path_factory.mktemp("steps_D"))
+    res = yade(script("steps_per_cycle"), "--config", nominal_config, "--scale", "smoke", "--case", "D",
+               "--from-built", built_D, "--out", out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return out
+
+
+def test_kill_and_resume_matches(run_from_built_D, built_D, nominal_config, tmp_path):
     out = str(tmp_path)
-    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
                "--out", out, "--cycles", "3",
                "--stop-after-cycle", "2")
     assert res.returncode == 0, res.stderr[-3000:]
@@ -124,12 +136,12 @@ def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_pa
     # the workflow deletes a job's outputs before it runs it again: the resume must not need them
     for f in ("history.csv", "fine.csv", "encasement.csv"):
         os.remove(os.path.join(out, f))
-    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+    res = yade(script("load"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D,
                "--out", out, "--cycles", "3",
                "--resume")
     assert res.returncode == 0, res.stderr[-3000:]
     assert "resumed from the checkpoint after cycle 2" in res.stderr
-    a = read_csv(os.path.join(full_run, "history.csv"))
+    a = read_csv(os.path.join(run_from_built_D, "history.csv"))
     b = read_csv(os.path.join(out, "history.csv"))
     assert [r["cycle"] for r in b] == ["1", "2", "3"]
     # one thread: the cycles before the checkpoint repeat exactly
@@ -142,24 +154,20 @@ def test_kill_and_resume_matches(full_run, smoke_packing, nominal_config, tmp_pa
         wb, wa, incr)
     assert json.load(open(os.path.join(out, "run.json")))["resumed_from_cycles"] == [2]
     assert [r["cycle"] for r in read_csv(os.path.join(out, "fine.csv"))] == \
-        [r["cycle"] for r in read_csv(os.path.join(full_run, "fine.csv"))]
-    assert read_csv(os.path.join(out, "encasement.csv"))[0] == read_csv(os.path.join(full_run, "encasement.csv"))[0]
+        [r["cycle"] for r in read_csv(os.path.join(run_from_built_D, "fine.csv"))]
+    assert read_csv(os.path.join(out, "encasement.csv"))[0] == read_csv(os.path.join(run_from_built_D, "encasement.csv"))[0]
     assert not [f for f in os.listdir(out) if f.startswith("records_at_cycle")], "a finished run keeps no copies"
 
 
-def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal_config, tmp_path):
+def test_the_step_calibration_runs_the_model_the_run_runs(built_D, steps_search_D, nominal_config, tmp_path):
     # the calibration tries each count from an in-memory copy of the built model (O.saveTmp /
     # O.loadTmp); what a saved scene does not hold (the permanent forces that keep the mass-scaled
     # chain and aggregate discs at their physical weight) must be set again, or the calibration
     # loads heavier columns than the run it calibrates
-    built, cal, runs = (str(tmp_path / d) for d in ("built", "cal", "run"))
+    runs = str(tmp_path / "run")
     common = ["--config", nominal_config, "--scale", "smoke", "--case", "D"]
-    res = yade(script("build"), *common, "--packing", smoke_packing, "--out", built)
-    assert res.returncode == 0, res.stderr[-3000:]
-    scene = os.path.join(built, "built.yade.gz")
-    res = yade(script("steps_per_cycle"), *common, "--from-built", scene, "--out", cal)
-    assert res.returncode == 0, res.stderr[-3000:]
-    steps = json.load(open(os.path.join(cal, "steps_per_cycle.json")))
+    scene = built_D
+    steps = json.load(open(os.path.join(steps_search_D, "steps_per_cycle.json")))
     first = min(steps["results"], key=int)
     peaks = steps["results"][first]["peaks_mm"]
     res = yade(script("load"), *common, "--from-built", scene, "--out", runs, "--steps-per-cycle", first,
@@ -173,13 +181,11 @@ def test_the_step_calibration_runs_the_model_the_run_runs(smoke_packing, nominal
             "cycle %d at %s steps: calibration %.6f mm, run %.6f mm" % (k + 1, first, w_cal, w_run)
 
 
-def test_an_interrupted_step_calibration_resumes(built_D, nominal_config, tmp_path):
+def test_an_interrupted_step_calibration_resumes(built_D, steps_search_D, nominal_config, tmp_path):
     # a calibration to 128,000 steps per cycle outlasts a working day: it keeps the candidates
     # done and checkpoints the running one after every cycle, and --resume goes on from there
     common = ["--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D]
-    whole, cut = str(tmp_path / "whole"), str(tmp_path / "cut")
-    res = yade(script("steps_per_cycle"), *common, "--out", whole)
-    assert res.returncode == 0, res.stderr[-3000:]
+    whole, cut = steps_search_D, str(tmp_path / "cut")
     a = json.load(open(os.path.join(whole, "steps_per_cycle.json")))
     first, second = sorted(a["results"], key=int)[:2]
     n = a["cycles"]
@@ -284,15 +290,6 @@ def staged(**settings):
     for key, value in settings.items():
         args += ["--set", "dem.staged_loading.%s=%r" % (key, value)]
     return args
-
-
-@pytest.fixture(scope="module")
-def built_D(smoke_packing, nominal_config, tmp_path_factory):
-    out = str(tmp_path_factory.mktemp("builtD"))
-    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
-               "--out", out)
-    assert res.returncode == 0, res.stderr[-3000:]
-    return os.path.join(out, "built.yade.gz")
 
 
 # few, short levels: the tests check the protocol, not the physics

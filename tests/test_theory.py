@@ -155,14 +155,21 @@ COLUMNS = ("case,r_mm,re_mm,l_mm,n,w_paper_mm,w_numeric_mm,w_closed_mm,err_numer
            "w_as_printed_mm,err_as_printed_pct,w_constant_mm,err_constant_pct").split(",")
 
 
-def test_cli_paper_table3_end_to_end(tmp_path):
+@pytest.fixture(scope="module")
+def paper_cli(tmp_path_factory):
+    """`python -m theory paper` in the venv: (its result, its output directory)."""
     import sys
-    res = run([sys.executable, "-m", "theory", "paper", "--out", str(tmp_path)], cwd=REPO)
+    out = tmp_path_factory.mktemp("theory_paper")
+    return run([sys.executable, "-m", "theory", "paper", "--out", str(out)], cwd=REPO), out
+
+
+def test_cli_paper_table3_end_to_end(paper_cli):
+    res, out = paper_cli
     assert res.returncode == 0, res.stderr
-    rows = _read_csv(tmp_path / "paper_table3.csv")
+    rows = _read_csv(out / "paper_table3.csv")
     assert list(rows[0].keys()) == COLUMNS
     assert [r["case"] for r in rows] == ["B", "C", "E", "F", "D"]
-    summary = json.loads((tmp_path / "paper_table3.json").read_text())
+    summary = json.loads((out / "paper_table3.json").read_text())
     for route in ("numeric", "closed", "as_printed"):
         assert summary["m"][route] > 0
     for route in ("numeric", "closed", "as_printed", "constant"):
@@ -173,12 +180,11 @@ def test_cli_paper_table3_end_to_end(tmp_path):
         assert word in res.stdout, res.stdout
 
 
-def test_theory_runs_on_debian_numpy_too(tmp_path):
+def test_theory_runs_on_debian_numpy_too(paper_cli, tmp_path):
     """The same CLI under Debian's Python (numpy 1.24, the YADE side) gives the same table."""
     assert os.path.exists(DEBIAN_PYTHON), "Debian's python3 is missing (installed by make)"
-    import sys
-    a, b = tmp_path / "venv", tmp_path / "debian"
-    assert run([sys.executable, "-m", "theory", "paper", "--out", str(a)], cwd=REPO).returncode == 0
+    a, b = paper_cli[1], tmp_path / "debian"
+    assert paper_cli[0].returncode == 0
     res = run([DEBIAN_PYTHON, "-c", "import numpy; assert numpy.__version__.startswith('1.'), numpy.__version__"])
     assert res.returncode == 0, res.stderr
     res = run([DEBIAN_PYTHON, "-m", "theory", "paper", "--out", str(b)], cwd=REPO)
@@ -246,10 +252,16 @@ def _as_printed_fit(cfg, reading):
     return math.sqrt(sum(e * e for e in errs) / len(errs)), terms
 
 
+@pytest.fixture(scope="module")
+def as_printed_fit(cfg):
+    """_as_printed_fit of as_printed itself: what each flipped switch is compared with."""
+    return _as_printed_fit(cfg, rd.AS_PRINTED)
+
+
 @pytest.mark.parametrize("switch", sorted(rd.SWITCHES))
-def test_no_dead_switch(cfg, switch):
+def test_no_dead_switch(cfg, as_printed_fit, switch):
     """Flipping any one switch of as_printed changes every case's w1 and the fitted rms."""
-    base_rms, base = _as_printed_fit(cfg, rd.AS_PRINTED)
+    base_rms, base = as_printed_fit
     rms, flipped = _as_printed_fit(cfg, rd.AS_PRINTED.flipped(switch))
     assert abs(rms - base_rms) > 0.05, "%s: rms %.3f %% -> %.3f %%" % (switch, base_rms, rms)
     for name in base:
@@ -275,12 +287,18 @@ UPSTREAM = {
 }
 
 
+@pytest.fixture(scope="module")
+def closed_terms(cfg):
+    """paper_terms of each reading (closed route): what each flipped switch is compared with."""
+    return {reading.name: paper_terms(cfg, 20, reading, routes=("closed",)) for reading in (rd.AS_PRINTED, rd.CONSISTENT)}
+
+
 @pytest.mark.parametrize("switch", sorted(rd.SWITCHES))
-def test_a_switch_leaves_what_it_does_not_read_unchanged(cfg, switch):
+def test_a_switch_leaves_what_it_does_not_read_unchanged(cfg, closed_terms, switch):
     """Both readings share everything upstream of a switch: flipping it leaves that identical."""
     assert set(UPSTREAM) == set(rd.SWITCHES)
     for reading in (rd.AS_PRINTED, rd.CONSISTENT):
-        a = paper_terms(cfg, 20, reading, routes=("closed",))
+        a = closed_terms[reading.name]
         b = paper_terms(cfg, 20, reading.flipped(switch), routes=("closed",))
         for name in a:
             for key in UPSTREAM[switch]:

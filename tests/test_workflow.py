@@ -9,7 +9,7 @@ import sys
 import pytest
 import yaml
 
-from tests.conftest import copy_workflow, run, snakemake_exe
+from tests.conftest import run, smoke_study_result, snakemake_exe
 
 TABLE2 = "case,r_mm,l_mm,n_dem,n_dem_sd,n_paper,encasement_load_share".split(",")
 TABLE3 = ("case,r_mm,re_mm,l_mm,w_dem_mm,w_theory_mm,err_pct,w_dem_paper_mm,w_theory_paper_mm,"
@@ -17,12 +17,11 @@ TABLE3 = ("case,r_mm,re_mm,l_mm,w_dem_mm,w_theory_mm,err_pct,w_dem_paper_mm,w_th
 
 
 @pytest.fixture(scope="module")
-def smoke_study(tmp_path_factory):
+def smoke_study(smoke_study_started, tmp_path_factory):
+    """The whole smoke study (started in the background as the tests began: tests/conftest.py)."""
     assert shutil.which("yade"), "yade is not installed (make test installs it)"
-    work = copy_workflow(str(tmp_path_factory.mktemp("study")))
-    res = run([snakemake_exe(), "--profile", "profiles/default", "--cores", "2", "--config", "scale=smoke"],
-              cwd=work, timeout=1500)
-    assert res.returncode == 0, res.stdout[-4000:] + res.stderr[-4000:]
+    work, returncode, output = smoke_study_result(smoke_study_started, tmp_path_factory)
+    assert returncode == 0, output
     res = run([snakemake_exe(), "--profile", "profiles/default", "--cores", "1", "--config", "scale=smoke",
                "--report", "results/smoke/report.html"], cwd=work, timeout=600)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
@@ -83,6 +82,14 @@ def test_every_output_exists_and_parses(smoke_study):
     assert header(os.path.join(smoke_study, "results", "theory", "paper_table3.csv"))[0] == "case"
     for case in "ABCDEF":
         assert os.path.exists(os.path.join(r, "benchmarks", "simulate_%s_seed1.tsv" % case))
+
+
+def test_packing_is_reproducible_from_its_seed(smoke_study, smoke_packing):
+    # the workflow's packing job and packing.py run straight from config.yaml (tests/conftest.py), both
+    # of seed 1: the same particles (the packing reads only gesc/config.py's PACKING_READS)
+    ours = os.path.join(smoke_study, "results", "smoke", "packing", "seed1.txt")
+    with open(smoke_packing) as a, open(ours) as b:
+        assert a.read() == b.read(), "the same seed gave different particles"
 
 
 def test_dem_benchmark_runs_from_the_built_model(smoke_study):

@@ -72,6 +72,8 @@ def write_info(out, scene, cfg):
         "width_mm": m["width_mm"], "height_mm": m["height_mm"], "cushion_thickness_mm": m["cushion_thickness_mm"],
         "out_of_plane_thickness_mm": m["out_of_plane_thickness_mm"], "plate_width_mm": cfg["plate"]["width_mm"],
         "plate_x_mm": scene.plate_x / MM, "gravity_m_per_s2": g,
+        # the plate's underside: the ground's surface under it (the cushion region's top)
+        "surface_mm": (O.bodies[scene.plate].state.pos[1] - 0.5 * cfg["plate"]["thickness_mm"] * MM) / MM,
         "column_x_mm": [x / MM for x in scene.column_x], "column_radius_mm": case["column_radius_mm"],
         "reference_column_x_mm": [x / MM for x in column.column_centres(cfg)],
         "column_length_mm": case["column_length_mm"], "encasement_radius_mm": p["encasement_radius_mm"],
