@@ -158,10 +158,13 @@ $defs:
       count_under_plate: {type: integer, minimum: 1, maximum: 50, description: "number of columns in the row under the plate"}
       spacing_mm: {type: number, exclusiveMinimum: 0, description: "centre-to-centre spacing of the columns, mm (D/3: three unit cells tile the plate)"}
       build:
-        enum: [encased, material_swap]
-        description: "how a column enters the ground: encased (sand cleared, bonded chain, aggregate grown in)
-          or material_swap (the reference column: the sand discs inside the footprint take the aggregate's
-          contact parameters; no clearing, chain or growth)"
+        enum: [encased, encased_in_place, material_swap]
+        description: "how a column enters the ground: encased (sand cleared, bonded chain, aggregate grown in);
+          encased_in_place (the sand discs inside the footprint take the aggregate's contact parameters, as in
+          material_swap, and the bonded chain is laid in a band one chain disc wide cleared along the footprint's
+          edge and bottom, the sand reaching into the band shrunk towards its far side; no regrowth); or
+          material_swap (the reference column: the footprint's sand discs take the aggregate's contact
+          parameters; no clearing, chain or growth)"
   dem:
     type: object
     additionalProperties: false

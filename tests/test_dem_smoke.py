@@ -364,8 +364,12 @@ def test_a_relative_rest_tolerance_is_a_fraction_of_each_levels_own_settlement(b
     stages = read_csv(os.path.join(out, "stages.csv"))
     assert len(stages) == 4
     for before, r in zip(stages, stages[1:]):        # a level begins where the one before it came to rest
-        own = float(r["settlement_mm"]) - float(before["settlement_mm"])
-        assert float(r["rest_tolerance_mm"]) == pytest.approx(max(floor, fraction * abs(own)), rel=1e-6)
+        w0, w1 = float(before["settlement_mm"]), float(r["settlement_mm"])
+        # the CSV keeps 9 significant digits (each value within 5e-9 of itself): a small step between
+        # two large settlements is known to fraction * 5e-9 * (|w0| + |w1|), no better
+        written = fraction * 5e-9 * (abs(w0) + abs(w1))
+        assert float(r["rest_tolerance_mm"]) == pytest.approx(max(floor, fraction * abs(w1 - w0)), rel=1e-6,
+                                                              abs=written)
     assert max(float(r["rest_tolerance_mm"]) for r in stages) > 10 * floor, "the fraction never set the tolerance"
     assert json.load(open(os.path.join(out, "run.json")))["staged_loading"]["rest_fraction"] == fraction
 

@@ -98,6 +98,48 @@ def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius, density, thickness)
     return gone
 
 
+def chain_bands(xc, r, y_lo, y_hi, rg):
+    """The rectangles (x_lo, x_hi, y_lo, y_hi; m) the chain of :func:`build_chain` occupies: a band one
+    chain disc (2 rg) wide down each side of the footprint |x - xc| <= r and one under its bottom."""
+    return [(xc - r - 2 * rg, xc - r, y_lo - 2 * rg, y_hi), (xc + r, xc + r + 2 * rg, y_lo - 2 * rg, y_hi),
+            (xc - r - 2 * rg, xc + r + 2 * rg, y_lo - 2 * rg, y_lo)]
+
+
+def make_way(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius, density, thickness):
+    """Clear a thin band for the chain, taking as little solid as possible from the ground around it.
+
+    A disc whose centre lies in the band is erased. A disc that reaches into it keeps its far side:
+    its radius becomes (r + d)/2, d the distance from its centre to the band, and its centre moves
+    away from the band by what the radius lost, so that it touches the band's edge and its
+    neighbours on the far side are still touched (shrinking in place, as :func:`clear_sand` does,
+    opens a gap all round). A disc left smaller than ``min_radius`` is erased. Mass and inertia
+    follow the new radius (``density``, ``thickness``; SI); contacts are made anew. Returns the
+    (erased, resized) ids.
+    """
+    gone, moved = [], []
+    for i in list(sand_ids):
+        b = O.bodies[i]
+        if b is None:
+            continue
+        x, y, r = b.state.pos[0], b.state.pos[1], b.shape.radius
+        px, py = min(max(x, x_lo), x_hi), min(max(y, y_lo), y_hi)     # the band's point nearest the centre
+        d = math.hypot(x - px, y - py)
+        if d >= r:
+            continue
+        r_new = 0.5 * (r + d)
+        if d == 0.0 or r_new < min_radius:
+            O.bodies.erase(i)
+            gone.append(i)
+            continue
+        ux, uy = (x - px) / d, (y - py) / d
+        b.state.pos = (x + ux * (r - r_new), y + uy * (r - r_new), b.state.pos[2])
+        b.shape.radius = r_new
+        dem2d.set_disc_mass(b, density, thickness)
+        moved.append(i)
+    dem2d.renew_contacts(moved)
+    return gone, moved
+
+
 def swap_material(xs, r, y_lo, y_hi, sand_ids, mat_id, density, thickness):
     """The reference column: the sand discs whose centres lie in a footprint take the aggregate's material.
 

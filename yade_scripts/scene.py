@@ -92,6 +92,30 @@ def build(cfg, case_name, packing_file, seed):
         apply_mass_scaling(cfg, chains, aggregate)
         dem2d.log("build: material-swap columns, %d sand discs given the aggregate's contact parameters"
                   % len(aggregate))
+    elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_in_place":
+        radius = case["column_radius_mm"] * MM
+        rg = p["encasement_radius_mm"] * MM
+        y_lo, y_hi = col.column_extent(cfg, case)
+        xs = col.column_centres(cfg)
+        erased = resized = 0
+        for k, xc in enumerate(xs):
+            for band in col.chain_bands(xc, radius, y_lo, y_hi, rg):
+                gone, moved = col.make_way(*band, sand, 0.5 * p["sand_radius_min_mm"] * MM,
+                                           mats["sand"]["density_kg_m3"], t)
+                erased, resized = erased + len(gone), resized + len(moved)
+                sand = [i for i in sand if O.bodies[i] is not None]
+            loop = col.build_chain(xc, radius, y_lo, y_hi, rg, mat["encasement"], mats["encasement"]["density_kg_m3"],
+                                   t)
+            chains += [(k, side, ids) for side, ids in loop]
+        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, swap_material(cfg),
+                                      mats["aggregate"]["density_kg_m3"], t)
+        sand = [i for i in sand if i not in set(aggregate)]
+        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
+        pairs = col.bond_chain(loops, cfg)
+        apply_mass_scaling(cfg, chains, aggregate)
+        dem2d.log("build: encased in place, %d sand discs given the aggregate's contact parameters; for the chains"
+                  " %d sand discs erased, %d made smaller" % (len(aggregate), erased, resized))
+        _stage("chain bonded", t_start)
     elif case["column_radius_mm"] is not None:
         radius = case["column_radius_mm"] * MM
         rg = p["encasement_radius_mm"] * MM
@@ -114,7 +138,7 @@ def build(cfg, case_name, packing_file, seed):
     sand = [i for i in sand if O.bodies[i] is not None]
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
-    if aggregate and chains:
+    if aggregate and chains and cfg["columns"]["build"] == "encased":
         _stage("settled, no friction", t_start)
         set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), mat["aggregate"])
         settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
