@@ -93,7 +93,7 @@ calibration:                 # §2.2: the material calibration by biaxial tests 
 columns:                     # arrangement of the encased stone columns under the plate (Fig 1)
   count_under_plate: 3       # a row of three columns under the plate: each unit cell is D/3 wide
   spacing_mm: 96.67          # centre-to-centre spacing (D/3, cells tile the plate)
-  build: encased             # encased | material_swap (the reference column)
+  build: encased_grains      # encased_grains | encased | encased_in_place | material_swap (docs/methods.md)
 
 dem:                         # numerical settings of the YADE model (reasons: docs/methods.md)
   local_damping: 0.7         # Cundall non-viscous damping in NewtonIntegrator

@@ -158,11 +158,14 @@ $defs:
       count_under_plate: {type: integer, minimum: 1, maximum: 50, description: "number of columns in the row under the plate"}
       spacing_mm: {type: number, exclusiveMinimum: 0, description: "centre-to-centre spacing of the columns, mm (D/3: three unit cells tile the plate)"}
       build:
-        enum: [encased, encased_in_place, material_swap]
+        enum: [encased, encased_in_place, encased_grains, material_swap]
         description: "how a column enters the ground: encased (sand cleared, bonded chain, aggregate grown in);
           encased_in_place (the sand discs inside the footprint take the aggregate's contact parameters, as in
           material_swap, and the bonded chain is laid in a band one chain disc wide cleared along the footprint's
-          edge and bottom, the sand reaching into the band shrunk towards its far side; no regrowth); or
+          edge and bottom, the sand reaching into the band shrunk towards its far side; no regrowth); encased_grains
+          (no disc moved: a U path of touching ground discs along the footprint's sides and bottom becomes the
+          bonded encasement, with the printed sheet's axial and bending stiffness per unit length, and the
+          footprint's other discs take the aggregate's contact parameters); or
           material_swap (the reference column: the footprint's sand discs take the aggregate's contact
           parameters; no clearing, chain or growth)"
   dem:

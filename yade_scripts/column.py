@@ -140,6 +140,127 @@ def make_way(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius, density, thickness):
     return gone, moved
 
 
+def _u_segments(xc, r, y_lo, y_hi):
+    """The footprint's sides and bottom as segments ((x0, y0), (x1, y1)), in chain order (m)."""
+    return [("left", (xc - r, y_hi), (xc - r, y_lo)), ("bottom", (xc - r, y_lo), (xc + r, y_lo)),
+            ("right", (xc + r, y_lo), (xc + r, y_hi))]
+
+
+def _segment_distance(x, y, a, b):
+    ax, ay = a
+    bx, by = b
+    L2 = (bx - ax) ** 2 + (by - ay) ** 2
+    u = 0.0 if L2 == 0 else max(0.0, min(1.0, ((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / L2))
+    return math.hypot(x - ax - u * (bx - ax), y - ay - u * (by - ay))
+
+
+def _shortest_path(nodes, start, end, touching, cost):
+    """Dijkstra over the touching discs: the id path from start to end, or None."""
+    import heapq
+    best, back, heap = {start: 0.0}, {}, [(0.0, start)]
+    while heap:
+        c, i = heapq.heappop(heap)
+        if i == end:
+            path = [end]
+            while path[-1] != start:
+                path.append(back[path[-1]])
+            return path[::-1]
+        if c > best[i]:
+            continue
+        for j in touching[i]:
+            if j in nodes:
+                cj = c + cost(i, j)
+                if cj < best.get(j, float("inf")):
+                    best[j], back[j] = cj, i
+                    heapq.heappush(heap, (cj, j))
+    return None
+
+
+def grain_chain(xc, r, y_lo, y_hi, disc_ids, band, gap_tolerances=(0.02, 0.05, 0.1, 0.2, 0.35, 0.5)):
+    """An encasement made of the ground's own discs: a U path of touching discs along the footprint.
+
+    The footprint's left side, bottom and right side (:func:`_u_segments`) are followed in turn,
+    each by the cheapest path through discs in contact or nearly (gap at most a tolerance times the
+    smaller radius, the smallest tolerance that connects; a bond holds its pair at the distance it
+    is made at) not yet in the chain, whose centres lie within ``band`` (m) of that
+    segment; a step costs its length times (1 + 4 d / band), d the mean distance of its two
+    centres from the segment, so that the path hugs the line. No disc is moved, added or removed:
+    the ground keeps its state. Returns [(side, [ids])] in chain order, each corner disc in the
+    side that reaches it first.
+    """
+    pos = {}
+    for i in disc_ids:
+        b = O.bodies[i]
+        pos[i] = (b.state.pos[0], b.state.pos[1], b.shape.radius)
+    for widen in (1.0, 1.5, 2.0):     # at coarse scales a band of two mean radii may not connect
+        found = _grain_chain(pos, xc, r, y_lo, y_hi, widen * band, gap_tolerances)
+        if found is not None:
+            return found
+    raise RuntimeError("grain_chain: no path of touching discs along the column at x = %.1f mm" % (xc / MM))
+
+
+def _grain_chain(pos, xc, r, y_lo, y_hi, band, gap_tolerances):
+    """:func:`grain_chain` in one band: (chains, gap tolerance) or None."""
+    segments = _u_segments(xc, r, y_lo, y_hi)
+    near = [i for i in pos if min(_segment_distance(pos[i][0], pos[i][1], a, b) for _, a, b in segments) <= band]
+    for tol in gap_tolerances:
+        touching = {i: [] for i in near}
+        for n, i in enumerate(near):
+            xi, yi, ri = pos[i]
+            for j in near[n + 1:]:
+                xj, yj, rj = pos[j]
+                if math.hypot(xi - xj, yi - yj) - ri - rj <= tol * min(ri, rj):
+                    touching[i].append(j)
+                    touching[j].append(i)
+        chains, start, ok, used = [], None, True, set()
+        for side, a, b in segments:
+            nodes = {i for i in near if _segment_distance(pos[i][0], pos[i][1], a, b) <= band and i not in used}
+            if not nodes:
+                ok = False
+                break
+            if start is None:
+                start = min(nodes, key=lambda i: math.hypot(pos[i][0] - a[0], pos[i][1] - a[1]))
+            end = min(nodes, key=lambda i: math.hypot(pos[i][0] - b[0], pos[i][1] - b[1]))
+            nodes.add(start)
+            def cost(i, j, a=a, b=b):
+                d = 0.5 * (_segment_distance(pos[i][0], pos[i][1], a, b) + _segment_distance(pos[j][0], pos[j][1], a, b))
+                return math.hypot(pos[i][0] - pos[j][0], pos[i][1] - pos[j][1]) * (1.0 + 4.0 * d / band)
+            path = _shortest_path(nodes, start, end, touching, cost)
+            if path is None:
+                ok = False
+                break
+            chains.append((side, path if not chains else path[1:]))
+            used.update(path)
+            start = end
+        if ok:
+            seen = [i for _, ids in chains for i in ids]
+            if len(seen) == len(set(seen)):
+                return chains, tol
+    return None
+
+
+def set_bond_stiffness(pairs, cfg):
+    """Give every bond of a grain chain the printed sheet's axial and bending stiffness.
+
+    A bond between disc centres a distance L apart is a piece of sheet of length L: k_n = J t / L
+    (J the tensile stiffness, t the out-of-plane thickness), k_s = k_n / (printed kn/ks), and a
+    bending stiffness k_r = EI / L with EI that of the printed chain of discs of radius r_g
+    (alphaKr k_s0 r_g^2 over a bond length 2 r_g), whatever the size of the grains. SI.
+    """
+    enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * MM
+    rg = cfg["packing"]["encasement_radius_mm"] * MM
+    J = enc["tensile_stiffness_kN_per_m"] * KN_PER_M
+    ratio = enc.get("printed_stiffness_ratio") or 1.0
+    kn0 = J * t / (2 * rg)
+    EI = enc["bending_stiffness_factor"] * (kn0 / ratio) * rg ** 2 * 2 * rg
+    for a, b in pairs:
+        L = (O.bodies[a].state.pos - O.bodies[b].state.pos).norm()
+        ph = O.interactions[a, b].phys
+        ph.kn = J * t / L
+        ph.ks = ph.kn / ratio
+        ph.kr = EI / L
+
+
 def swap_material(xs, r, y_lo, y_hi, sand_ids, mat_id, density, thickness):
     """The reference column: the sand discs whose centres lie in a footprint take the aggregate's material.
 

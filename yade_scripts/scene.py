@@ -92,6 +92,30 @@ def build(cfg, case_name, packing_file, seed):
         apply_mass_scaling(cfg, chains, aggregate)
         dem2d.log("build: material-swap columns, %d sand discs given the aggregate's contact parameters"
                   % len(aggregate))
+    elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_grains":
+        radius = case["column_radius_mm"] * MM
+        y_lo, y_hi = col.column_extent(cfg, case)
+        xs = col.column_centres(cfg)
+        band = 2 * dem2d.gradation_mean_radius(cfg, "sand")     # narrower bands leave gaps in the contacts
+        for k, xc in enumerate(xs):
+            loop, tol = col.grain_chain(xc, radius, y_lo, y_hi, sand, band)
+            for _, ids in loop:
+                for i in ids:
+                    O.bodies[i].material = O.materials[mat["encasement"]]
+                    dem2d.set_disc_mass(O.bodies[i], mats["encasement"]["density_kg_m3"], t)
+            chains += [(k, side, ids) for side, ids in loop]
+            dem2d.log("build: column %d's encasement: %d of the ground's discs (gap tolerance %.2f of a radius)"
+                      % (k, sum(len(ids) for _, ids in loop), tol))
+        in_chain = set(encasement_ids(chains))
+        sand = [i for i in sand if i not in in_chain]
+        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, swap_material(cfg),
+                                      mats["aggregate"]["density_kg_m3"], t)
+        sand = [i for i in sand if i not in set(aggregate)]
+        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
+        pairs = col.bond_chain(loops, cfg)
+        col.set_bond_stiffness(pairs, cfg)
+        apply_mass_scaling(cfg, chains, aggregate)
+        _stage("chain bonded", t_start)
     elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_in_place":
         radius = case["column_radius_mm"] * MM
         rg = p["encasement_radius_mm"] * MM
