@@ -1,11 +1,10 @@
 """Where the elastic twin's stresses exceed the ground's strength: the yield zone under the plate.
 
-A check of physics before numerics. The DEM ground under the plate settles 7-20 times the
-elastic twin's answer (analysis/elastic_twin.py), and a clean stiffer column changes it by 4-7 %
-where the twin says 16 % (docs/validation.md, "The columns: build state and single loading").
-If the twin's own stress field, added to the geostatic one, is beyond the Mohr-Coulomb strength
-of the cohesionless ground in a substantial zone, the DEM cannot answer elastically there: the
-ground yields, whatever the numerics.
+A check of physics before numerics: how far can the DEM ground under the plate be expected to
+answer as the elastic twin (analysis/elastic_twin.py) does? Where the twin's own stress field,
+added to the geostatic one, is beyond the Mohr-Coulomb strength of the cohesionless ground, the
+DEM cannot answer elastically: the ground yields there, whatever the numerics. (The findings:
+docs/validation.md, "The columns: build state and single loading".)
 
 The model (SI inside; mm, N, kPa, deg only in the arguments and the output table):
 
