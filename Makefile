@@ -52,10 +52,10 @@ dry-run: venv
 test: venv
 	$(VPY) -m pytest tests
 
-# the tests that run no YADE and no Snakemake job (the others carry pytest's `dem` marker: tests/conftest.py)
+# the tests that start no YADE and no subprocess (markers `dem` and `subprocess`: tests/conftest.py)
 .PHONY: test-fast
 test-fast: venv
-	$(VPY) -m pytest -m "not dem" tests
+	$(VPY) -m pytest -m "not dem and not subprocess" tests
 
 # docs/configuration.md, generated from the schema's descriptions (tests/test_docs.py checks it is current)
 .PHONY: docs

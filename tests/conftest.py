@@ -21,18 +21,26 @@ DEBIAN_PYTHON = "/usr/bin/python3"
 # the fast tests down.
 DEM_MODULES = {"test_dem_smoke.py", "test_workflow.py"}
 DEM_FIXTURES = {"smoke_packing", "smoke_biaxial", "smoke_study"}
+# `subprocess`: no YADE, but a Snakemake dry run or Debian's Python in a subprocess (seconds each):
+# in `make test`, not in `make test-fast` (-m "not dem and not subprocess")
+SUBPROCESS_FIXTURES = {"bad_config_dry_runs"}
+SUBPROCESS_TESTS = {"test_dry_run_of_the_shipped_workflow", "test_theory_runs_on_debian_numpy_too"}
 _DEM_ALLOWED = "GESC_TEST_DEM_ALLOWED"     # "1" in a dem test, "0" in another, unset outside pytest
 
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "dem: runs YADE or Snakemake jobs (minutes); `-m 'not dem'` leaves them out")
+    config.addinivalue_line("markers", "subprocess: a Snakemake dry run or Debian's Python in a subprocess")
 
 
 @pytest.hookimpl(tryfirst=True)      # before -m deselects by mark
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        if item.path.name in DEM_MODULES or DEM_FIXTURES & set(getattr(item, "fixturenames", ())):
+        fixtures = set(getattr(item, "fixturenames", ()))
+        if item.path.name in DEM_MODULES or DEM_FIXTURES & fixtures:
             item.add_marker(pytest.mark.dem)
+        elif SUBPROCESS_FIXTURES & fixtures or item.originalname in SUBPROCESS_TESTS:
+            item.add_marker(pytest.mark.subprocess)
 
 
 @pytest.hookimpl(tryfirst=True)      # before the test's fixtures are set up
