@@ -382,7 +382,8 @@ def load_config(path=None, scale=None, overrides=None, settings=()):
     """Read ``path`` (default: the repository's config.yaml), merge ``overrides``, validate.
 
     ``settings`` (``KEY=VALUE`` strings, :func:`parse_settings`) have the last word: they are
-    merged into the chosen scale's overrides, so a key the scale sets is overridden too. They
+    merged into the chosen scale's overrides, so a key the scale sets is overridden too; a
+    section no scale may override (``materials``, ``cases``) is merged into the file's own. They
     are validated like the file.
 
     Returns the effective config of ``scale`` (default: the config's own ``scale``).
@@ -392,5 +393,11 @@ def load_config(path=None, scale=None, overrides=None, settings=()):
         raw = deep_merge(raw, overrides)
     scales, name = raw.get("scales") or {}, scale or raw.get("scale")
     if settings and name in scales:          # (an unknown scale: validate_config names it)
-        raw = dict(raw, scales=dict(scales, **{name: deep_merge(scales[name] or {}, parse_settings(settings))}))
+        given = parse_settings(settings)
+        in_scale = set(load_schema()["$defs"]["scale_override"]["properties"])
+        top = {k: v for k, v in given.items() if k not in in_scale}
+        if top:
+            raw = deep_merge(raw, top)
+        given = {k: v for k, v in given.items() if k in in_scale}
+        raw = dict(raw, scales=dict(scales, **{name: deep_merge(scales[name] or {}, given)}))
     return validate_config(raw, scale)

@@ -158,3 +158,12 @@ def test_dry_run_of_the_shipped_workflow(tmp_path):
     work = copy_workflow(str(tmp_path))
     res = run([snakemake_exe(), "-n", "--cores", "1"], cwd=work, timeout=120)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+
+
+def test_a_setting_reaches_a_section_no_scale_may_override():
+    # materials is not a scale's to override: --set merges it into the file's own section
+    cfg = load_config(None, "quick", settings=["materials.encasement.tensile_stiffness_kN_per_m=300"])
+    assert cfg["materials"]["encasement"]["tensile_stiffness_kN_per_m"] == 300
+    assert load_config(None, "quick")["materials"]["encasement"]["tensile_stiffness_kN_per_m"] == 30.0
+    with pytest.raises(ConfigError, match="tensile_stiffness_kN_per_m"):
+        load_config(None, "quick", settings=["materials.encasement.tensile_stiffness_kN_per_m=-1"])
