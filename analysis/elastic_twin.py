@@ -289,15 +289,27 @@ def _elasticity(u, v, w):
     return w.lam * trace(eps_u) * trace(eps_v) + 2.0 * w.mu * ddot(eps_u, eps_v)
 
 
+# the in-plane stresses (Pa, tension positive) of the displacement field w.u, with element-wise
+# Lamé constants w.lam, w.mu (plane strain); element means by .elemental (analysis/yield_zone.py too)
 @Functional
-def _vertical_stress(w):
-    # sigma_yy (Pa, tension positive) of the displacement field w.u
+def stress_xx(w):
+    eps = sym_grad(w.u)
+    return w.lam * trace(eps) + 2.0 * w.mu * eps[0, 0]
+
+
+@Functional
+def stress_yy(w):
     eps = sym_grad(w.u)
     return w.lam * trace(eps) + 2.0 * w.mu * eps[1, 1]
 
 
 @Functional
-def _area(w):
+def stress_xy(w):
+    return 2.0 * w.mu * sym_grad(w.u)[0, 1]
+
+
+@Functional
+def element_area(w):
     return 1.0 + 0.0 * w.x[0]
 
 
@@ -378,8 +390,8 @@ def solve_unit_settlement(model, element_size):
     sigma_c = sigma_s = float("nan")
     if model.footprint_centres:
         ub = basis.interpolate(u)
-        syy = _vertical_stress.elemental(basis, u=ub, lam=lam, mu=mu)
-        area = _area.elemental(basis)
+        syy = stress_yy.elemental(basis, u=ub, lam=lam, mu=mu)
+        area = element_area.elemental(basis)
         xe, ye = element_centroids(mesh)
         band = (ye < model.column_head) & (ye > model.column_head - model.stress_band)
         under_plate = np.abs(xe - model.plate_centre) < half

@@ -48,8 +48,6 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from skfem import Functional
-from skfem.helpers import sym_grad, trace
 
 from analysis import elastic_twin as et
 from gesc.config import load_config
@@ -162,21 +160,6 @@ def mohr_coulomb_excess(sigma_1, sigma_3, friction_angle_deg):
 
 
 # ----------------------------------------------------------------------------- the twin's stresses
-@Functional
-def _stress_xx(w):
-    eps = sym_grad(w.u)
-    return w.lam * trace(eps) + 2.0 * w.mu * eps[0, 0]
-
-
-@Functional
-def _stress_yy(w):
-    eps = sym_grad(w.u)
-    return w.lam * trace(eps) + 2.0 * w.mu * eps[1, 1]
-
-
-@Functional
-def _stress_xy(w):
-    return 2.0 * w.mu * sym_grad(w.u)[0, 1]
 
 
 @dataclass(frozen=True)
@@ -215,10 +198,10 @@ def stress_field(model, element_size, case=""):
     field = et.solve_unit_field(model, element_size)
     basis = field.basis
     ub = basis.interpolate(field.u)
-    area = et._area.elemental(basis)
+    area = et.element_area.elemental(basis)
     per_newton = et.plate_settlement(1.0, model.thickness, field.force_per_unit_settlement)
     mean = [f.elemental(basis, u=ub, lam=field.lam, mu=field.mu) / area * per_newton
-            for f in (_stress_xx, _stress_yy, _stress_xy)]
+            for f in (et.stress_xx, et.stress_yy, et.stress_xy)]
     x, y = et.element_centroids(field.mesh)
     return StressField(case, x, model.height - y, area, field.column, mean[0], mean[1], mean[2],
                        model.plate_centre, model.plate_width, per_newton, time.perf_counter() - t0)

@@ -61,6 +61,20 @@ def encasement_material(cfg):
     return O.materials.append(mat), kn
 
 
+def _discs_reaching(x_lo, x_hi, y_lo, y_hi, disc_ids):
+    """(id, body, nearest point of the rectangle to the centre, distance) of every live disc that
+    reaches into the rectangle (m); distance 0 for a centre inside."""
+    for i in list(disc_ids):
+        b = O.bodies[i]
+        if b is None:
+            continue
+        x, y = b.state.pos[0], b.state.pos[1]
+        px, py = min(max(x, x_lo), x_hi), min(max(y, y_lo), y_hi)
+        d = math.hypot(x - px, y - py)
+        if d < b.shape.radius:
+            yield i, b, (px, py), d
+
+
 def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius, density, thickness):
     """Make room for a column: the sand inside the rectangle goes, the sand across its edge shrinks.
 
@@ -72,21 +86,8 @@ def clear_sand(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius, density, thickness)
     made anew at that radius. Returns the erased ids.
     """
     gone, shrunk = [], []
-    for i in list(sand_ids):
-        b = O.bodies[i]
-        if b is None:
-            continue
-        x, y, r = b.state.pos[0], b.state.pos[1], b.shape.radius
-        if not (x + r > x_lo and x - r < x_hi and y + r > y_lo and y - r < y_hi):
-            continue
-        inside = x_lo <= x <= x_hi and y_lo <= y <= y_hi
-        # distance from the centre to the rectangle
-        dx = max(x_lo - x, 0.0, x - x_hi)
-        dy = max(y_lo - y, 0.0, y - y_hi)
-        dist = math.hypot(dx, dy)
-        if not inside and dist >= r:
-            continue                  # only its bounding box reached the rectangle
-        if inside or dist < min_radius:
+    for i, b, _, dist in _discs_reaching(x_lo, x_hi, y_lo, y_hi, sand_ids):
+        if dist == 0.0 or dist < min_radius:          # a centre inside, or too little left outside
             O.bodies.erase(i)
             gone.append(i)
         else:
@@ -117,15 +118,8 @@ def make_way(x_lo, x_hi, y_lo, y_hi, sand_ids, min_radius, density, thickness):
     (erased, resized) ids.
     """
     gone, moved = [], []
-    for i in list(sand_ids):
-        b = O.bodies[i]
-        if b is None:
-            continue
+    for i, b, (px, py), d in _discs_reaching(x_lo, x_hi, y_lo, y_hi, sand_ids):
         x, y, r = b.state.pos[0], b.state.pos[1], b.shape.radius
-        px, py = min(max(x, x_lo), x_hi), min(max(y, y_lo), y_hi)     # the band's point nearest the centre
-        d = math.hypot(x - px, y - py)
-        if d >= r:
-            continue
         r_new = 0.5 * (r + d)
         if d == 0.0 or r_new < min_radius:
             O.bodies.erase(i)
