@@ -502,3 +502,42 @@ def test_a_frictionless_first_deposit_is_better_connected(smoke_packing, tmp_pat
     frictional, frictionless = json.load(open(smoke_packing + ".json")), json.load(open(out + ".json"))
     assert frictionless["mean_coordination"] > frictional["mean_coordination"] + 0.2, (frictional, frictionless)
     assert frictionless["area_fraction"] >= frictional["area_fraction"] - 0.005
+
+
+@pytest.mark.parametrize("build", ["encased_in_place"])
+def test_a_build_that_resizes_sand_gives_every_disc_its_own_mass(build, smoke_packing, nominal_config, tmp_path):
+    """The builds that clear room for the chain shrink (and, in place, move) the sand discs at the
+    column's edge: each must weigh its own new area (it kept its old mass once, up to 16 times).
+    `encased_in_place` here (its search for the discs is clear_sand's too); `encased` passes it as
+    well (`-k resizes` with "encased" added), left out of the suite for its time."""
+    settings = ["--set", "columns.build=" + build, "--set", "dem.settle_steps=200",
+                "--set", "dem.zero_load_drift_max_windows=1"]
+    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               *settings, "--out", str(tmp_path / "b"))
+    assert res.returncode == 0, res.stderr[-3000:]
+    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D", *settings,
+               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr[-3000:]
+    from analysis import ground_state
+    discs, _, info = ground_state.read_state(str(tmp_path))
+    assert info["column_build"] == build and set(discs["material"]) == {"sand", "aggregate", "encasement"}
+    packed = sorted(float(p.split()[3]) * 1000 for p in open(smoke_packing)
+                    if p.strip() and not p.startswith("#") and len(p.split()) >= 4)
+    sand = sorted(discs[discs["material"] != "encasement"]["r_mm"])
+    assert sand[0] < packed[0] - 1e-3, "no sand disc was made smaller: the resize is not exercised"
+    weight, inertia = ground_state.disc_mass_errors(discs, info)
+    assert weight < 1e-5 and inertia < 1e-5, "mass off its area by %.3g (weight), %.3g (inertia)" % (weight, inertia)
+
+
+def test_the_grain_encasement_moves_and_resizes_no_disc(built_D, smoke_packing, nominal_config, tmp_path):
+    """encased_grains (the default) makes its chain of the packing's own discs: every radius kept."""
+    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D",
+               "--from-built", built_D, "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr[-3000:]
+    from analysis import ground_state
+    discs, _, info = ground_state.read_state(str(tmp_path))
+    assert info["column_build"] == "encased_grains"
+    packed = sorted(float(p.split()[3]) * 1000 for p in open(smoke_packing)
+                    if p.strip() and not p.startswith("#") and len(p.split()) >= 4)
+    assert len(discs) == len(packed)
+    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed)) < 1e-5
