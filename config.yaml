@@ -93,7 +93,7 @@ calibration:                 # §2.2: the material calibration by biaxial tests 
 columns:                     # arrangement of the encased stone columns under the plate (Fig 1)
   count_under_plate: 3       # a row of three columns under the plate: each unit cell is D/3 wide
   spacing_mm: 96.67          # centre-to-centre spacing (D/3, cells tile the plate)
-  build: encased_grains      # encased_grains | encased | encased_in_place | material_swap (docs/methods.md)
+  build: encased_membrane    # encased_membrane | encased_grains | encased | encased_in_place | material_swap (docs/methods.md)
 
 dem:                         # numerical settings of the YADE model (reasons: docs/methods.md)
   local_damping: 0.7         # Cundall non-viscous damping in NewtonIntegrator
@@ -101,8 +101,10 @@ dem:                         # numerical settings of the YADE model (reasons: do
   encasement_mass_scale: 10.0  # chain discs' inertia x this (weight kept), so that they do not set dt
   aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
-  # calibration: the runs take the search's count (steps_per_cycle.json); config: steps_per_cycle above
+  # calibration: the runs take the search's count (steps_per_cycle.json); config: steps_per_cycle above;
+  # model_time: each case's count is cycle_model_time_s over its own time step
   steps_per_cycle_source: calibration
+  cycle_model_time_s: 0.54   # model time per cycle where steps_per_cycle_source is model_time (one rate for every case)
   steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000, 8000]  # searched in order, to the first converged pair
   # continuous: each half-sine in steps_per_cycle steps; staged: force levels, each held to rest
   loading_protocol: continuous
@@ -157,14 +159,14 @@ scales:                      # each overrides only what it must
           checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2,
           step_calibration: {cycles: 3, accumulation_from_cycle: 1}}  # pipeline check only
-  quick:                     # default: 4,000 discs, 10 cycles at 64,000 steps (4-8 h on 2 cores: docs/performance.md)
+  quick:                     # default: 4,000 discs, 10 cycles of 0.54 s model time each (docs/performance.md)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
     load: {cycles: 10}
     calibration: {sample_particles: 1000, max_iterations: 6}
-    # the count the quick study's results use (the search's candidates below, run one by one on
-    # 2026-12-16/17: docs/validation.md); steps_per_cycle_source: calibration runs the search instead
-    dem: {steps_per_cycle: 64000, steps_per_cycle_source: config, checkpoint_every_cycles: 5, settle_steps: 2000,
+    # one loading rate for every case: each case's count is 0.54 s over its own time step (the
+    # rate table of docs/validation.md); steps_per_cycle_source: calibration runs the search instead
+    dem: {steps_per_cycle: 64000, steps_per_cycle_source: model_time, checkpoint_every_cycles: 5, settle_steps: 2000,
           steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000, 64000, 128000]}
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
     packing: *smoke_packing  # make validate-extrapolation: each case's own steps-per-cycle search

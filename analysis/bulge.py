@@ -65,3 +65,55 @@ def fitted_equivalent_radius(profile, radius_mm, friction_angle_deg, length_mm):
     depth, widen = depth[order], widen[order]
     re = equivalent_radius(radius_mm * MM, depth * MM, widen * MM, l0 * MM) / MM
     return l0, re
+
+
+def encasement_from_states(before, after):
+    """Rows like encasement.csv (cycle 0: ``before``, cycle 1: ``after``) from two state dumps
+    (analysis.ground_state.read_state tuples) of one build: the membrane's discs (those its springs
+    link) or the chain's (material ``encasement``). Side: ``bottom`` for a disc below the column's
+    base plus a mean sand radius, else ``left`` or ``right`` of its column's centre."""
+    discs, contacts, info = before
+    springs = contacts[contacts["kind"] == "spring"]
+    ids = set(springs["id1"]) | set(springs["id2"]) if len(springs) else \
+        set(discs.loc[discs["material"] == "encasement", "id"])
+    if not ids:
+        raise ValueError("the dump has no encasement: a control case has no bulge")
+    top = info["height_mm"] - info["cushion_thickness_mm"]
+    base = top - info["column_length_mm"] + 0.5 * sum(info["sand_radius_mm"])
+    xs = np.asarray(info["column_x_mm"])
+    rows = []
+    for cycle, (d, _, _) in enumerate((before, after)):
+        d = d[d["id"].isin(ids)].set_index("id")
+        start = discs[discs["id"].isin(ids)].set_index("id").loc[d.index]
+        column = np.abs(start["x_mm"].to_numpy()[:, None] - xs[None, :]).argmin(axis=1)
+        side = np.where(start["y_mm"] < base, "bottom", np.where(start["x_mm"] < xs[column], "left", "right"))
+        rows.append(pd.DataFrame({"cycle": cycle, "id": d.index, "column": column, "side": side,
+                                  "x_mm": d["x_mm"].to_numpy(), "y_mm": d["y_mm"].to_numpy()}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def main(argv=None):
+    import argparse
+    from analysis.ground_state import read_state
+    ap = argparse.ArgumentParser(prog="python -m analysis.bulge", description="The encasement's bulge between two state "
+                                 "dumps of one build (the built scene and, e.g., single_loading.py's at_peak/)")
+    ap.add_argument("before", help="state dump of the built scene (yade_scripts/build_state.py)")
+    ap.add_argument("after", help="a later state dump of the same build")
+    ap.add_argument("--bin-mm", type=float, default=10.0, help="depth bin, mm (default 10)")
+    ap.add_argument("--config", default="config.yaml", help="the config whose phi_a sets Brauns' l0 (default config.yaml)")
+    a = ap.parse_args(argv)
+    before, after = read_state(a.before), read_state(a.after)
+    info = before[2]
+    profile = bulge_profile(encasement_from_states(before, after), info["height_mm"] - info["cushion_thickness_mm"],
+                            a.bin_mm)
+    widening, depth = maximum_bulge(profile)
+    from gesc.config import load_config
+    phi = load_config(a.config, info["scale"])["materials"]["aggregate"]["friction_angle_deg"]
+    l0, re = fitted_equivalent_radius(profile, info["column_radius_mm"], phi, info["column_length_mm"])
+    print(profile.to_markdown(index=False, floatfmt=".4f"))
+    print("largest widening %.4f mm at %.0f mm below the head; r_e - r = %.4f mm over l0 = %.0f mm (phi_a %.0f deg)"
+          % (widening, depth, re - info["column_radius_mm"], l0, phi))
+
+
+if __name__ == "__main__":
+    main()

@@ -129,6 +129,8 @@ def force_contacts(discs, contacts):
     """Contacts per disc that carry force, with rattlers removed until none is left
     (gesc.packing_state.mechanical_contacts). Returns (contacts per disc, rattler mask), both
     indexed like ``discs``; a disc's contacts with walls and the plate count."""
+    if "kind" in contacts:
+        contacts = contacts[contacts["kind"] != "spring"]      # a membrane spring is no contact
     carrying = contacts[np.hypot(contacts["fx_N"], contacts["fy_N"]) > FORCE_FLOOR_N]
     index = {int(i): k for k, i in enumerate(discs["id"])}
     a = [index.get(int(i), -1) for i in carrying["id1"]]
@@ -137,9 +139,10 @@ def force_contacts(discs, contacts):
 
 
 def love_weber_stress(contacts, rects, area_mm2, thickness_mm):
-    """(sigma_xx, sigma_yy) in kPa, compression positive: sum f l over the disc-disc contacts whose
-    contact point lies in the rectangles, over the region's area times the thickness."""
-    c = contacts[contacts["kind"] == "disc"]
+    """(sigma_xx, sigma_yy) in kPa, compression positive: sum f l over the disc-disc contacts (and
+    membrane springs) whose contact point lies in the rectangles, over the region's area times the
+    thickness."""
+    c = contacts[contacts["kind"].isin(("disc", "spring"))]
     inside = in_rectangles(c["cx_mm"], c["cy_mm"], rects)
     c = c[inside]
     volume = area_mm2 * thickness_mm * 1e-9                       # m3

@@ -149,7 +149,7 @@ def packing_inputs(eff):
 # of their fingerprints (rules/common.smk), and changing one reruns the loading runs only.
 LOADING_RUN_KEYS = {
     "load": ("cycles",),
-    "dem": ("steps_per_cycle", "steps_per_cycle_source", "stress_band_mm", "fine_record_cycles", "vtk",
+    "dem": ("steps_per_cycle", "steps_per_cycle_source", "cycle_model_time_s", "stress_band_mm", "fine_record_cycles", "vtk",
             "checkpoint_every_cycles", "loading_protocol", "staged_loading"),
 }
 # What only the step calibration reads (its candidates and criterion): the packing and the builds

@@ -23,7 +23,7 @@ properties:
   materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}], description: "macro targets and contact micro-parameters of sand, aggregate and encasement (paper §2.2)"}
   calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}], description: "the biaxial material calibration that sets the sand's and the aggregate's micro-parameters (paper §2.2)"}
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm, build]}], description: "arrangement of the encased columns under the plate (Fig 1)"}
-  dem: {description: "numerical settings of the YADE model: damping, time step, steps per cycle, loading protocol, settling, recorders", allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
+  dem: {description: "numerical settings of the YADE model: damping, time step, steps per cycle, loading protocol, settling, recorders", allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, cycle_model_time_s, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
        {properties: {step_calibration: {required: [cycles, accumulation_from_cycle]},
                      staged_loading: {required: [levels_per_half_cycle, ramp_steps, window_steps, rest_settlement_mm, rest_fraction, max_unbalanced_force, max_steps_per_level]}}}]}
   theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}], description: "constants and choices of the analytical settlement model (paper §3-4)"}
@@ -158,14 +158,16 @@ $defs:
       count_under_plate: {type: integer, minimum: 1, maximum: 50, description: "number of columns in the row under the plate"}
       spacing_mm: {type: number, exclusiveMinimum: 0, description: "centre-to-centre spacing of the columns, mm (D/3: three unit cells tile the plate)"}
       build:
-        enum: [encased, encased_in_place, encased_grains, material_swap]
+        enum: [encased, encased_in_place, encased_grains, encased_membrane, material_swap]
         description: "how a column enters the ground: encased (sand cleared, bonded chain, aggregate grown in);
           encased_in_place (the sand discs inside the footprint take the aggregate's contact parameters, as in
           material_swap, and the bonded chain is laid in a band one chain disc wide cleared along the footprint's
           edge and bottom, the sand reaching into the band shrunk towards its far side; no regrowth); encased_grains
           (no disc moved: a U path of touching ground discs along the footprint's sides and bottom becomes the
           bonded encasement, with the printed sheet's axial and bending stiffness per unit length, and the
-          footprint's other discs take the aggregate's contact parameters); or
+          footprint's other discs take the aggregate's contact parameters); encased_membrane (the material swap's
+          column, and a membrane of axial springs, the sheet's J, through a U path of the ground's discs along the
+          footprint's sides and bottom, in parallel with their contacts: every disc keeps its material); or
           material_swap (the reference column: the footprint's sand discs take the aggregate's contact
           parameters; no clearing, chain or growth)"
   dem:
@@ -177,7 +179,8 @@ $defs:
       encasement_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the chain discs' mass and inertia, so that they do not set dt (their weight is kept)"}
       aggregate_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the aggregate discs' mass and inertia, likewise"}
       steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000, description: "steps per continuous load cycle where no step calibration gives them (steps_per_cycle_source: config, or a run by hand)"}
-      steps_per_cycle_source: {enum: [calibration, config], description: "calibration: the runs take the step calibration's count (steps_per_cycle.json); config: dem.steps_per_cycle, no step calibration"}
+      steps_per_cycle_source: {enum: [calibration, config, model_time], description: "calibration: the runs take the step calibration's count (steps_per_cycle.json); config: dem.steps_per_cycle, no step calibration; model_time: every case is loaded at dem.cycle_model_time_s of model time per cycle, its count that time over its own time step"}
+      cycle_model_time_s: {type: number, exclusiveMinimum: 0, maximum: 100, description: "model time of one load cycle, s, where steps_per_cycle_source is model_time: the count of a case is this over its frozen time step (rounded to an even number), so that every case is loaded at one rate"}
       steps_per_cycle_candidates:
         description: "counts the step calibration tries, in order, up to the first that passes against twice as many"
         type: array

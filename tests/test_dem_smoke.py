@@ -529,10 +529,48 @@ def test_a_build_that_resizes_sand_gives_every_disc_its_own_mass(build, smoke_pa
     assert weight < 1e-5 and inertia < 1e-5, "mass off its area by %.3g (weight), %.3g (inertia)" % (weight, inertia)
 
 
-def test_the_grain_encasement_moves_and_resizes_no_disc(built_D, smoke_packing, nominal_config, tmp_path):
-    """encased_grains (the default) makes its chain of the packing's own discs: every radius kept."""
+def test_the_membrane_moves_resizes_and_re_materials_no_disc(built_D, smoke_packing, nominal_config, tmp_path):
+    """encased_membrane (the default) is the material swap's column plus springs: every disc keeps its
+    radius and its own material; the springs link every second disc of each column's path, with
+    the sheet's J split over two strings, and are not counted as contacts."""
     res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D",
                "--from-built", built_D, "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr[-3000:]
+    from analysis import ground_state
+    discs, contacts, info = ground_state.read_state(str(tmp_path))
+    assert info["column_build"] == "encased_membrane"
+    assert set(discs["material"]) == {"sand", "aggregate"}
+    packed = sorted(float(p.split()[3]) * 1000 for p in open(smoke_packing)
+                    if p.strip() and not p.startswith("#") and len(p.split()) >= 4)
+    assert len(discs) == len(packed)
+    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed)) < 1e-5
+    weight, inertia = ground_state.disc_mass_errors(discs, info)
+    assert weight < 1e-5 and inertia < 1e-5
+    springs = contacts[contacts["kind"] == "spring"]
+    # each column's path of n discs carries n - 2 springs (j to j + 2), each disc in one path
+    linked = set(springs["id1"]) | set(springs["id2"])
+    assert len(springs) > 0 and len(springs) == len(linked) - 2 * len(info["column_x_mm"])
+    # a spring spans two discs that need not touch: as long as two grains at least
+    radius = discs.set_index("id")["r_mm"]
+    span = (springs["lx_mm"] ** 2 + springs["ly_mm"] ** 2) ** 0.5
+    reach = radius.loc[springs["id1"]].to_numpy() + radius.loc[springs["id2"]].to_numpy()
+    assert (span > 0.9 * reach).mean() > 0.9
+    # the springs are no contacts: the coordination is the one of the same dump without them
+    with_springs = ground_state.region_table(discs, contacts.assign(kind="disc"), info)
+    without = ground_state.region_table(discs, contacts, info)
+    assert (with_springs.set_index("region")["coordination"]["column"]
+            > without.set_index("region")["coordination"]["column"])
+
+
+def test_the_grain_encasement_moves_and_resizes_no_disc(smoke_packing, nominal_config, tmp_path):
+    """encased_grains makes its chain of the packing's own discs: every radius kept."""
+    settings = ["--set", "columns.build=encased_grains", "--set", "dem.settle_steps=200",
+                "--set", "dem.zero_load_drift_max_windows=1"]
+    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               *settings, "--out", str(tmp_path / "b"))
+    assert res.returncode == 0, res.stderr[-3000:]
+    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D", *settings,
+               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--out", str(tmp_path))
     assert res.returncode == 0, res.stderr[-3000:]
     from analysis import ground_state
     discs, _, info = ground_state.read_state(str(tmp_path))

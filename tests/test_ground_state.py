@@ -79,6 +79,20 @@ def test_rattlers_are_removed_until_none_is_left():
     assert count[3] == 3
 
 
+def test_a_membrane_spring_is_no_contact():
+    # the chain above with springs 0-2 and 1-3 (encased_membrane links every second disc of its path):
+    # they carry force but hold no disc in place, so 0, 1 and 2 are still rattlers
+    discs = pd.DataFrame({"id": [0, 1, 2, 3]})
+    contacts = pd.DataFrame({"id1": [0, 1, 2, 3, 3, 3, 0, 1], "id2": [1, 2, 3, 100, 101, 102, 2, 3],
+                             "kind": ["disc"] * 3 + ["wall"] * 3 + ["spring"] * 2,
+                             "fx_N": [1.0] * 8, "fy_N": [0.0] * 8})
+    count, rattler = gs.force_contacts(discs, contacts)
+    assert list(rattler) == [True, True, True, False]
+    assert count[3] == 3
+    count, rattler = gs.force_contacts(discs, contacts.assign(kind="disc"))
+    assert not rattler.any()
+
+
 def test_a_disc_whose_mass_is_not_its_own_area_is_seen(tmp_path):
     discs, contacts, info = lattice_state(tmp_path, nx=10, ny=10)
     assert gs.disc_mass_errors(discs, info) == pytest.approx((0.0, 0.0), abs=1e-12)

@@ -21,6 +21,7 @@ import math
 
 from yade import *  # noqa: F401,F403
 from yade import pack, utils
+from yade.minieigenHP import Vector3
 
 import dem2d
 from gesc.units import KN_PER_M, MM
@@ -253,6 +254,53 @@ def set_bond_stiffness(pairs, cfg):
         ph.kn = J * t / L
         ph.ks = ph.kn / ratio
         ph.kr = EI / L
+
+
+def membrane_springs(loops, cfg):
+    """The encasement as a membrane through the ground's discs: axial springs in parallel with their contacts.
+
+    A geotextile sheet (1.5 mm thick in the paper) lies between the column's edge grains and the
+    sand; the grains on either side still touch and keep their contacts. A bond of YADE's cohesive
+    law between two neighbours of the path would replace their contact, so the sheet is two
+    interleaved strings of springs along each path (``loops``: id lists in chain order), each
+    linking every second disc (j to j + 2). A spring of length L (centre to centre, m) has
+    k_n = (J / 2) t / L, so that the two strings together stretch like the sheet (J t / L per piece of
+    length L), no shear and no bending stiffness (a sheet has next to none), and breaks at half the
+    sheet's T_ult t. A spring resists compression as stiffly as tension (YADE's law is linear;
+    a real sheet buckles): its share of the column's force shows whether that matters. Returns
+    (spring pairs, how many of them were already a contact of touching discs). SI.
+    """
+    enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * MM
+    J = enc["tensile_stiffness_kN_per_m"] * KN_PER_M
+    normal, _ = bond_strengths(cfg)
+    pairs, touching = [], 0
+    O.run(1, True)       # the contacts of the ground exist, so that a spring across one is counted
+    for ids in loops:
+        for a, b in zip(ids[:-2], ids[2:]):
+            if O.interactions.has(a, b) and O.interactions[a, b].isReal:
+                touching += 1
+            else:
+                if O.interactions.has(a, b):
+                    O.interactions.erase(a, b)
+                utils.createInteraction(a, b)
+            inter = O.interactions[a, b]
+            ph = inter.phys
+            # set the bond by hand: the Ip2's initCohesion gives a non-cohesive material a zero
+            # adhesion, and the law breaks such a bond at once
+            ph.cohesionBroken = False
+            ph.initCohesion = False
+            ph.fragile = True
+            ph.unp = inter.geom.penetrationDepth
+            ph.kn = 0.5 * J * t / (O.bodies[a].state.pos - O.bodies[b].state.pos).norm()
+            ph.ks = 0.0
+            ph.kr = 0.0
+            ph.maxRollPl = -1.0
+            ph.normalForce = Vector3(0, 0, 0)
+            ph.shearForce = Vector3(0, 0, 0)
+            ph.normalAdhesion = 0.5 * normal
+            ph.shearAdhesion = 1e30
+            pairs.append((a, b))
+    return pairs, touching
 
 
 def swap_material(xs, r, y_lo, y_hi, sand_ids, mat_id, density, thickness):

@@ -15,7 +15,7 @@ from gesc.units import MM
 from checkpoints import write_json
 from loading import applied_force, install_plate_force, peak_record, settlement_mm, sine_table, stress_geometry
 from run_record import RUN_FORMAT_VERSION
-from scene import encasement_ids
+from scene import encasement_bodies
 
 
 CREEP_RECORD_EVERY = 500     # steps between the rows of creep.csv
@@ -153,7 +153,7 @@ def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
 
 def disc_materials(scene):
     """{id: 'sand' | 'aggregate' | 'encasement'} of every disc of the scene (not the plate, not the walls)."""
-    groups = (("sand", scene.sand), ("aggregate", scene.aggregate), ("encasement", encasement_ids(scene.chains)))
+    groups = (("sand", scene.sand), ("aggregate", scene.aggregate), ("encasement", encasement_bodies(scene)))
     return {i: name for name, ids in groups for i in ids}
 
 
@@ -165,7 +165,7 @@ def disc_positions(scene):
 def creep_geometry(cfg, scene):
     """Where the creep test's displacement field is read, mm: the surface, the plate, the column
     footprints (the stress records' own, :func:`stress_geometry`; none in the control)."""
-    _, _, xs, half_width, D, _, _ = stress_geometry(cfg, scene)
+    _, _, xs, half_width, D, _, _, _ = stress_geometry(cfg, scene)
     return {"surface_y_mm": cfg["model"]["height_mm"], "plate_x_mm": scene.plate_x / MM, "plate_width_mm": D / MM,
             "column_x_mm": [x / MM for x in xs] if scene.column_x else [],
             "column_half_width_mm": half_width / MM if scene.column_x else None}

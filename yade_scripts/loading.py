@@ -14,7 +14,7 @@ import recorders as rec
 from gesc import staged_loading
 from gesc.units import KPA, MM
 from checkpoints import checkpoint
-from scene import encasement_ids, reference_radius
+from scene import encasement_bodies, membrane_pairs, reference_radius
 
 
 FORCE_TABLE_POINTS = 64
@@ -212,15 +212,16 @@ def stress_geometry(cfg, scene):
     rg = cfg["packing"]["encasement_radius_mm"] * MM
     radius = scene.column_radius or reference_radius(cfg)
     xs = scene.column_x or (col.column_centres(cfg) if radius else [])
-    chain = frozenset(encasement_ids(scene.chains))
+    chain = frozenset(encasement_bodies(scene))
     return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, cfg["dem"]["stress_band_mm"] * MM, xs,
-            radius + 2 * rg, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM, chain)
+            radius + 2 * rg, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM, chain,
+            frozenset(membrane_pairs(scene)))
 
 
 def peak_record(scene, geometry):
     """The history.csv entries read at the load peak (settlement, force, stresses, their ratio)."""
-    y_h, band, xs, half_width, D, t, chain = geometry
-    sc, ss, share = (rec.head_stresses(y_h, band, xs, half_width, scene.plate_x, D, t, chain) if xs
+    y_h, band, xs, half_width, D, t, chain, springs = geometry
+    sc, ss, share = (rec.head_stresses(y_h, band, xs, half_width, scene.plate_x, D, t, chain, springs) if xs
                      else (float("nan"),) * 3)
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,

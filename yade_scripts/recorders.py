@@ -50,7 +50,7 @@ def _fmt(v):
 
 
 def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, plate_width, thickness,
-                  encasement_ids=()):
+                  encasement_ids=(), membrane_pairs=()):
     """Vertical stresses (Pa) in the band of ``band_height`` below the column-head level, split by footprint.
 
     Love-Weber average, as PFC's measurement circles: sigma_yy = (1/V) sum f_y l_y over the
@@ -60,10 +60,13 @@ def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, pla
     encasement), and the soil, the rest under the plate. A band averages over several grain
     layers; a single line through a few grains measures the force chains that happen to cross it.
     Returns (sigma_column, sigma_soil, encasement_share): the last is the fraction of the columns'
-    vertical force carried by contacts that involve an encasement disc.
+    vertical force carried by contacts that involve an encasement disc, or by the membrane's
+    springs (``membrane_pairs``, encased_membrane), which count to the column wherever their
+    midpoint lies: the sheet is the column's edge.
     """
     y_lo = y_head - band_height
     chain = frozenset(encasement_ids)        # the same object when the caller passes a frozenset
+    springs = frozenset(membrane_pairs)
     f_col = f_soil = f_enc = 0.0
     half = 0.5 * plate_width
     for i in O.interactions:
@@ -76,7 +79,10 @@ def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, pla
         if b1.shape.__class__.__name__ != "Sphere" or b2.shape.__class__.__name__ != "Sphere":
             continue
         fl = (i.phys.normalForce + i.phys.shearForce)[1] * (b2.state.pos[1] - b1.state.pos[1])
-        if any(abs(cp[0] - xc) <= column_half_width for xc in column_x):
+        if springs and ((i.id1, i.id2) in springs or (i.id2, i.id1) in springs):
+            f_col += fl
+            f_enc += fl
+        elif any(abs(cp[0] - xc) <= column_half_width for xc in column_x):
             f_col += fl
             if i.id1 in chain or i.id2 in chain:
                 f_enc += fl

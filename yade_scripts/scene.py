@@ -82,7 +82,7 @@ def build(cfg, case_name, packing_file, seed):
     dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["wall"])
 
     case = cfg["cases"][case_name]
-    chains, pairs, aggregate, xs, radius = [], [], [], [], None
+    chains, pairs, aggregate, xs, radius, membrane = [], [], [], [], None, False
     if case["column_radius_mm"] is not None and cfg["columns"]["build"] == "material_swap":
         radius = case["column_radius_mm"] * MM
         xs = col.column_centres(cfg)
@@ -92,6 +92,26 @@ def build(cfg, case_name, packing_file, seed):
         apply_mass_scaling(cfg, chains, aggregate)
         dem2d.log("build: material-swap columns, %d sand discs given the aggregate's contact parameters"
                   % len(aggregate))
+    elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_membrane":
+        radius = case["column_radius_mm"] * MM
+        y_lo, y_hi = col.column_extent(cfg, case)
+        xs = col.column_centres(cfg)
+        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, swap_material(cfg),
+                                      mats["aggregate"]["density_kg_m3"], t)
+        sand = [i for i in sand if i not in set(aggregate)]
+        band = 2 * dem2d.gradation_mean_radius(cfg, "sand")
+        for k, xc in enumerate(xs):
+            loop, tol = col.grain_chain(xc, radius, y_lo, y_hi, sand + aggregate, band)
+            chains += [(k, side, ids) for side, ids in loop]
+            dem2d.log("build: column %d's membrane through %d of the ground's discs (gap tolerance %.2f of a radius)"
+                      % (k, sum(len(ids) for _, ids in loop), tol))
+        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
+        pairs, touching = col.membrane_springs(loops, cfg)
+        membrane = True
+        apply_mass_scaling(cfg, [], aggregate)
+        dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
+                  " springs (%d between discs in contact)" % (len(aggregate), len(pairs), touching))
+        _stage("membrane linked", t_start)
     elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_grains":
         radius = case["column_radius_mm"] * MM
         y_lo, y_hi = col.column_extent(cfg, case)
@@ -198,7 +218,7 @@ def build(cfg, case_name, packing_file, seed):
     dt = dem2d.freeze_timestep()
     dem2d.tune_collider_for_loading()
     return Scene(case=case_name, seed=seed, build_settings=build_settings(cfg, case_name), plate=plate, sand=sand,
-                 aggregate=aggregate, chains=chains, pairs=pairs, column_x=xs, column_radius=radius, plate_x=xm,
+                 aggregate=aggregate, chains=chains, pairs=pairs, membrane=membrane, column_x=xs, column_radius=radius, plate_x=xm,
                  y_ref=pb.state.pos[1], dt=dt,
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
@@ -231,6 +251,17 @@ def encasement_ids(chains):
     return [i for _, _, ids in chains for i in ids]
 
 
+def encasement_bodies(scene):
+    """Ids of the discs that are encasement material: the chain's discs, or none where the encasement
+    is a membrane of springs through ground discs that keep their own material (encased_membrane)."""
+    return [] if getattr(scene, "membrane", False) else encasement_ids(scene.chains)
+
+
+def membrane_pairs(scene):
+    """The membrane's spring pairs (encased_membrane), else none."""
+    return [tuple(p) for p in scene.pairs] if getattr(scene, "membrane", False) else []
+
+
 def mass_scaled_groups(cfg, chains, aggregate):
     """[(ids, factor)]: the chain and the aggregate discs with their ``dem.*_mass_scale``."""
     return [(encasement_ids(chains), cfg["dem"]["encasement_mass_scale"]),
@@ -248,7 +279,8 @@ def apply_mass_scaling(cfg, chains, aggregate):
 def restore_weight_compensation(cfg, scene):
     """Permanent forces are not part of a checkpoint: set them again after loading one."""
     g = cfg["model"]["gravity_m_per_s2"]
-    for ids, factor in mass_scaled_groups(cfg, scene.chains, scene.aggregate):
+    chains = [] if getattr(scene, "membrane", False) else scene.chains
+    for ids, factor in mass_scaled_groups(cfg, chains, scene.aggregate):
         for i in ids:
             dem2d.compensate_weight(O.bodies[i], O.bodies[i].state.mass / factor, factor, g)
 

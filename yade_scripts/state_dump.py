@@ -6,7 +6,8 @@
 mass less the permanent upward force of the scaling, over g). ``state_contacts.csv``: one row per
 real contact between two bodies (``id1, id2, kind, cx_mm, cy_mm, fx_N, fy_N, lx_mm, ly_mm``): the
 force on body 2 and the branch vector from body 1 to body 2 (zero for a wall or the plate, whose
-centre is not a contact's lever). ``kind`` is ``disc`` or ``wall``. ``state.json``: the geometry
+centre is not a contact's lever). ``kind`` is ``disc``, ``wall`` or ``spring`` (a membrane spring
+of the encased_membrane build, between discs that need not touch). ``state.json``: the geometry
 the analysis needs (columns, plate, cushion, gradations, thickness). Read by
 ``python -m analysis.ground_state``; the YADE side computes nothing from them.
 """
@@ -18,6 +19,7 @@ from yade import *  # noqa: F401,F403
 
 import column
 from diagnostics import disc_materials
+from scene import membrane_pairs
 from gesc.units import MM
 
 
@@ -27,7 +29,7 @@ def write_state(out, scene, cfg):
     g = cfg["model"]["gravity_m_per_s2"]
     rows = [(i, kind[i], O.bodies[i].state.pos[0], O.bodies[i].state.pos[1], O.bodies[i].shape.radius,
              O.bodies[i].state.mass) for i in sorted(kind)]
-    write_contacts(out, kind)
+    write_contacts(out, kind, membrane_pairs(scene))
     # YADE shows a permanent force set after a checkpoint was loaded only once a step has run: the
     # positions and contacts above are written first, the upward forces of the scaling read after
     O.run(1, True)
@@ -44,8 +46,10 @@ def write_state(out, scene, cfg):
     write_info(out, scene, cfg)
 
 
-def write_contacts(out, kind):
-    """state_contacts.csv: every real contact now (``kind``: {disc id: material})."""
+def write_contacts(out, kind, springs=()):
+    """state_contacts.csv: every real contact now (``kind``: {disc id: material}); the membrane's
+    springs (``springs``, pairs of ids) are rows of kind ``spring``."""
+    springs = {frozenset(p) for p in springs}
     contacts = os.path.join(out, "state_contacts.csv")
     with open(contacts + ".tmp", "w", newline="") as fh:
         w = csv.writer(fh)
@@ -58,7 +62,8 @@ def write_contacts(out, kind):
             f = it.phys.normalForce + it.phys.shearForce
             cp = it.geom.contactPoint
             l = (b2.state.pos - b1.state.pos) if both else (0.0 * b1.state.pos)
-            w.writerow([it.id1, it.id2, "disc" if both else "wall", "%.6f" % (cp[0] / MM), "%.6f" % (cp[1] / MM),
+            sort = ("spring" if frozenset((it.id1, it.id2)) in springs else "disc") if both else "wall"
+            w.writerow([it.id1, it.id2, sort, "%.6f" % (cp[0] / MM), "%.6f" % (cp[1] / MM),
                         "%.9g" % f[0], "%.9g" % f[1], "%.6f" % (l[0] / MM), "%.6f" % (l[1] / MM)])
     os.replace(contacts + ".tmp", contacts)
 

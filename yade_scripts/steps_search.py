@@ -195,12 +195,17 @@ def steps_per_cycle(cfg, args):
 
     ``config``: the config's ``dem.steps_per_cycle``, whatever step calibration lies in results/.
     ``calibration``: the scale's step calibration (results/<scale>/steps_per_cycle.json) if it
-    exists, else the config's count (a run by hand before any calibration).
+    exists, else the config's count (a run by hand before any calibration). ``model_time``: None,
+    the count follows from the scene's time step (:func:`model_time_steps`).
     Where the count came from is kept in ``args.steps_per_cycle_source`` (for run.json).
     """
     if args.steps_per_cycle:
         args.steps_per_cycle_source = "--steps-per-cycle"
         return args.steps_per_cycle
+    if not args.steps_file and cfg["dem"]["steps_per_cycle_source"] == "model_time":
+        args.steps_per_cycle_source = ("model time (dem.cycle_model_time_s: %g s per cycle at the case's time step)"
+                                       % cfg["dem"]["cycle_model_time_s"])
+        return None
     if not args.steps_file and cfg["dem"]["steps_per_cycle_source"] == "config":
         args.steps_per_cycle_source = "config (dem.steps_per_cycle_source: config)"
         return int(cfg["dem"]["steps_per_cycle"])
@@ -213,3 +218,11 @@ def steps_per_cycle(cfg, args):
             return int(json.load(fh)["steps_per_cycle"])
     args.steps_per_cycle_source = "config (dem.steps_per_cycle)"
     return int(cfg["dem"]["steps_per_cycle"])
+
+
+def model_time_steps(cfg, dt):
+    """Steps of one load cycle of ``dem.cycle_model_time_s`` (s) at the time step ``dt`` (s): the
+    nearest even number, at least 20. One model time for every case is one loading rate, whatever
+    time step each case's particles allow."""
+    steps = 2 * int(round(0.5 * cfg["dem"]["cycle_model_time_s"] / dt))
+    return max(20, steps)
