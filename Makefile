@@ -19,7 +19,7 @@ SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
 CONFIGFILES ?=
 SCALE_ARG += $(if $(CONFIGFILES),--configfile config.yaml $(CONFIGFILES),)
 
-.PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation
+.PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation unit-cell
 
 system-deps:
 	@missing=""; \
@@ -128,6 +128,37 @@ $(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/steps_per_cy
 	  > $(LONG)/dem/$*/seed1/log.txt 2>&1
 	$(VPY) -m analysis.extrapolation_check --run $(LONG)/dem/$*/seed1 --fit-cycles 10 20 50 150 --target 1500 \
 	  --out $@ --figure $(LONG)/figures/extrapolation_$*.png
+
+# the unit cell: one column in a cell of the spacing's width between smooth walls (gesc/unit_cell.py),
+# A and the widest case single-loaded, against Balaam & Booker's plane cell (docs/validation.md).
+# Micro-parameters: the scale's material calibration (made by the workflow if missing).
+CELL_SCALE := $(or $(SCALE),quick)
+CELL := results/$(CELL_SCALE)/unit_cell
+CELL_CASE ?= D
+CELL_RAMP_S ?= 0.54
+.PHONY: unit-cell
+unit-cell: venv
+	[ -f results/$(CELL_SCALE)/materials/sand.json -a -f results/$(CELL_SCALE)/materials/aggregate.json ] || \
+	  $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) --config scale=$(CELL_SCALE) \
+	  results/$(CELL_SCALE)/materials/sand.json results/$(CELL_SCALE)/materials/aggregate.json
+	mkdir -p $(CELL)
+	$(VPY) -m gesc.unit_cell --scale $(CELL_SCALE) --out $(CELL)/config.yaml
+	yade -n -x -j1 yade_scripts/packing.py --config $(CELL)/config.yaml --seed 1 --out $(CELL)/packing.txt \
+	  > $(CELL)/packing.log 2>&1
+	set -e; for c in A $(CELL_CASE); do \
+	  common="--config $(CELL)/config.yaml --case $$c --seed 1 --materials results/$(CELL_SCALE)/materials"; \
+	  yade -n -x -j1 yade_scripts/build_case.py $$common --packing $(CELL)/packing.txt --out $(CELL)/build_$$c \
+	    > $(CELL)/build_$$c.log 2>&1; \
+	  yade -n -x -j1 yade_scripts/build_state.py $$common --from-built $(CELL)/build_$$c/built.yade.gz \
+	    --out $(CELL)/state_$$c > $(CELL)/state_$$c.log 2>&1; \
+	  yade -n -x -j1 yade_scripts/single_loading.py $$common --from-built $(CELL)/build_$$c/built.yade.gz \
+	    --ramp-seconds $(CELL_RAMP_S) --out $(CELL)/single_$$c > $(CELL)/single_$$c.log 2>&1; \
+	done
+	$(VPY) -m analysis.unit_cell --config $(CELL)/config.yaml --case $(CELL_CASE) \
+	  --control $(CELL)/single_A/single_loading.json --column $(CELL)/single_$(CELL_CASE)/single_loading.json \
+	  --materials results/$(CELL_SCALE)/materials \
+	  --surface-mm $$($(VPY) -c 'import json; print(json.load(open("$(CELL)/state_A/state.json"))["surface_mm"])') \
+	  --out $(CELL)/unit_cell.csv
 
 # wall time of each stage of the study (Snakemake's benchmark files)
 bench: venv

@@ -159,14 +159,15 @@ scales:                      # each overrides only what it must
           checkpoint_every_cycles: 2,
           fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2,
           step_calibration: {cycles: 3, accumulation_from_cycle: 1}}  # pipeline check only
-  quick:                     # default: 4,000 discs, 10 cycles of 0.54 s model time each (docs/performance.md)
+  quick:                     # default: 4,000 discs, 10 cycles of 0.27 s model time each (docs/performance.md)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
     load: {cycles: 10}
     calibration: {sample_particles: 1000, max_iterations: 6}
-    # one loading rate for every case: each case's count is 0.54 s over its own time step (the
+    # one loading rate for every case: each case's count is 0.27 s over its own time step (the
     # rate table of docs/validation.md); steps_per_cycle_source: calibration runs the search instead
-    dem: {steps_per_cycle: 64000, steps_per_cycle_source: model_time, checkpoint_every_cycles: 5, settle_steps: 2000,
+    dem: {steps_per_cycle: 64000, steps_per_cycle_source: model_time, cycle_model_time_s: 0.27,
+          checkpoint_every_cycles: 5, settle_steps: 2000,
           steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000, 64000, 128000]}
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
     packing: *smoke_packing  # make validate-extrapolation: each case's own steps-per-cycle search

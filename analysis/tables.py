@@ -22,8 +22,9 @@ from theory.paper_data import TABLE2, TABLE3
 TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper", "encasement_load_share"]
 TABLE3_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "w_dem_mm", "w_theory_mm", "err_pct", "w_dem_paper_mm",
                   "w_theory_paper_mm", "reduction_vs_A_pct", "w_dem_sd_mm", "re_sd_mm", "n_dem", "w_theory_closed_mm",
-                  "err_closed_pct", "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m",
-                  "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm", "w_dem_1500_log_mm"]
+                  "err_closed_pct", "w_theory_as_printed_mm", "err_as_printed_pct", "w_elastic_theory_mm",
+                  "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m", "m_closed",
+                  "m_as_printed", "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm", "w_dem_1500_log_mm"]
 
 
 def control_case(cfg):
@@ -40,14 +41,49 @@ def table2(cfg, ens):
     return pd.DataFrame(rows, columns=TABLE2_COLUMNS)
 
 
-def cyclic_ratio(cfg, ens, terms, route="numeric"):
-    """m of Eq 1 as configured: a number, from the control case, or fitted (theory.cyclic_ratio_m)."""
+def with_reading(cfg, reading):
+    """cfg with ``theory.reading`` set (theory/readings.py)."""
+    return dict(cfg, theory=dict(cfg["theory"], reading=reading))
+
+
+def column_terms(cfg, ens, ctrl_name, routes=("numeric", "closed")):
+    """{case: settlement_terms} of every column case with a measured r_e, n from its DEM run."""
+    terms = {}
+    for _, r in ens.iterrows():
+        if r["case"] == ctrl_name or not np.isfinite(r.get("re_mm", float("nan"))):
+            continue
+        n = r["n_limit"] if np.isfinite(r["n_limit"]) and r["n_limit"] > 0 else 1.0
+        terms[r["case"]] = settlement_terms(case_from_config(cfg, r["r_mm"], r["re_mm"], r["l_mm"], n),
+                                            cfg["theory"]["numeric_segments"], routes)
+    return terms
+
+
+def control_terms(cfg, routes=("numeric", "closed")):
+    """The theory's elastic terms of the unreinforced ground: the widest, then longest, column of the
+    study made of the soil (E, nu of the sand), n = 1, no bulge (r_e = r). Its w1 + w2 + w3 is the
+    control's elastic settlement in the theory (at the quick scale close to the elastic twin's)."""
+    cols = [(c["column_radius_mm"], c["column_length_mm"]) for c in cfg["cases"].values()
+            if c["column_radius_mm"] is not None]
+    r, l = max(cols)
+    soil = dict(cfg["materials"]["aggregate"], youngs_modulus_MPa=cfg["materials"]["sand"]["youngs_modulus_MPa"],
+                poisson_ratio=cfg["materials"]["sand"]["poisson_ratio"])
+    c = dict(cfg, materials=dict(cfg["materials"], aggregate=soil))
+    return settlement_terms(case_from_config(c, r, r, l, 1.0), cfg["theory"]["numeric_segments"], routes)
+
+
+def cyclic_ratio(cfg, ens, terms, route="numeric", control=None):
+    """m of Eq 1 as configured: a number, from the control case, or fitted (theory.cyclic_ratio_m).
+
+    ``control``: :func:`control_terms` (from_control: the m with which Eq 1 gives back the control's
+    settlement after the last cycle, theory.settlement.cyclic_ratio_from_control)."""
     mode = cfg["theory"]["cyclic_ratio_m"]
     if not isinstance(mode, str):
         return float(mode), "config"
     if mode == "from_control":
         ctrl = ens[ens["case"] == control_case(cfg)].iloc[0]
-        return cyclic_ratio_from_control(ctrl["w_dem_mm"], ctrl["w_first_peak_mm"]), "from_control"
+        control = control if control is not None else control_terms(cfg, (route,))
+        return cyclic_ratio_from_control(ctrl["w_dem_mm"] * MM, control["w1_%s_m" % route], control["w2_m"],
+                                         control["w3_m"]), "from_control"
     cols = [c for c in terms]
     w1 = [terms[c]["w1_%s_m" % route] for c in cols]
     rest = [terms[c]["w2_m"] + terms[c]["w3_m"] for c in cols]
@@ -56,17 +92,25 @@ def cyclic_ratio(cfg, ens, terms, route="numeric"):
 
 
 def table3(cfg, ens):
+    """Table 3: each case's DEM settlement against the theory of Eq 1 with the DEM's n and r_e.
+
+    The configured reading (``theory.reading``) by both routes (numeric: w_theory_mm; closed:
+    w_theory_closed_mm) and the ``as_printed`` reading by the closed forms it is a reading of
+    (w_theory_as_printed_mm), each with its own m (theory.cyclic_ratio_m). Priebe and Balaam &
+    Booker beside them, scaled from the control's DEM settlement.
+    """
     ctrl_name = control_case(cfg)
     ctrl = ens[ens["case"] == ctrl_name].iloc[0] if ctrl_name else None
-    terms = {}
-    for _, r in ens.iterrows():
-        if r["case"] == ctrl_name or not np.isfinite(r.get("re_mm", float("nan"))):
-            continue
-        n = r["n_limit"] if np.isfinite(r["n_limit"]) and r["n_limit"] > 0 else 1.0
-        terms[r["case"]] = settlement_terms(case_from_config(cfg, r["r_mm"], r["re_mm"], r["l_mm"], n),
-                                            cfg["theory"]["numeric_segments"])
-    m_num, how = cyclic_ratio(cfg, ens, terms, "numeric") if terms else (float("nan"), "none")
-    m_closed, _ = cyclic_ratio(cfg, ens, terms, "closed") if terms and how == "fit" else (m_num, how)
+    printed = with_reading(cfg, "as_printed")
+    terms = column_terms(cfg, ens, ctrl_name)
+    terms_printed = column_terms(printed, ens, ctrl_name, ("closed",))
+    from_control = cfg["theory"]["cyclic_ratio_m"] == "from_control"
+    ctrl_terms = control_terms(cfg) if terms and from_control else None
+    ctrl_printed = control_terms(printed, ("closed",)) if terms and from_control else None
+    m_num, how = cyclic_ratio(cfg, ens, terms, "numeric", ctrl_terms) if terms else (float("nan"), "none")
+    m_closed, _ = cyclic_ratio(cfg, ens, terms, "closed", ctrl_terms) if terms and how != "config" else (m_num, how)
+    m_printed, _ = (cyclic_ratio(printed, ens, terms_printed, "closed", ctrl_printed) if terms and how != "config"
+                    else (m_num, how))
     rows = []
     for _, r in ens.iterrows():
         case = r["case"]
@@ -74,7 +118,8 @@ def table3(cfg, ens):
         row = {"case": case, "r_mm": r["r_mm"], "re_mm": r.get("re_mm"), "l_mm": r["l_mm"],
                "w_dem_mm": r["w_dem_mm"], "w_dem_sd_mm": r["w_dem_mm_sd"], "re_sd_mm": r.get("re_mm_sd"),
                "n_dem": r["n_limit"], "w_dem_paper_mm": paper[3] if paper else float("nan"),
-               "w_theory_paper_mm": paper[4] if paper else float("nan"), "m": m_num,
+               "w_theory_paper_mm": paper[4] if paper else float("nan"), "m": m_num, "m_closed": m_closed,
+               "m_as_printed": m_printed,
                # power-law extrapolation of the DEM settlement to the paper's 1500 cycles (a fit)
                "w_dem_1500_mm": r.get("w_1500_mm"), "w_dem_1500_lo_mm": r.get("w_1500_lo_mm"),
                "w_dem_1500_hi_mm": r.get("w_1500_hi_mm"),
@@ -82,23 +127,30 @@ def table3(cfg, ens):
                # off by far more than the power law's band, depending on the case (README)
                "w_dem_1500_log_mm": r.get("w_1500_log_mm"),
                "reduction_vs_A_pct": reduction_vs_control(r["w_dem_mm"], ctrl["w_dem_mm"]) if ctrl is not None else float("nan")}
+        if case == ctrl_name and ctrl_terms is not None:
+            row["w_elastic_theory_mm"] = (ctrl_terms["w1_numeric_m"] + ctrl_terms["w2_m"] + ctrl_terms["w3_m"]) / MM
         if case in terms:
-            t = terms[case]
+            t, tp = terms[case], terms_printed[case]
             w = total_settlement(m_num, t["w1_numeric_m"], t["w2_m"], t["w3_m"]) / MM
             wc = total_settlement(m_closed, t["w1_closed_m"], t["w2_m"], t["w3_m"]) / MM
+            wp = total_settlement(m_printed, tp["w1_closed_m"], tp["w2_m"], tp["w3_m"]) / MM
             row.update({"w_theory_mm": w, "err_pct": 100 * (w - r["w_dem_mm"]) / r["w_dem_mm"],
                         "w_theory_closed_mm": wc, "err_closed_pct": 100 * (wc - r["w_dem_mm"]) / r["w_dem_mm"],
+                        "w_theory_as_printed_mm": wp, "err_as_printed_pct": 100 * (wp - r["w_dem_mm"]) / r["w_dem_mm"],
+                        "w_elastic_theory_mm": (t["w1_numeric_m"] + t["w2_m"] + t["w3_m"]) / MM,
                         "priebe_n0": t["priebe_n0"], "balaam_booker_ratio": t["balaam_booker_settlement_ratio"]})
             if ctrl is not None:
                 row["w_priebe_mm"] = ctrl["w_dem_mm"] / t["priebe_n0"]
                 row["w_balaam_booker_mm"] = ctrl["w_dem_mm"] * t["balaam_booker_settlement_ratio"]
         rows.append(row)
-    meta = {"m": m_num, "m_closed": m_closed, "m_method": how, "load_model": cfg["theory"]["load_model"],
+    meta = {"m": m_num, "m_closed": m_closed, "m_as_printed": m_printed, "m_method": how,
+            "load_model": cfg["theory"]["load_model"], "reading": cfg["theory"].get("reading", "consistent"),
             "material_properties": cfg["theory"]["material_properties"],
             "materials": {k: {q: cfg["materials"][k].get(q) for q in ("youngs_modulus_MPa", "poisson_ratio",
                                                                       "friction_angle_deg")}
                           for k in ("sand", "aggregate")},
-            "terms": terms}
+            "control_elastic_terms": ctrl_terms, "control_elastic_terms_as_printed": ctrl_printed,
+            "terms": terms, "terms_as_printed": terms_printed}
     return pd.DataFrame(rows, columns=TABLE3_COLUMNS), meta
 
 

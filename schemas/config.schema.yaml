@@ -52,6 +52,7 @@ $defs:
       underlying_layer_thickness_mm: {type: number, minimum: 0, maximum: 10000, description: "l2 (printed I_2), layer at the bottom of the box, mm"}
       out_of_plane_thickness_mm: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "t, out-of-plane thickness of the plane model: sets the disc masses and the plate pressure, mm (PFC2D's unit thickness: 1000)"}
       gravity_m_per_s2: {type: number, minimum: 0, maximum: 100, description: "gravity of the DEM's self-weight, m/s² (the theory ignores self-weight)"}
+      side_wall_friction_deg: {type: number, minimum: 0, maximum: 80, description: "friction angle of the discs against the two side walls, deg; absent: the sand's contact friction (the base and the plate keep it). 0 gives the smooth walls of a unit cell (python -m gesc.unit_cell)"}
   plate:
     type: object
     additionalProperties: false
@@ -224,7 +225,7 @@ $defs:
       xi_R: {type: number, minimum: 0.5, maximum: 1.0, description: "paper: 0.5 to 1.0"}
       lambda: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "lambda, correction coefficient of Eq 49 (w1 = lambda w12)"}
       cyclic_ratio_m:
-        description: "m of Eq 1: a number; from_control (case A: settlement after the last cycle over the first peak); or fit (least squares over the column cases)"
+        description: "m of Eq 1: a number; from_control (the m with which Eq 1 gives back case A's settlement after the last cycle, from the theory's elastic terms of the unreinforced ground); or fit (least squares over the column cases)"
         oneOf:
           - {type: number, exclusiveMinimum: 0, maximum: 1000}
           - {enum: [from_control, fit]}

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from theory import (balaam_booker_unit_cell, bulging_length, cyclic_ratio_fit, equivalent_radius,
+from theory import (balaam_booker_plane_cell, balaam_booker_unit_cell, bulging_length, cyclic_ratio_fit, equivalent_radius,
                     priebe_improvement_factor, solve_compatibility, stress_split)
 from theory import readings as rd
 from theory.__main__ import fitted_predictions, paper_table3, paper_terms
@@ -92,6 +92,29 @@ def test_balaam_booker_limits():
         assert n == pytest.approx(4.0, rel=1e-12)
     ratio, n = balaam_booker_unit_cell(30e6, 0.25, 10e6, 0.3, 0.25)
     assert 0 < ratio < 1 and n > 1
+
+
+def test_balaam_booker_plane_cell_limits_and_equations():
+    ratio, n = balaam_booker_plane_cell(E_S, NU_S, E_S, NU_S, 0.2)
+    assert ratio == pytest.approx(1.0, abs=1e-12) and n == pytest.approx(1.0, abs=1e-12)
+    for a in (0.05, 0.25, 0.5):
+        ratio, n = balaam_booker_plane_cell(40e6, 0.0, 10e6, 0.0, a)
+        assert ratio == pytest.approx(1 / (1 + a * (4 - 1)), rel=1e-12)
+        assert n == pytest.approx(4.0, rel=1e-12)
+    # against the plane-strain equations solved here directly: unknowns eps_x in column and soil,
+    # one sigma_x, the walls fixed, one vertical strain
+    Ec, nuc, Es, nus, a = 30e6, 0.25, 10e6, 0.3, 0.26
+    lam = lambda E, nu: E * nu / ((1 + nu) * (1 - 2 * nu))
+    G = lambda E, nu: E / (2 * (1 + nu))
+    lc, gc, ls, gs = lam(Ec, nuc), G(Ec, nuc), lam(Es, nus), G(Es, nus)
+    ey = -1e-3
+    A = np.array([[lc + 2 * gc, -(ls + 2 * gs)], [a, 1 - a]])
+    exc, exs = np.linalg.solve(A, [(ls - lc) * ey, 0.0])
+    syc, sys_ = lc * exc + (lc + 2 * gc) * ey, ls * exs + (ls + 2 * gs) * ey
+    ratio, n = balaam_booker_plane_cell(Ec, nuc, Es, nus, a)
+    assert n == pytest.approx(syc / sys_, rel=1e-12)
+    assert ratio == pytest.approx((ls + 2 * gs) * ey / (a * syc + (1 - a) * sys_), rel=1e-12)
+    assert 1 < n < Ec / Es
 
 
 def test_stress_split_keeps_equilibrium():

@@ -6,7 +6,8 @@ numerical collocation).
 """
 from .bulging import bulging_length, equivalent_radius
 from .case import FoundationCase, case_from_config, pile_soil_unit, settlement_terms
-from .design_methods import balaam_booker_unit_cell, priebe_improvement_factor, priebe_stress_ratio
+from .design_methods import (balaam_booker_plane_cell, balaam_booker_unit_cell, priebe_improvement_factor,
+                             priebe_stress_ratio)
 from .load_model import column_and_soil_load, plate_pressure, replacement_ratio, stress_split
 from .numeric import solve_compatibility
 from .problem import PileSoilUnit
@@ -15,7 +16,7 @@ from .settlement import cyclic_ratio_fit, cyclic_ratio_from_control, total_settl
 
 __all__ = [
     "bulging_length", "equivalent_radius", "FoundationCase", "case_from_config", "pile_soil_unit",
-    "settlement_terms", "balaam_booker_unit_cell", "priebe_improvement_factor", "priebe_stress_ratio",
+    "settlement_terms", "balaam_booker_unit_cell", "balaam_booker_plane_cell", "priebe_improvement_factor", "priebe_stress_ratio",
     "column_and_soil_load", "plate_pressure", "replacement_ratio", "stress_split", "solve_compatibility",
     "PileSoilUnit", "cyclic_ratio_fit", "cyclic_ratio_from_control", "total_settlement",
     "AS_PRINTED", "CONSISTENT", "READINGS", "Reading", "get_reading",

@@ -68,3 +68,32 @@ def balaam_booker_unit_cell(column_modulus, column_poisson, soil_modulus, soil_p
     mean = replacement * sigma_c + (1 - replacement) * sigma_s
     oedometric = (ls + 2 * gs) * ez
     return oedometric / mean, sigma_c / sigma_s
+
+
+def balaam_booker_plane_cell(column_modulus, column_poisson, soil_modulus, soil_poisson, replacement):
+    """Balaam & Booker's (1981) unit cell in plane strain: a column strip beside a soil strip.
+
+    The plane reading of :func:`balaam_booker_unit_cell` for the plane model: a column of width 2r
+    in a cell of width s between smooth, laterally fixed walls, both materials linear elastic in
+    plane strain (no out-of-plane strain), under a rigid plate (one vertical strain for both).
+    Lateral equilibrium: one horizontal stress sigma_x in the column and in the soil; the walls
+    fixed: a eps_x,c + (1 - a) eps_x,s = 0, a = 2r/s the plane replacement ratio. With
+    M = lambda + 2G each material's sigma_x = M eps_x + lambda eps_y, sigma_y = lambda eps_x + M eps_y.
+
+    Returns (settlement_ratio, stress_ratio): the settlement of the reinforced cell over that of
+    the soil alone (oedometric, M_s), and sigma_y,c / sigma_y,s. Any consistent stress unit.
+    Checks: equal materials give (1, 1); nu = 0 gives n = E_c/E_s and 1 / (1 + a (E_c/E_s - 1)).
+    """
+    if not 0 < replacement < 1:
+        raise ValueError("replacement ratio must be in (0, 1), got %r" % replacement)
+    lc, gc = _lame(column_modulus, column_poisson)
+    ls, gs = _lame(soil_modulus, soil_poisson)
+    mc, ms = lc + 2 * gc, ls + 2 * gs
+    ey = -1.0                                   # unit vertical shortening (compression < 0)
+    a = replacement
+    ex_c = (ls - lc) * ey / (mc + ms * a / (1 - a))
+    ex_s = -a / (1 - a) * ex_c
+    sigma_c = lc * ex_c + mc * ey
+    sigma_s = ls * ex_s + ms * ey
+    mean = a * sigma_c + (1 - a) * sigma_s
+    return ms * ey / mean, sigma_c / sigma_s

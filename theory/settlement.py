@@ -51,15 +51,17 @@ def total_settlement(m, w1, w2, w3):
     return m * w1 + w2 + w3
 
 
-def cyclic_ratio_from_control(settlement_after_last_cycle, settlement_at_first_peak):
-    """m from the control case A (-): settlement after the last cycle over that at the first peak.
+def cyclic_ratio_from_control(settlement_after_last_cycle, w1, w2, w3):
+    """m of Eq 1 from the control case A (-): the m with which Eq 1 gives back the control's settlement.
 
-    The paper calls m 'the ratio of cyclic displacement' and never gives a number; the
-    first-peak settlement is the static response to the peak load, the last one the cyclic.
+    w_A = m w1 + w2 + w3, so m = (w_A - w2 - w3) / w1, with w1, w2, w3 the theory's elastic terms
+    of the control (the unreinforced ground: the column of soil, n = 1, r_e = r) and w_A the
+    control's DEM settlement after the last cycle (m; any one length unit). The paper calls m 'the
+    ratio of cyclic displacement' and never gives a number; Eq 1 applies it to w1 only.
     """
-    if settlement_at_first_peak <= 0:
-        raise ValueError("settlement at the first load peak must be > 0, got %r" % settlement_at_first_peak)
-    return settlement_after_last_cycle / settlement_at_first_peak
+    if w1 <= 0:
+        raise ValueError("the control's elastic w1 must be > 0, got %r" % w1)
+    return (settlement_after_last_cycle - w2 - w3) / w1
 
 
 def cyclic_ratio_fit(w1, w_rest, w_target):

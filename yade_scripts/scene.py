@@ -43,6 +43,9 @@ def materials(cfg):
         # the aggregate starts frictionless while it is grown into the column
         "aggregate": dem2d.granular_material(cfg, "aggregate", friction_deg=0.0),
         "wall": dem2d.make_frict_material("wall", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
+        # the side walls: the sand's friction, or model.side_wall_friction_deg (0: a unit cell's smooth walls)
+        "side_wall": dem2d.make_frict_material("side_wall", m["sand"]["density_kg_m3"], cfg["model"].get(
+            "side_wall_friction_deg", m["sand"]["contact_friction_deg"])),
         "plate": dem2d.make_frict_material("plate", m["sand"]["density_kg_m3"], m["sand"]["contact_friction_deg"]),
     }
     ids["encasement"], bond_kn = col.encasement_material(cfg)
@@ -51,6 +54,7 @@ def materials(cfg):
     ks_s, ks_a = kn_s * m["sand"]["contact_stiffness_ratio"], kn_a * m["aggregate"]["contact_stiffness_ratio"]
     pairs = [
         (ids["wall"], ids["aggregate"], kn_a, ks_a),
+        (ids["side_wall"], ids["aggregate"], kn_a, ks_a),
         (ids["plate"], ids["aggregate"], kn_a, ks_a),
     ]
     return ids, dem2d.stiffness_matchmakers(pairs, kn_s, ks_s), bond_kn
@@ -78,8 +82,8 @@ def build(cfg, case_name, packing_file, seed):
     rmax = max(r for _, r in sp)
     thick, half_z = 10 * rmax, 2 * rmax
     dem2d.make_box((W / 2, -thick / 2, 0), (W / 2 + thick, thick / 2, half_z), mat["wall"])
-    dem2d.make_box((-thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["wall"])
-    dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["wall"])
+    dem2d.make_box((-thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["side_wall"])
+    dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["side_wall"])
 
     case = cfg["cases"][case_name]
     chains, pairs, aggregate, xs, radius, membrane = [], [], [], [], None, False

@@ -1,0 +1,99 @@
+"""The unit cell's single loadings against Balaam & Booker's elastic cell in the plane.
+
+Inputs: the single loadings (``single_loading.py``'s ``single_loading.json``) of the control A
+and of a column case in the unit cell (``gesc.unit_cell``), the cell's config, and the material
+calibration (E, nu measured by the biaxial tests) or the config's nominal values. The DEM gives
+the column case's stress ratio n at the peak (the band below the heads, as in the study) and its
+settlement over the control's; :func:`theory.design_methods.balaam_booker_plane_cell` gives both
+for a column strip of width 2r in a cell of width s, a = 2r/s, at one vertical strain. The
+control's cell is an oedometer of the ground (smooth walls, a plate over the whole cell): its
+settlement gives the ground's constrained modulus in place, M_s = q H_eq / w, H_eq the depth below
+the plate. Balaam & Booker's cell has no cushion, no layer below the column and no self-weight:
+the comparison is a first-order check, not an identity.
+"""
+import argparse
+import json
+import math
+
+import pandas as pd
+
+from gesc.calibration import with_measured_macro
+from gesc.config import load_config
+from theory.design_methods import balaam_booker_plane_cell
+
+
+def constrained_modulus(E, nu):
+    """M = E (1 - nu) / ((1 + nu)(1 - 2 nu)), the plane-strain (oedometric) modulus, units of E."""
+    return E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))
+
+
+def in_place_constrained_modulus_MPa(cfg, settlement_mm, surface_mm):
+    """M_s (MPa) of the control's cell: q H / w, q the plate pressure, H the plate's depth of ground."""
+    q = cfg["load"]["peak_load_N"] / (cfg["plate"]["width_mm"] * cfg["model"]["out_of_plane_thickness_mm"])  # N/mm2
+    return q * surface_mm / settlement_mm
+
+
+def comparison(cfg, control, column, case, materials=None):
+    """Rows of the comparison (one per source of the moduli) as a DataFrame.
+
+    ``control``, ``column``: the two single_loading.json dicts; ``case``: the column case's name;
+    ``materials``: the calibration directory (E, nu of the biaxial tests), or None (nominal only).
+    """
+    c = cfg["cases"][case]
+    s = cfg["model"]["width_mm"]
+    a = 2 * c["column_radius_mm"] / s
+    w_a, w_c = control["settlement_peak_mm"], column["settlement_peak_mm"]
+    rows = []
+    sources = [("nominal", cfg)]
+    if materials:
+        sources.append(("calibrated", with_measured_macro(cfg, materials)))
+    for name, m in sources:
+        sand, agg = m["materials"]["sand"], m["materials"]["aggregate"]
+        ratio, n = balaam_booker_plane_cell(agg["youngs_modulus_MPa"], agg["poisson_ratio"],
+                                            sand["youngs_modulus_MPa"], sand["poisson_ratio"], a)
+        rows.append({
+            "moduli": name, "E_s_MPa": sand["youngs_modulus_MPa"], "nu_s": sand["poisson_ratio"],
+            "E_a_MPa": agg["youngs_modulus_MPa"], "nu_a": agg["poisson_ratio"], "a": a,
+            "M_s_MPa": constrained_modulus(sand["youngs_modulus_MPa"], sand["poisson_ratio"]),
+            "bb_settlement_ratio": ratio, "bb_n": n,
+            "dem_settlement_ratio": w_c / w_a, "dem_n": column["stress_ratio_peak"],
+            "n_error_pct": 100.0 * (column["stress_ratio_peak"] / n - 1.0),
+        })
+    return pd.DataFrame(rows)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.unit_cell", description=__doc__.split("\n")[0])
+    ap.add_argument("--config", required=True, help="the unit cell's config (python -m gesc.unit_cell)")
+    ap.add_argument("--control", required=True, help="single_loading.json of case A in the cell")
+    ap.add_argument("--column", required=True, help="single_loading.json of the column case in the cell")
+    ap.add_argument("--case", default="D", help="the column case (default D)")
+    ap.add_argument("--materials", default=None, help="the material calibration's directory (E, nu measured)")
+    ap.add_argument("--surface-mm", type=float, default=None,
+                    help="the plate's underside above the base in the control's cell, mm (its state dump's"
+                         " surface_mm): then the ground's constrained modulus in place is printed")
+    ap.add_argument("--out", default=None, help="write the table as CSV here too")
+    a = ap.parse_args(argv)
+    cfg = load_config(a.config)
+    with open(a.control) as fh:
+        control = json.load(fh)
+    with open(a.column) as fh:
+        column = json.load(fh)
+    table = comparison(cfg, control, column, a.case, a.materials)
+    print(table.to_markdown(index=False, floatfmt=".3f"))
+    print("DEM: A %.4f mm, %s %.4f mm at the peak; n %.2f; recovered %.4f and %.4f mm"
+          % (control["settlement_peak_mm"], a.case, column["settlement_peak_mm"], column["stress_ratio_peak"],
+             control["settlement_recovered_mm"], column["settlement_recovered_mm"]))
+    if a.surface_mm:
+        M = in_place_constrained_modulus_MPa(cfg, control["settlement_peak_mm"], a.surface_mm)
+        M_rec = in_place_constrained_modulus_MPa(cfg, control["settlement_recovered_mm"], a.surface_mm)
+        print("the control's cell as an oedometer: M_s in place %.2f MPa from the peak, %.2f MPa from the"
+              " recovered part" % (M, M_rec))
+    if a.out:
+        table.to_csv(a.out, index=False)
+    if not math.isfinite(column["stress_ratio_peak"]):
+        raise SystemExit("the column case's n at the peak is not finite")
+
+
+if __name__ == "__main__":
+    main()
