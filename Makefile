@@ -154,11 +154,38 @@ unit-cell: venv
 	  yade -n -x -j1 yade_scripts/single_loading.py $$common --from-built $(CELL)/build_$$c/built.yade.gz \
 	    --ramp-seconds $(CELL_RAMP_S) --out $(CELL)/single_$$c > $(CELL)/single_$$c.log 2>&1; \
 	done
+	# the cell filled with the aggregate (its micro-parameters given to the sand): M_a in place
+	mkdir -p $(CELL)/aggregate_as_sand
+	$(VPY) -c 'import json; d = json.load(open("results/$(CELL_SCALE)/materials/aggregate.json")); d["material"] = "sand"; \
+	  json.dump(d, open("$(CELL)/aggregate_as_sand/sand.json", "w"), indent=1)'
+	common="--config $(CELL)/config.yaml --case A --seed 1 --materials $(CELL)/aggregate_as_sand"; \
+	  yade -n -x -j1 yade_scripts/build_case.py $$common --packing $(CELL)/packing.txt --out $(CELL)/build_filled \
+	    > $(CELL)/build_filled.log 2>&1 && \
+	  yade -n -x -j1 yade_scripts/single_loading.py $$common --from-built $(CELL)/build_filled/built.yade.gz \
+	    --ramp-seconds $(CELL_RAMP_S) --out $(CELL)/single_filled > $(CELL)/single_filled.log 2>&1
 	$(VPY) -m analysis.unit_cell --config $(CELL)/config.yaml --case $(CELL_CASE) \
+	  --aggregate-cell $(CELL)/single_filled/single_loading.json \
 	  --control $(CELL)/single_A/single_loading.json --column $(CELL)/single_$(CELL_CASE)/single_loading.json \
 	  --materials results/$(CELL_SCALE)/materials \
 	  --surface-mm $$($(VPY) -c 'import json; print(json.load(open("$(CELL)/state_A/state.json"))["surface_mm"])') \
 	  --out $(CELL)/unit_cell.csv
+
+# the SLURM profile run for real: a one-node SLURM from Debian's packages, started and stopped
+# here, runs the smoke study through profiles/slurm; its tables must equal a local run's
+# (profiles/slurm/test_local.py; KILL=1 also cancels a running job and checks its resume)
+SLURM_PACKAGES := slurmctld slurmd slurm-client munge
+.PHONY: test-slurm
+test-slurm: venv
+	@missing=""; for p in $(SLURM_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+	$(VPY) -m pip install -q -r requirements-slurm.txt
+	time $(VPY) profiles/slurm/test_local.py $(if $(KILL),--kill-and-resume,)
 
 # wall time of each stage of the study (Snakemake's benchmark files)
 bench: venv

@@ -43,23 +43,53 @@ def fig6_bulge(bulges, cfg, path):
     plt.close(fig)
 
 
-def fig7_settlement(histories, path, paper_cycles=PAPER_CYCLES):
+def extrapolation_curve(n_last, w_last, w_target, paper_cycles=PAPER_CYCLES, points=40):
+    """(N, w) of the power law through our last cycle (n_last, w_last) and the extrapolated w_target at
+    ``paper_cycles``: w = w_last (N / n_last)^b, b = ln(w_target / w_last) / ln(paper_cycles / n_last).
+    The fitted law of the case summary passes through its 1500-cycle value; drawn from our last cycle,
+    it joins the run. Empty when there is nothing to draw (no value, or the run reaches 1500)."""
+    import numpy as np
+    if not (w_last > 0 and w_target > 0 and paper_cycles > n_last >= 1):
+        return np.array([]), np.array([])
+    b = np.log(w_target / w_last) / np.log(paper_cycles / n_last)
+    n = np.geomspace(n_last, paper_cycles, points)
+    return n, w_last * (n / n_last) ** b
+
+
+def fig7_settlement(histories, path, t3=None, paper_cycles=PAPER_CYCLES):
+    """Settlement at the load peak against the cycle, log axis to the paper's 1500: our runs, the
+    power-law extrapolation from our last cycle to 1500 with its 1-sd band (Table 3's
+    w_dem_1500_mm, _lo_, _hi_), and the paper's DEM value at 1500 cycles."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    rows = {r["case"]: r for _, r in t3.iterrows()} if t3 is not None else {}
     for ax, (title, cases) in zip(axes, GROUPS):
         for case in cases:
             if case not in histories:
                 continue
             h = histories[case]
             line, = ax.plot(h["cycle"], h["settlement_peak_mm"], label="%s DEM" % case)
+            colour = line.get_color()
+            n_last, w_last = float(h["cycle"].iloc[-1]), float(h["settlement_peak_mm"].iloc[-1])
+            r = rows.get(case)
+            if r is not None:
+                n, w = extrapolation_curve(n_last, w_last, r.get("w_dem_1500_mm", float("nan")), paper_cycles)
+                if len(n):
+                    _, lo = extrapolation_curve(n_last, w_last, r.get("w_dem_1500_lo_mm", float("nan")), paper_cycles)
+                    _, hi = extrapolation_curve(n_last, w_last, r.get("w_dem_1500_hi_mm", float("nan")), paper_cycles)
+                    ax.plot(n, w, ls="--", color=colour, lw=1)
+                    if len(lo) and len(hi):
+                        ax.fill_between(n, lo, hi, color=colour, alpha=0.15, lw=0)
             if case in TABLE3:
-                ax.plot([h["cycle"].iloc[-1]], [TABLE3[case][3]], marker="*", ms=10, color=line.get_color(),
+                ax.plot([paper_cycles], [TABLE3[case][3]], marker="*", ms=10, color=colour,
                         linestyle="none", label="%s paper DEM at %d cycles" % (case, paper_cycles))
+        ax.set_xscale("log")
+        ax.set_xlim(1, paper_cycles * 1.2)
         ax.set_xlabel("load cycle N (-)")
         ax.set_title(title)
         ax.legend(fontsize=7)
     axes[0].set_ylabel("plate settlement at the load peak (mm)")
-    fig.suptitle("Fig 7: settlement against cycles (stars: the paper's value after %d cycles, drawn at our last cycle)"
-                 % paper_cycles, fontsize=9)
+    fig.suptitle("Fig 7: settlement against cycles (lines: DEM; dashed and shaded: power-law extrapolation and its "
+                 "1-sd band; stars: the paper at %d cycles)" % paper_cycles, fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -114,8 +144,9 @@ def main(argv=None):
     os.makedirs(a.out_dir, exist_ok=True)
     histories = {case: read_history(d) for case, d in _pairs(a.runs).items()}
     fig6_bulge(_pairs(a.bulges), cfg, os.path.join(a.out_dir, "fig6_bulge.png"))
-    fig7_settlement(histories, os.path.join(a.out_dir, "fig7_settlement.png"))
-    fig8_geometry(pd.read_csv(a.table3), os.path.join(a.out_dir, "fig8_settlement_vs_geometry.png"))
+    t3 = pd.read_csv(a.table3)
+    fig7_settlement(histories, os.path.join(a.out_dir, "fig7_settlement.png"), t3)
+    fig8_geometry(t3, os.path.join(a.out_dir, "fig8_settlement_vs_geometry.png"))
     fig_stress_ratio(histories, os.path.join(a.out_dir, "stress_ratio.png"))
     return 0
 

@@ -33,11 +33,19 @@ def in_place_constrained_modulus_MPa(cfg, settlement_mm, surface_mm):
     return q * surface_mm / settlement_mm
 
 
-def comparison(cfg, control, column, case, materials=None):
+def youngs_from_constrained(M, nu):
+    """E = M (1 + nu)(1 - 2 nu) / (1 - nu), units of M: the inverse of :func:`constrained_modulus`."""
+    return M * (1 + nu) * (1 - 2 * nu) / (1 - nu)
+
+
+def comparison(cfg, control, column, case, materials=None, in_place=None):
     """Rows of the comparison (one per source of the moduli) as a DataFrame.
 
     ``control``, ``column``: the two single_loading.json dicts; ``case``: the column case's name;
-    ``materials``: the calibration directory (E, nu of the biaxial tests), or None (nominal only).
+    ``materials``: the calibration directory (E, nu of the biaxial tests), or None (nominal only);
+    ``in_place``: (M_s, M_a) in MPa, the oedometric moduli of the cell filled with the sand and with
+    the aggregate (:func:`in_place_constrained_modulus_MPa`), turned into E with the calibrated
+    (else nominal) Poisson's ratios.
     """
     c = cfg["cases"][case]
     s = cfg["model"]["width_mm"]
@@ -47,6 +55,12 @@ def comparison(cfg, control, column, case, materials=None):
     sources = [("nominal", cfg)]
     if materials:
         sources.append(("calibrated", with_measured_macro(cfg, materials)))
+    if in_place:
+        base = sources[-1][1]
+        mat = {k: dict(base["materials"][k]) for k in ("sand", "aggregate")}
+        for k, M in zip(("sand", "aggregate"), in_place):
+            mat[k]["youngs_modulus_MPa"] = youngs_from_constrained(M, mat[k]["poisson_ratio"])
+        sources.append(("in place", dict(base, materials=dict(base["materials"], **mat))))
     for name, m in sources:
         sand, agg = m["materials"]["sand"], m["materials"]["aggregate"]
         ratio, n = balaam_booker_plane_cell(agg["youngs_modulus_MPa"], agg["poisson_ratio"],
@@ -72,6 +86,9 @@ def main(argv=None):
     ap.add_argument("--surface-mm", type=float, default=None,
                     help="the plate's underside above the base in the control's cell, mm (its state dump's"
                          " surface_mm): then the ground's constrained modulus in place is printed")
+    ap.add_argument("--aggregate-cell", default=None,
+                    help="single_loading.json of the cell filled with the aggregate (case A, the aggregate's"
+                         " micro-parameters for the sand's): with --surface-mm, the moduli in place")
     ap.add_argument("--out", default=None, help="write the table as CSV here too")
     a = ap.parse_args(argv)
     cfg = load_config(a.config)
@@ -79,7 +96,13 @@ def main(argv=None):
         control = json.load(fh)
     with open(a.column) as fh:
         column = json.load(fh)
-    table = comparison(cfg, control, column, a.case, a.materials)
+    in_place = None
+    if a.aggregate_cell and a.surface_mm:
+        with open(a.aggregate_cell) as fh:
+            filled = json.load(fh)
+        in_place = (in_place_constrained_modulus_MPa(cfg, control["settlement_peak_mm"], a.surface_mm),
+                    in_place_constrained_modulus_MPa(cfg, filled["settlement_peak_mm"], a.surface_mm))
+    table = comparison(cfg, control, column, a.case, a.materials, in_place)
     print(table.to_markdown(index=False, floatfmt=".3f"))
     print("DEM: A %.4f mm, %s %.4f mm at the peak; n %.2f; recovered %.4f and %.4f mm"
           % (control["settlement_peak_mm"], a.case, column["settlement_peak_mm"], column["stress_ratio_peak"],
@@ -89,6 +112,9 @@ def main(argv=None):
         M_rec = in_place_constrained_modulus_MPa(cfg, control["settlement_recovered_mm"], a.surface_mm)
         print("the control's cell as an oedometer: M_s in place %.2f MPa from the peak, %.2f MPa from the"
               " recovered part" % (M, M_rec))
+        if in_place:
+            print("the cell filled with the aggregate: M_a in place %.2f MPa from the peak; M_a / M_s = %.2f"
+                  % (in_place[1], in_place[1] / in_place[0]))
     if a.out:
         table.to_csv(a.out, index=False)
     if not math.isfinite(column["stress_ratio_peak"]):

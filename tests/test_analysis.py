@@ -309,3 +309,36 @@ def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_pat
     assert "steps per cycle from: config (A, E)" in lines
     assert lines[-1].endswith("not written yet (the study is still running): the cases summarised so far;"
                               " w theory and w paper DEM come with it")
+
+
+def test_the_extrapolation_curve_joins_the_run_and_reaches_1500():
+    from analysis.figures import extrapolation_curve
+    n, w = extrapolation_curve(10, 0.2, 0.5, 1500)
+    assert n[0] == 10 and n[-1] == pytest.approx(1500) and w[0] == pytest.approx(0.2) and w[-1] == pytest.approx(0.5)
+    b = np.log(w[1:] / w[:-1]) / np.log(n[1:] / n[:-1])
+    assert np.allclose(b, b[0])                       # one power law
+    assert len(extrapolation_curve(10, 0.2, float("nan"))[0]) == 0
+    assert len(extrapolation_curve(1500, 0.2, 0.5, 1500)[0]) == 0
+
+
+def test_fig7_draws_on_a_log_axis_to_1500(tmp_path):
+    from analysis import figures
+    h = pd.DataFrame({"cycle": np.arange(1, 11), "settlement_peak_mm": np.linspace(0.1, 0.2, 10)})
+    t3 = pd.DataFrame([{"case": "D", "w_dem_1500_mm": 0.6, "w_dem_1500_lo_mm": 0.5, "w_dem_1500_hi_mm": 0.7}])
+    calls = {}
+    real = figures.plt.subplots
+
+    def spy(*a, **k):
+        fig, axes = real(*a, **k)
+        calls["axes"] = axes
+        return fig, axes
+    figures.plt.subplots = spy
+    try:
+        figures.fig7_settlement({"A": h, "D": h}, str(tmp_path / "f.png"), t3)
+    finally:
+        figures.plt.subplots = real
+    ax = calls["axes"][0]
+    assert ax.get_xscale() == "log" and ax.get_xlim()[1] >= 1500
+    xs = [x for line in ax.get_lines() for x in line.get_xdata()]
+    assert max(xs) == pytest.approx(1500)
+    assert (tmp_path / "f.png").exists()

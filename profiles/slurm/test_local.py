@@ -1,0 +1,252 @@
+"""The SLURM profile run for real on a one-node SLURM started here (``make test-slurm``).
+
+Starts munge and a one-node SLURM (Debian's slurmctld and slurmd; no accounting database,
+``proctrack/linuxproc``, ``select/cons_tres``) with every file under a temporary directory, runs the
+smoke study through ``profiles/slurm`` in one copy of the workflow and locally (``profiles/default``)
+in another, checks that their Tables 2 and 3 are equal to the digit (one thread per job: the runs
+repeat exactly), prints how long each took, and stops the daemons by their own pid files.
+
+With ``--kill-and-resume`` it also cancels the first ``simulate_case`` job once it has written a
+checkpoint (``scancel``), reruns the workflow, and checks that the resumed run's history equals
+the uninterrupted local run's.
+
+    .venv/bin/python profiles/slurm/test_local.py [--keep] [--kill-and-resume]
+"""
+import argparse
+import csv
+import glob
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PARTITION = "local"
+WORKFLOW = ("Snakefile", "config.yaml", "rules", "schemas", "gesc", "theory", "profiles", "yade_scripts", "analysis",
+            "report")
+TABLES = ("table2.csv", "table3.csv")
+
+
+def log(msg):
+    sys.stdout.write("test-slurm: %s\n" % msg)
+    sys.stdout.flush()
+
+
+def slurm_conf(tmp, host, cpus, memory_mb, munge_socket):
+    """slurm.conf of a one-node cluster whose state, spool, logs and pid files are under ``tmp``."""
+    return "\n".join([
+        "ClusterName=gesc-local",
+        "SlurmctldHost=%s" % host,
+        "SlurmUser=root",
+        "SlurmdUser=root",
+        "AuthType=auth/munge",
+        "CredType=cred/munge",
+        "AuthInfo=socket=%s" % munge_socket,
+        "StateSaveLocation=%s/state" % tmp,
+        "SlurmdSpoolDir=%s/spool" % tmp,
+        "SlurmctldPidFile=%s/slurmctld.pid" % tmp,
+        "SlurmdPidFile=%s/slurmd.pid" % tmp,
+        "SlurmctldLogFile=%s/slurmctld.log" % tmp,
+        "SlurmdLogFile=%s/slurmd.log" % tmp,
+        "SlurmctldPort=16817",
+        "SlurmdPort=16818",
+        "ProctrackType=proctrack/linuxproc",
+        "TaskPlugin=task/none",
+        "SelectType=select/cons_tres",
+        "SelectTypeParameters=CR_Core",
+        "JobAcctGatherType=jobacct_gather/none",
+        "AccountingStorageType=accounting_storage/none",
+        "MpiDefault=none",
+        "ReturnToService=2",
+        # squeue (the status command without accounting) sees a finished job for this long
+        "MinJobAge=600",
+        "NodeName=%s CPUs=%d RealMemory=%d State=UNKNOWN" % (host, cpus, memory_mb),
+        "PartitionName=%s Nodes=%s Default=YES MaxTime=INFINITE State=UP" % (PARTITION, host),
+        "",
+    ])
+
+
+def start_daemons(tmp):
+    """munged, slurmctld and slurmd under ``tmp``; returns the environment that reaches them."""
+    for d in ("state", "spool"):
+        os.makedirs(os.path.join(tmp, d), exist_ok=True)
+    munge_socket = os.path.join(tmp, "munge.socket")
+    key = "/etc/munge/munge.key"
+    if not os.path.exists(key):
+        key = os.path.join(tmp, "munge.key")
+        subprocess.run(["mungekey", "--create", "--keyfile", key], check=True)
+        os.chmod(key, 0o600)
+    subprocess.run(["munged", "--force", "--socket", munge_socket, "--pid-file", os.path.join(tmp, "munged.pid"),
+                    "--key-file", key, "--seed-file", os.path.join(tmp, "munge.seed"),
+                    "--log-file", os.path.join(tmp, "munged.log")], check=True)
+    host = socket.gethostname().split(".")[0]
+    memory_mb = int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2 ** 20 * 0.9)
+    conf = os.path.join(tmp, "slurm.conf")
+    with open(conf, "w") as fh:
+        fh.write(slurm_conf(tmp, host, os.cpu_count(), memory_mb, munge_socket))
+    env = dict(os.environ, SLURM_CONF=conf)
+    subprocess.run(["slurmctld", "-f", conf], check=True, env=env)
+    subprocess.run(["slurmd", "-f", conf], check=True, env=env)
+    for _ in range(60):
+        out = subprocess.run(["sinfo", "-h", "-o", "%T"], env=env, capture_output=True, text=True).stdout.split()
+        if out and all(s.startswith("idle") for s in out):
+            log("one-node SLURM up (%s, %d CPUs), files in %s" % (host, os.cpu_count(), tmp))
+            return env
+        time.sleep(1)
+    raise SystemExit("test-slurm: the node did not come up idle; see %s/slurmctld.log and slurmd.log" % tmp)
+
+
+def stop_daemons(tmp):
+    """Stop slurmd, slurmctld and munged by their pid files (the ones this run started)."""
+    for name in ("slurmd", "slurmctld", "munged"):
+        pidfile = os.path.join(tmp, name + ".pid")
+        if not os.path.exists(pidfile):
+            continue
+        try:
+            pid = int(open(pidfile).read().split()[0])
+            os.kill(pid, signal.SIGTERM)
+            for _ in range(30):
+                os.kill(pid, 0)
+                time.sleep(0.5)
+            os.kill(pid, signal.SIGKILL)
+        except (ProcessLookupError, ValueError):
+            pass
+
+
+def copy_workflow(dest):
+    os.makedirs(dest)
+    for item in WORKFLOW:
+        src = os.path.join(REPO, item)
+        if os.path.isdir(src):
+            shutil.copytree(src, os.path.join(dest, item), ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy(src, dest)
+    return dest
+
+
+def snakemake(work, args, env, log_name):
+    exe = os.path.join(os.path.dirname(sys.executable), "snakemake")
+    t0 = time.time()
+    with open(os.path.join(work, log_name), "w") as fh:
+        res = subprocess.run([exe] + args, cwd=work, env=env, stdout=fh, stderr=subprocess.STDOUT)
+    return res.returncode, time.time() - t0
+
+
+def slurm_args(extra=()):
+    return ["--profile", "profiles/slurm", "--config", "scale=smoke", "--jobs", "2",
+            "--default-resources", "slurm_partition=%s" % PARTITION, "--slurm-no-account",
+            "--slurm-status-command", "squeue"] + list(extra)
+
+
+def read_rows(path):
+    with open(path) as fh:
+        return list(csv.reader(fh))
+
+
+def kill_and_resume(work, env, reference):
+    """Cancel the first simulate_case job after its first checkpoint; rerun; compare the history."""
+    exe = os.path.join(os.path.dirname(sys.executable), "snakemake")
+    fh = open(os.path.join(work, "slurm_kill.log"), "w")
+    proc = subprocess.Popen([exe] + slurm_args(), cwd=work, env=env, stdout=fh, stderr=subprocess.STDOUT)
+    killed = None
+    try:
+        for _ in range(3600):
+            ck = glob.glob(os.path.join(work, "results", "smoke", "dem", "*", "seed1", "checkpoint.yade.gz"))
+            if ck:
+                case = ck[0].split(os.sep)[-3]
+                jobs = subprocess.run(["squeue", "-h", "-o", "%i %j"], env=env, capture_output=True, text=True).stdout
+                ids = [line.split()[0] for line in jobs.splitlines() if line.strip()]
+                for i in ids:
+                    info = subprocess.run(["scontrol", "show", "job", i], env=env, capture_output=True, text=True).stdout
+                    if "simulate_case" in info and ("case=%s" % case in info or "/dem/%s/" % case in info):
+                        subprocess.run(["scancel", i], env=env, check=True)
+                        killed = (case, i)
+                        break
+                if killed:
+                    break
+            if proc.poll() is not None:
+                break
+            time.sleep(1)
+        proc.wait()
+    finally:
+        fh.close()
+    if not killed:
+        raise SystemExit("test-slurm: found no simulate_case job to cancel after a checkpoint")
+    log("cancelled SLURM job %s (simulate_case %s) after its checkpoint; rerunning the workflow" % (killed[1], killed[0]))
+    code, took = snakemake(work, slurm_args(), env, "slurm_resume.log")
+    if code:
+        raise SystemExit("test-slurm: the rerun after scancel failed (see %s/slurm_resume.log)" % work)
+    run = os.path.join(work, "results", "smoke", "dem", killed[0], "seed1")
+    resumed = read_rows(os.path.join(run, "history.csv"))
+    whole = read_rows(os.path.join(reference, "results", "smoke", "dem", killed[0], "seed1", "history.csv"))
+    ok = _same_history(resumed, whole)
+    log("resumed %s: %d history rows, %s the uninterrupted run's (%.0f s)" % (
+        killed[0], len(resumed) - 1, "equal to" if ok else "NOT equal to", took))
+    return ok
+
+
+def _same_history(a, b, rel=1e-6):
+    """Every history row equal within ``rel`` (the resume tolerance of the suite); elapsed_s aside."""
+    if len(a) != len(b) or a[0] != b[0]:
+        return False
+    skip = {a[0].index("elapsed_s")} if "elapsed_s" in a[0] else set()
+    for ra, rb in zip(a[1:], b[1:]):
+        for k, (x, y) in enumerate(zip(ra, rb)):
+            if k in skip or x == y:
+                continue
+            try:
+                if abs(float(x) - float(y)) > rel * max(abs(float(y)), 1e-12):
+                    return False
+            except ValueError:
+                return False
+    return True
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="profiles/slurm/test_local.py", description=__doc__.split("\n")[0])
+    ap.add_argument("--keep", action="store_true", help="keep the temporary directory")
+    ap.add_argument("--kill-and-resume", action="store_true", help="also cancel a running job and resume it")
+    a = ap.parse_args(argv)
+    tmp = tempfile.mkdtemp(prefix="gesc-slurm-")
+    ok = False
+    try:
+        env = start_daemons(tmp)
+        local = copy_workflow(os.path.join(tmp, "local"))
+        code, t_local = snakemake(local, ["--profile", "profiles/default", "--cores", "2", "--config", "scale=smoke"],
+                                  dict(os.environ), "local.log")
+        if code:
+            raise SystemExit("test-slurm: the local smoke study failed (see %s/local.log)" % local)
+        log("local smoke study: %.0f s" % t_local)
+        work = copy_workflow(os.path.join(tmp, "slurm"))
+        code, t_slurm = snakemake(work, slurm_args(), env, "slurm.log")
+        if code:
+            raise SystemExit("test-slurm: the smoke study through SLURM failed (see %s/slurm.log)" % work)
+        jobs = sum(1 for line in open(os.path.join(work, "slurm.log")) if "Submitted job" in line or
+                   "submitted" in line.lower() and "slurm" in line.lower())
+        log("smoke study through profiles/slurm: %.0f s (%d submission lines in the log)" % (t_slurm, jobs))
+        ok = True
+        for name in TABLES:
+            same = read_rows(os.path.join(local, "results", "smoke", name)) == \
+                read_rows(os.path.join(work, "results", "smoke", name))
+            log("%s: %s" % (name, "equal to the digit" if same else "DIFFERENT"))
+            ok = ok and same
+        if a.kill_and_resume:
+            again = copy_workflow(os.path.join(tmp, "slurm_kill"))
+            ok = kill_and_resume(again, env, local) and ok
+    finally:
+        stop_daemons(tmp)
+        if a.keep or not ok:
+            log("files kept in %s" % tmp)
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+    if not ok:
+        raise SystemExit(1)
+    log("passed")
+
+
+if __name__ == "__main__":
+    main()
