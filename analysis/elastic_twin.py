@@ -1,7 +1,9 @@
 """The elastic twin of the DEM model: a plane-strain linear-elastic finite-element model of the same box.
 
 What the DEM would give if sand and aggregate were linear-elastic continua with the macro moduli
-of config.yaml (`materials.sand`, `materials.aggregate`): the plate settlement w under the peak
+of config.yaml (`materials.sand`, `materials.aggregate`; a biaxial test's in-plane values, as
+the calibration measures them, entering the plane-strain continuum as their plane-strain
+equivalents: :func:`continuum_moduli`): the plate settlement w under the peak
 load and the stress concentration ratio n at the column heads, per case. A reference for the
 DEM's first-peak numbers and for the theory's elastic assumptions (no plasticity, no encasement,
 no self-weight: the theory's assumption 2).
@@ -43,6 +45,7 @@ import numpy as np
 from skfem import Basis, BilinearForm, ElementQuad1, ElementVector, Functional, MeshQuad, asm, condense, solve
 from skfem.helpers import ddot, sym_grad, trace
 
+from gesc.biaxial import plane_strain_equivalent
 from gesc.config import load_config
 from gesc.units import MM, MPA, m_to_mm, mm_to_m
 
@@ -203,21 +206,41 @@ def stress_footprints(cfg, case, footprint="dem"):
     return column_centres(cfg), radius + 2.0 * mm_to_m(cfg["packing"]["encasement_radius_mm"])
 
 
-def twin_model(cfg, case_name, footprint="dem"):
+MODULI = ("biaxial", "plane_strain")
+
+
+def continuum_moduli(material, moduli="biaxial"):
+    """(E in Pa, nu) of a material (a ``materials.<name>`` dict) for the plane-strain continuum.
+
+    ``biaxial`` (the default): the config's E and nu are what a biaxial test of the disc assembly
+    measures (its in-plane E', nu', as PFC2D calibrations report them, and the targets of the
+    material calibration); a plane-strain continuum has the same in-plane response with
+    nu = nu'/(1 + nu'), E = E'(1 - nu^2) (gesc.biaxial.plane_strain_equivalent).
+    ``plane_strain``: the config's values taken as the continuum's own.
+    """
+    E, nu = material["youngs_modulus_MPa"], material["poisson_ratio"]
+    if moduli == "biaxial":
+        E, nu = plane_strain_equivalent(E, nu)
+    elif moduli != "plane_strain":
+        raise ValueError("moduli %r: must be one of %s" % (moduli, MODULI))
+    return E * MPA, nu
+
+
+def twin_model(cfg, case_name, footprint="dem", moduli="biaxial"):
     """The :class:`TwinModel` of case ``case_name`` of an effective config (gesc.config.load_config).
 
-    footprint: where n is read, "dem" or "column" (:func:`stress_footprints`).
+    footprint: where n is read, "dem" or "column" (:func:`stress_footprints`); moduli: how the
+    config's E and nu become the continuum's (:func:`continuum_moduli`).
     """
     m, pl = cfg["model"], cfg["plate"]
-    sand, agg = cfg["materials"]["sand"], cfg["materials"]["aggregate"]
+    (Es, nus), (Ea, nua) = (continuum_moduli(cfg["materials"][k], moduli) for k in ("sand", "aggregate"))
     case = cfg["cases"][case_name]
     centres, half = stress_footprints(cfg, case, footprint)
     has_column = case["column_radius_mm"] is not None
     return TwinModel(
         width=mm_to_m(m["width_mm"]), height=mm_to_m(m["height_mm"]), plate_width=mm_to_m(pl["width_mm"]),
         cushion_thickness=mm_to_m(m["cushion_thickness_mm"]), thickness=mm_to_m(m["out_of_plane_thickness_mm"]),
-        sand_modulus=sand["youngs_modulus_MPa"] * MPA, sand_poisson=sand["poisson_ratio"],
-        aggregate_modulus=agg["youngs_modulus_MPa"] * MPA, aggregate_poisson=agg["poisson_ratio"],
+        sand_modulus=Es, sand_poisson=nus, aggregate_modulus=Ea, aggregate_poisson=nua,
         column_centres=column_centres(cfg) if has_column else (),
         column_radius=mm_to_m(case["column_radius_mm"]) if has_column else None,
         column_length=mm_to_m(case["column_length_mm"]) if has_column else None,
@@ -406,13 +429,13 @@ def solve_unit_settlement(model, element_size):
 
 
 # ----------------------------------------------------------------------------- cases and study
-def case_result(cfg, case_name, element_size, footprint="dem"):
+def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial"):
     """One case at element size h (m): {case, column_radius_mm, column_length_mm, w_mm, n, seconds, elements}.
 
     footprint: where n is read (:func:`stress_footprints`); w does not depend on it but for the
     mesh lines the footprint adds.
     """
-    model = twin_model(cfg, case_name, footprint)
+    model = twin_model(cfg, case_name, footprint, moduli)
     sol = solve_unit_settlement(model, element_size)
     w = plate_settlement(cfg["load"]["peak_load_N"], model.thickness, sol.force_per_unit_settlement)
     n = (stress_concentration_ratio(sol.sigma_column, sol.sigma_soil) if model.footprint_centres
@@ -423,9 +446,9 @@ def case_result(cfg, case_name, element_size, footprint="dem"):
             "seconds": sol.seconds, "elements": sol.elements}
 
 
-def study(cfg, element_size, footprint="dem"):
+def study(cfg, element_size, footprint="dem", moduli="biaxial"):
     """Every case of ``cfg``, with w_over_control = w / w of the control (NaN without a control)."""
-    rows = [case_result(cfg, name, element_size, footprint) for name in cfg["cases"]]
+    rows = [case_result(cfg, name, element_size, footprint, moduli) for name in cfg["cases"]]
     controls = [r["w_mm"] for r in rows if r["column_radius_mm"] is None]
     for r in rows:
         r["w_over_control"] = r["w_mm"] / controls[0] if controls else float("nan")
@@ -452,9 +475,12 @@ def main(argv=None):
     ap.add_argument("--h-mm", type=float, default=DEFAULT_ELEMENT_SIZE_MM, help="target element size (mm)")
     ap.add_argument("--footprint", choices=FOOTPRINTS, default="dem",
                     help="where n's column stress is read: the DEM's r + 2 r_g (default) or the bare column r")
+    ap.add_argument("--moduli", choices=MODULI, default="biaxial",
+                    help="the config's E, nu: a biaxial test's in-plane values, converted to the plane-strain"
+                         " continuum's (default), or the continuum's own")
     a = ap.parse_args(argv)
     cfg = load_config(a.config, scale=a.scale)
-    rows = study(cfg, a.h_mm * MM, a.footprint)
+    rows = study(cfg, a.h_mm * MM, a.footprint, a.moduli)
     for r in rows:
         sys.stdout.write("%-4s w = %.4f mm  n = %.3f  w/w_A = %.3f  (%d elements, %.1f s)\n"
                          % (r["case"], r["w_mm"], r["n"], r["w_over_control"], r["elements"], r["seconds"]))

@@ -19,7 +19,7 @@ from gesc.units import MM
 from theory import case_from_config, cyclic_ratio_fit, cyclic_ratio_from_control, settlement_terms, total_settlement
 from theory.paper_data import TABLE2, TABLE3
 
-TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper", "encasement_load_share"]
+TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper", "encasement_load_share", "n_dem_over_control"]
 TABLE3_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "w_dem_mm", "w_theory_mm", "err_pct", "w_dem_paper_mm",
                   "w_theory_paper_mm", "reduction_vs_A_pct", "w_dem_sd_mm", "re_sd_mm", "n_dem", "w_theory_closed_mm",
                   "err_closed_pct", "w_theory_as_printed_mm", "err_as_printed_pct", "w_elastic_theory_mm",
@@ -33,11 +33,21 @@ def control_case(cfg):
 
 
 def table2(cfg, ens):
+    """Table 2: each case's n (the mean of its last cycles' readings), the paper's, the encasement's
+    share, and n over the control's own reading in the widest column's footprints
+    (``n_dem_over_control``): at the reduced scales the plain ground's force network alone gives
+    those footprints an n away from 1, and the ratio takes it out (exactly for the widest column,
+    approximately for the narrower ones, read over their own footprints)."""
+    ctrl_name = control_case(cfg)
+    ctrl = ens[ens["case"] == ctrl_name] if ctrl_name else None
+    n_ctrl = float(ctrl["n_limit"].iloc[0]) if ctrl is not None and len(ctrl) else float("nan")
     rows = []
     for _, r in ens.iterrows():
         rows.append({"case": r["case"], "r_mm": r["r_mm"], "l_mm": r["l_mm"], "n_dem": r["n_limit"],
                      "n_dem_sd": r["n_limit_sd"], "n_paper": TABLE2.get(r["case"], float("nan")),
-                     "encasement_load_share": r.get("encasement_load_share", float("nan"))})
+                     "encasement_load_share": r.get("encasement_load_share", float("nan")),
+                     "n_dem_over_control": r["n_limit"] / n_ctrl if n_ctrl and math.isfinite(n_ctrl) and n_ctrl > 0
+                     else float("nan")})
     return pd.DataFrame(rows, columns=TABLE2_COLUMNS)
 
 

@@ -17,6 +17,7 @@ import math
 
 import pandas as pd
 
+from gesc.biaxial import plane_strain_equivalent
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
 from theory.design_methods import balaam_booker_plane_cell
@@ -46,6 +47,11 @@ def comparison(cfg, control, column, case, materials=None, in_place=None):
     ``in_place``: (M_s, M_a) in MPa, the oedometric moduli of the cell filled with the sand and with
     the aggregate (:func:`in_place_constrained_modulus_MPa`), turned into E with the calibrated
     (else nominal) Poisson's ratios.
+
+    The config's and the calibration's E and nu are a biaxial test's in-plane (2D) values, as PFC2D
+    calibrations report them; Balaam & Booker's plane cell is a plane-strain continuum, so they
+    enter it as their plane-strain equivalents (gesc.biaxial.plane_strain_equivalent: nu = nu'/(1 +
+    nu'), E = E'(1 - nu^2)), the columns ``E_*_ps``, ``nu_*_ps``.
     """
     c = cfg["cases"][case]
     s = cfg["model"]["width_mm"]
@@ -59,16 +65,21 @@ def comparison(cfg, control, column, case, materials=None, in_place=None):
         base = sources[-1][1]
         mat = {k: dict(base["materials"][k]) for k in ("sand", "aggregate")}
         for k, M in zip(("sand", "aggregate"), in_place):
-            mat[k]["youngs_modulus_MPa"] = youngs_from_constrained(M, mat[k]["poisson_ratio"])
+            # the in-place M is a plane-strain constrained modulus: E' from it with the 2D nu'
+            _, nu = plane_strain_equivalent(1.0, mat[k]["poisson_ratio"])
+            E = youngs_from_constrained(M, nu)
+            mat[k]["youngs_modulus_MPa"] = E / (1 - nu ** 2)
         sources.append(("in place", dict(base, materials=dict(base["materials"], **mat))))
     for name, m in sources:
         sand, agg = m["materials"]["sand"], m["materials"]["aggregate"]
-        ratio, n = balaam_booker_plane_cell(agg["youngs_modulus_MPa"], agg["poisson_ratio"],
-                                            sand["youngs_modulus_MPa"], sand["poisson_ratio"], a)
+        Es, nus = plane_strain_equivalent(sand["youngs_modulus_MPa"], sand["poisson_ratio"])
+        Ea, nua = plane_strain_equivalent(agg["youngs_modulus_MPa"], agg["poisson_ratio"])
+        ratio, n = balaam_booker_plane_cell(Ea, nua, Es, nus, a)
         rows.append({
             "moduli": name, "E_s_MPa": sand["youngs_modulus_MPa"], "nu_s": sand["poisson_ratio"],
-            "E_a_MPa": agg["youngs_modulus_MPa"], "nu_a": agg["poisson_ratio"], "a": a,
-            "M_s_MPa": constrained_modulus(sand["youngs_modulus_MPa"], sand["poisson_ratio"]),
+            "E_a_MPa": agg["youngs_modulus_MPa"], "nu_a": agg["poisson_ratio"],
+            "E_s_ps_MPa": Es, "nu_s_ps": nus, "E_a_ps_MPa": Ea, "nu_a_ps": nua, "a": a,
+            "M_s_MPa": constrained_modulus(Es, nus), "M_a_MPa": constrained_modulus(Ea, nua),
             "bb_settlement_ratio": ratio, "bb_n": n,
             "dem_settlement_ratio": w_c / w_a, "dem_n": column["stress_ratio_peak"],
             "n_error_pct": 100.0 * (column["stress_ratio_peak"] / n - 1.0),

@@ -121,6 +121,15 @@ def test_tables_have_the_columns_and_m_from_control():
     assert d["w_theory_mm"] > 0 and d["w_priebe_mm"] == pytest.approx(4.0 / d["priebe_n0"])
 
 
+def test_table2_reads_n_over_the_controls_own_reading():
+    cfg = load_config(scale="smoke")
+    ens = ensemble([_summary("A", None, None, 4.0, 0.5, 0.8), _summary("D", 12.5, 250.0, 3.0, 0.4, 1.2, re=13.5)])
+    t2 = table2(cfg, ens).set_index("case")
+    assert t2.loc["D", "n_dem_over_control"] == pytest.approx(1.5) and t2.loc["A", "n_dem_over_control"] == pytest.approx(1.0)
+    ens = ensemble([_summary("A", None, None, 4.0, 0.5, float("nan")), _summary("D", 12.5, 250.0, 3.0, 0.4, 1.2, re=13.5)])
+    assert np.isnan(table2(cfg, ens).set_index("case").loc["D", "n_dem_over_control"])
+
+
 def test_loading_inertial_number():
     from analysis.settlement import loading_inertial_number
     # 1 mm over 0.29 m in 0.01 s: eps_dot = 0.3448 /s; d = 5 mm; sqrt(2650 / 5172) = 0.7158

@@ -84,8 +84,14 @@ def test_physics_sanity(full_run):
     assert peaks[0] > 0 and peaks[-1] > peaks[0], "the plate did not move down under load: %s" % peaks
     assert abs(float(hist[0]["plate_force_N"]) - 1500.0) < 5.0, "the peak force is not the configured 1500 N"
     assert run_["broken_bonds"] == 0 and 0 < run_["max_bond_tension_N"] < run_["bond_strength_N"]
-    # each column's chain is open at the head: one bond fewer than discs; and only those are bonded
-    assert run_["columns"] == 3 and run_["bonds"] == run_["particles"]["encasement"] - run_["columns"]
+    # each column's chain is open at the head: one bond fewer than discs (a chain build), or two
+    # strings j to j + 2 along the membrane's path (encased_membrane); and only those are bonded
+    p = run_["particles"]
+    if "membrane_path" in p:
+        assert p["encasement"] == 0 and run_["columns"] == 3 and run_["bonds"] == p["membrane_path"] - 2 * run_["columns"]
+    else:
+        assert run_["columns"] == 3 and run_["bonds"] == p["encasement"] - run_["columns"]
+    assert p["total"] == p["sand"] + p["aggregate"] + p["encasement"]
     assert run_["cohesive_interactions"] == run_["bonds"] - run_["broken_bonds"]
     # rolling resistance: every unbonded disc contact capped at eta min(R) Fn, every bond uncapped
     roll = run_["rolling_resistance"]

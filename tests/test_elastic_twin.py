@@ -28,7 +28,8 @@ def cfg():
 
 @pytest.fixture(scope="module")
 def coarse_study(cfg):
-    return {fp: {r["case"]: r for r in et.study(cfg, COARSE, fp)} for fp in et.FOOTPRINTS}
+    # the reference model takes E_s = 10, E_a = 30 MPa as the continuum's own moduli
+    return {fp: {r["case"]: r for r in et.study(cfg, COARSE, fp, "plane_strain")} for fp in et.FOOTPRINTS}
 
 
 def uniform_box(width=0.6, height=0.33, modulus=10.0 * MPA, poisson=0.3):
@@ -137,7 +138,7 @@ def test_stress_ratio_matches_the_reference_over_the_bare_columns(coarse_study):
 
 def test_mesh_convergence(cfg, coarse_study):
     for case in ("A", "D"):
-        fine = et.case_result(cfg, case, 2.5 * MM)
+        fine = et.case_result(cfg, case, 2.5 * MM, "dem", "plane_strain")
         coarse = coarse_study["dem"][case]
         assert fine["w_mm"] == pytest.approx(coarse["w_mm"], rel=0.01), "case %s: w = %.5f mm (5 mm), %.5f (2.5 mm)" % (
             case, coarse["w_mm"], fine["w_mm"])
@@ -159,3 +160,16 @@ def test_command_line_writes_one_row_per_case(tmp_path):
     for r in rows:
         assert math.isfinite(float(r["w_mm"])) and float(r["w_mm"]) > 0
         assert 0 < float(r["w_over_control"]) <= 1.0
+
+
+def test_the_biaxial_moduli_enter_the_continuum_as_their_plane_strain_equivalents(cfg):
+    # E' = 10 MPa, nu' = 0.3 of a biaxial test: nu = 0.3/1.3, E = 10 (1 - nu^2)
+    E, nu = et.continuum_moduli({"youngs_modulus_MPa": 10.0, "poisson_ratio": 0.3})
+    assert nu == pytest.approx(0.3 / 1.3) and E == pytest.approx(10e6 * (1 - (0.3 / 1.3) ** 2))
+    # its in-plane (biaxial) response is the one measured: E' = E/(1 - nu^2), nu' = nu/(1 - nu)
+    assert E / (1 - nu ** 2) == pytest.approx(10e6) and nu / (1 - nu) == pytest.approx(0.3)
+    assert et.continuum_moduli({"youngs_modulus_MPa": 10.0, "poisson_ratio": 0.3}, "plane_strain") == (10e6, 0.3)
+    with pytest.raises(ValueError):
+        et.continuum_moduli({"youngs_modulus_MPa": 10.0, "poisson_ratio": 0.3}, "guess")
+    a = et.twin_model(cfg, "D")
+    assert a.sand_modulus == pytest.approx(E) and a.sand_poisson == pytest.approx(nu)

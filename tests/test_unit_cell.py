@@ -36,8 +36,13 @@ def test_the_comparison_reads_n_and_the_settlement_ratio():
     column = {"settlement_peak_mm": 0.08, "settlement_recovered_mm": 0.07, "stress_ratio_peak": 2.0}
     row = comparison(cell, control, column, "D").iloc[0]
     a = 25.0 / cell["model"]["width_mm"]
-    ratio, n = balaam_booker_plane_cell(30.0, 0.25, 10.0, 0.3, a)
+    # the config's E, nu are a biaxial test's 2D values: their plane-strain equivalents enter the cell
+    ratio, n = balaam_booker_plane_cell(30.0 * (1 - 0.2 ** 2), 0.2, 10.0 * (1 - (0.3 / 1.3) ** 2), 0.3 / 1.3, a)
     assert row["a"] == pytest.approx(a) and row["bb_n"] == pytest.approx(n) and row["bb_settlement_ratio"] == pytest.approx(ratio)
     assert row["dem_settlement_ratio"] == pytest.approx(0.8) and row["n_error_pct"] == pytest.approx(100 * (2.0 / n - 1))
     assert constrained_modulus(10.0, 0.3) == pytest.approx(10.0 * 0.7 / (1.3 * 0.4))
+    # the moduli in place: the oedometric M of each filled cell comes back as M in the row
+    row = comparison(cell, control, column, "D", in_place=(9.0, 16.0)).iloc[-1]
+    assert row["moduli"] == "in place"
+    assert row["M_s_MPa"] == pytest.approx(9.0) and row["M_a_MPa"] == pytest.approx(16.0)
     assert math.isfinite(row["M_s_MPa"])

@@ -11,7 +11,7 @@ import yaml
 
 from tests.conftest import run, smoke_study_result, snakemake_exe
 
-TABLE2 = "case,r_mm,l_mm,n_dem,n_dem_sd,n_paper,encasement_load_share".split(",")
+TABLE2 = "case,r_mm,l_mm,n_dem,n_dem_sd,n_paper,encasement_load_share,n_dem_over_control".split(",")
 TABLE3 = ("case,r_mm,re_mm,l_mm,w_dem_mm,w_theory_mm,err_pct,w_dem_paper_mm,w_theory_paper_mm,"
           "reduction_vs_A_pct").split(",")
 
@@ -141,8 +141,11 @@ def test_creep_test_holds_the_peak_load_from_the_built_model(smoke_study):
     # where it settles: every disc's displacement, and the profile with depth from it
     field = rows(os.path.join(out, "creep_field.csv"))
     built = yaml.safe_load(open(os.path.join(r, "dem", "D", "seed1", "built.json")))
-    assert len(field) == sum(built["particles"].values())
-    assert {x["material"] for x in field} == {"sand", "aggregate", "encasement"}
+    counts = built["particles"]
+    assert len(field) == counts["sand"] + counts["aggregate"] + counts["encasement"]
+    # the membrane's path discs are sand and aggregate discs (encased_membrane); a chain is its own
+    assert {x["material"] for x in field} == ({"sand", "aggregate"} if "membrane_path" in counts
+                                              else {"sand", "aggregate", "encasement"})
     res = run([sys.executable, "-m", "analysis.creep", os.path.join(out, "creep.csv"), "--field",
                "--csv", os.path.join(out, "profile.csv")], cwd=smoke_study, timeout=120)
     assert res.returncode == 0, res.stderr[-3000:]

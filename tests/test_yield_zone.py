@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from analysis import yield_zone as yz
+from analysis import elastic_twin as et
 from gesc.config import load_config
 from gesc.units import MM
 
@@ -91,7 +92,7 @@ def test_geostatic_state_alone_is_within_the_strength(fields, phi_s):
     assert all(r["yield_area_mm2"] == 0.0 for r in summary)
 
 
-def test_stress_per_newton_carries_the_plate_force(fields):
+def test_stress_per_newton_carries_the_plate_force(fields, cfg):
     # vertical equilibrium of the block above any horizontal section (smooth walls: no shear on
     # them): the integral of sigma_yy over the width is -P/t, here per newton -1/t
     f = fields["D"]
@@ -101,9 +102,11 @@ def test_stress_per_newton_carries_the_plate_force(fields):
         total = float((f.syy[row] * dx).sum())
         assert total == pytest.approx(-1.0, rel=0.02), "depth %.2f m: integral of sigma_yy per N = %.4f" % (
             depth, total)
-    # the twin's settlement at 1500 N (the coarse mesh of test_elastic_twin's reference)
-    assert 1500.0 * f.settlement_per_newton / MM == pytest.approx(0.076, rel=0.02)
-    assert 1500.0 * fields["A"].settlement_per_newton / MM == pytest.approx(0.091, rel=0.02)
+    # the twin's own settlement at 1500 N on the same mesh (the same moduli: the biaxial values'
+    # plane-strain equivalents)
+    for case in ("A", "D"):
+        assert 1500.0 * fields[case].settlement_per_newton / MM == pytest.approx(
+            et.case_result(cfg, case, COARSE)["w_mm"], rel=1e-9)
 
 
 def test_regions_are_below_the_plate(fields):

@@ -21,7 +21,7 @@ from diagnostics import (CREEP_RECORD_EVERY, SINGLE_LOADING_RECORDS, creep_test,
                          write_single_loading)
 from loading import run_cycles, staged, start_loading
 from run_record import run_report
-from scene import build
+from scene import build, particle_counts
 from steps_search import REPO, STEPS_FILE, model_time_steps, search_steps_per_cycle, steps_per_cycle
 
 JOBS = ("build", "steps_per_cycle", "load", "creep_test", "single_loading", "build_state")
@@ -165,10 +165,12 @@ def scene_of(cfg, args, seed):
         if not os.path.exists(packing):
             raise SystemExit("packing file %s does not exist: build it with yade_scripts/packing.py" % packing)
         scene = build(cfg, args.case, packing, seed)
-    dem2d.log("built case %s: %d sand, %d aggregate, %d chain discs, %d bonds, dt %.3g s, zero-load drift"
-              " %.4f mm, %.1f s" % (scene.case, len(scene.sand), len(scene.aggregate),
-                                    sum(len(c[2]) for c in scene.chains), len(scene.pairs), scene.dt,
-                                    scene.zero_load_drift_mm, scene.build_wall_s))
+    counts = particle_counts(scene)
+    chain = ("(a membrane through %d of them)" % counts["membrane_path"] if "membrane_path" in counts
+             else "%d chain discs" % counts["encasement"])
+    dem2d.log("built case %s: %d sand, %d aggregate, %s, %d bonds, dt %.3g s, zero-load drift %.4f mm, %.1f s"
+              % (scene.case, counts["sand"], counts["aggregate"], chain, len(scene.pairs), scene.dt,
+                 scene.zero_load_drift_mm, scene.build_wall_s))
     return scene
 
 

@@ -10,7 +10,7 @@ from yade import *  # noqa: F401,F403
 
 import dem2d
 from gesc.config import ConfigError
-from scene import Scene, build_settings, restore_weight_compensation, set_cycle_damping
+from scene import Scene, build_settings, particle_counts, restore_weight_compensation, set_cycle_damping
 
 
 def save_scene(scene, path):
@@ -141,8 +141,7 @@ def save_built(scene, cfg, out):
         "build_wall_s": scene.build_wall_s, "build_steps": scene.build_steps,
         "zero_load_drift_mm": scene.zero_load_drift_mm, "zero_load_drift_ok": scene.drift_ok,
         "drift_window_steps": scene.drift_window_steps,
-        "particles": {"sand": len(scene.sand), "aggregate": len(scene.aggregate),
-                      "encasement": sum(len(c[2]) for c in scene.chains)}, "bonds": len(scene.pairs)})
+        "particles": particle_counts(scene), "bonds": len(scene.pairs)})
 
 
 def write_json(path, data):

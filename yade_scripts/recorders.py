@@ -79,7 +79,8 @@ def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, pla
         if b1.shape.__class__.__name__ != "Sphere" or b2.shape.__class__.__name__ != "Sphere":
             continue
         fl = (i.phys.normalForce + i.phys.shearForce)[1] * (b2.state.pos[1] - b1.state.pos[1])
-        if springs and ((i.id1, i.id2) in springs or (i.id2, i.id1) in springs):
+        if springs and ((i.id1, i.id2) in springs or (i.id2, i.id1) in springs) and \
+                not getattr(i.phys, "cohesionBroken", True):
             f_col += fl
             f_enc += fl
         elif any(abs(cp[0] - xc) <= column_half_width for xc in column_x):

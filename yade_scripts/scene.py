@@ -261,6 +261,16 @@ def encasement_bodies(scene):
     return [] if getattr(scene, "membrane", False) else encasement_ids(scene.chains)
 
 
+def particle_counts(scene):
+    """{sand, aggregate, encasement} disc counts of a scene, each disc once; with a membrane
+    (encased_membrane) also ``membrane_path``: the ground discs its springs link, counted in sand
+    or aggregate."""
+    counts = {"sand": len(scene.sand), "aggregate": len(scene.aggregate), "encasement": len(encasement_bodies(scene))}
+    if getattr(scene, "membrane", False):
+        counts["membrane_path"] = len(encasement_ids(scene.chains))
+    return counts
+
+
 def membrane_pairs(scene):
     """The membrane's spring pairs (encased_membrane), else none."""
     return [tuple(p) for p in scene.pairs] if getattr(scene, "membrane", False) else []
