@@ -88,7 +88,8 @@ def test_physics_sanity(full_run):
     # strings j to j + 2 along the membrane's path (encased_membrane); and only those are bonded
     p = run_["particles"]
     if "membrane_path" in p:
-        assert p["encasement"] == 0 and run_["columns"] == 3 and run_["bonds"] == p["membrane_path"] - 2 * run_["columns"]
+        assert p["encasement"] == 0 and run_["columns"] == 3
+        assert run_["bonds"] + p["membrane_gaps"] == p["membrane_path"] - 2 * run_["columns"]
     else:
         assert run_["columns"] == 3 and run_["bonds"] == p["encasement"] - run_["columns"]
     assert p["total"] == p["sand"] + p["aggregate"] + p["encasement"]
@@ -553,9 +554,10 @@ def test_the_membrane_moves_resizes_and_re_materials_no_disc(built_D, smoke_pack
     weight, inertia = ground_state.disc_mass_errors(discs, info)
     assert weight < 1e-5 and inertia < 1e-5
     springs = contacts[contacts["kind"] == "spring"]
-    # each column's path of n discs carries n - 2 springs (j to j + 2), each disc in one path
-    linked = set(springs["id1"]) | set(springs["id2"])
-    assert len(springs) > 0 and len(springs) == len(linked) - 2 * len(info["column_x_mm"])
+    # each column's path of n discs carries n - 2 springs (j to j + 2), less the pairs already in
+    # contact (built.json's membrane_gaps), each disc in one path
+    built = json.load(open(os.path.join(os.path.dirname(built_D), "built.json")))["particles"]
+    assert len(springs) > 0 and len(springs) + built["membrane_gaps"] == built["membrane_path"] - 2 * len(info["column_x_mm"])
     # a spring spans two discs that need not touch: as long as two grains at least
     radius = discs.set_index("id")["r_mm"]
     span = (springs["lx_mm"] ** 2 + springs["ly_mm"] ** 2) ** 0.5

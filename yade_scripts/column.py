@@ -267,8 +267,11 @@ def membrane_springs(loops, cfg):
     k_n = (J / 2) t / L, so that the two strings together stretch like the sheet (J t / L per piece of
     length L), no shear and no bending stiffness (a sheet has next to none), and breaks at half the
     sheet's T_ult t. A spring resists compression as stiffly as tension (YADE's law is linear;
-    a real sheet buckles): its share of the column's force shows whether that matters. Returns
-    (spring pairs, how many of them were already a contact of touching discs). SI.
+    a real sheet buckles): its share of the column's force shows whether that matters. A pair j,
+    j + 2 already in contact keeps its contact and gets no spring (YADE holds one interaction per
+    pair; the other string spans that stretch); a pair that comes into contact later meets
+    through its spring's soft k_n. Returns (spring pairs, how many pairs were left without one
+    because they touch). SI.
     """
     enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * MM
     J = enc["tensile_stiffness_kN_per_m"] * KN_PER_M
@@ -278,11 +281,11 @@ def membrane_springs(loops, cfg):
     for ids in loops:
         for a, b in zip(ids[:-2], ids[2:]):
             if O.interactions.has(a, b) and O.interactions[a, b].isReal:
-                touching += 1
-            else:
-                if O.interactions.has(a, b):
-                    O.interactions.erase(a, b)
-                utils.createInteraction(a, b)
+                touching += 1          # their contact stays: no spring replaces it
+                continue
+            if O.interactions.has(a, b):
+                O.interactions.erase(a, b)
+            utils.createInteraction(a, b)
             inter = O.interactions[a, b]
             ph = inter.phys
             # set the bond by hand: the Ip2's initCohesion gives a non-cohesive material a zero

@@ -86,7 +86,7 @@ def build(cfg, case_name, packing_file, seed):
     dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["side_wall"])
 
     case = cfg["cases"][case_name]
-    chains, pairs, aggregate, xs, radius, membrane = [], [], [], [], None, False
+    chains, pairs, aggregate, xs, radius, membrane, membrane_gaps = [], [], [], [], None, False, 0
     if case["column_radius_mm"] is not None and cfg["columns"]["build"] == "material_swap":
         radius = case["column_radius_mm"] * MM
         xs = col.column_centres(cfg)
@@ -111,10 +111,10 @@ def build(cfg, case_name, packing_file, seed):
                       % (k, sum(len(ids) for _, ids in loop), tol))
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs, touching = col.membrane_springs(loops, cfg)
-        membrane = True
+        membrane, membrane_gaps = True, touching
         apply_mass_scaling(cfg, [], aggregate)
         dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
-                  " springs (%d between discs in contact)" % (len(aggregate), len(pairs), touching))
+                  " springs (%d pairs left without one: in contact)" % (len(aggregate), len(pairs), touching))
         _stage("membrane linked", t_start)
     elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_grains":
         radius = case["column_radius_mm"] * MM
@@ -222,7 +222,7 @@ def build(cfg, case_name, packing_file, seed):
     dt = dem2d.freeze_timestep()
     dem2d.tune_collider_for_loading()
     return Scene(case=case_name, seed=seed, build_settings=build_settings(cfg, case_name), plate=plate, sand=sand,
-                 aggregate=aggregate, chains=chains, pairs=pairs, membrane=membrane, column_x=xs, column_radius=radius, plate_x=xm,
+                 aggregate=aggregate, chains=chains, pairs=pairs, membrane=membrane, membrane_gaps=membrane_gaps, column_x=xs, column_radius=radius, plate_x=xm,
                  y_ref=pb.state.pos[1], dt=dt,
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
@@ -268,6 +268,7 @@ def particle_counts(scene):
     counts = {"sand": len(scene.sand), "aggregate": len(scene.aggregate), "encasement": len(encasement_bodies(scene))}
     if getattr(scene, "membrane", False):
         counts["membrane_path"] = len(encasement_ids(scene.chains))
+        counts["membrane_gaps"] = getattr(scene, "membrane_gaps", 0)
     return counts
 
 
