@@ -137,7 +137,7 @@ theory:                      # paper §3-4
   cyclic_ratio_m: from_control   # m of Eq 1: a number, 'from_control' (case A) or 'fit'
   numeric_segments: 200      # segments of the numerical compatibility solution
   load_model: plate_pressure # how plate force and n become P and P_s (theory/load_model.py)
-  material_properties: nominal   # E, nu, phi_a: nominal (the paper's) | calibrated (the biaxial tests')
+  material_properties: calibrated  # E, nu, phi_a: calibrated (the biaxial tests') | nominal (the paper's)
   reading: consistent        # consistent | as_printed (theory/README.md)
 
 cases:                       # Table 1; adding a case is an entry here
