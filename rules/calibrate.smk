@@ -54,7 +54,7 @@ rule calibrate_material:
     threads: 1
     resources:
         mem_mb=1500,
-        runtime=120,
+        runtime=job_minutes("calibrate_material"),
     shell:
         "{YADE} -j1 yade_scripts/biaxial.py --config {params.config} --material {wildcards.material}"
         " --out {output.calibration} > {log} 2>&1"

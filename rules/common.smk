@@ -15,6 +15,28 @@ wildcard_constraints:
 
 THEORY_SECTIONS = ("theory",)
 
+# Minutes a job of each DEM rule may run (the `runtime` a cluster scheduler gets; a local run
+# ignores it), by scale: the study's own `make bench` wall times times three (smoke: the test
+# suite's smoke study; quick: the quick study of 2026-12-18), the long scale's 1500-cycle runs
+# (docs/performance.md), and at the paper scale the projection there (1500 cycles of 0.27 s at
+# dt 1.01e-5 s and 37.5 steps/s: 712 s a cycle, 297 h; a job that hits its limit resumes from
+# its checkpoint when resubmitted). A scale not listed takes the paper's.
+JOB_MINUTES = {
+    "smoke": {"packing": 10, "calibrate_material": 15, "build_case": 10, "find_steps_per_cycle": 30,
+              "simulate_case": 15},
+    "quick": {"packing": 10, "calibrate_material": 25, "build_case": 5, "find_steps_per_cycle": 24 * 60,
+              "simulate_case": 35},
+    "long": {"packing": 10, "calibrate_material": 15, "build_case": 10, "find_steps_per_cycle": 24 * 60,
+             "simulate_case": 3 * 24 * 60},
+    "paper": {"packing": 24 * 60, "calibrate_material": 60, "build_case": 3 * 60, "find_steps_per_cycle": 4 * 24 * 60,
+              "simulate_case": 15 * 24 * 60},
+}
+
+
+def job_minutes(rule):
+    """The runtime (minutes) of a DEM rule's jobs at this scale (:data:`JOB_MINUTES`)."""
+    return JOB_MINUTES.get(SCALE, JOB_MINUTES["paper"])[rule]
+
 
 def write_if_changed(path, data):
     """Write ``data`` as YAML-compatible JSON to ``path`` unless the file already holds it."""

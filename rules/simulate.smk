@@ -31,7 +31,7 @@ rule packing:
     threads: 1
     resources:
         mem_mb=2000,
-        runtime=60,
+        runtime=job_minutes("packing"),
     shell:
         # one thread: a seed gives the same particles every time
         "{YADE} -j1 yade_scripts/packing.py --config {params.config} --seed {wildcards.seed}"
@@ -59,7 +59,7 @@ rule build_case:
     threads: 1
     resources:
         mem_mb=3000,
-        runtime=240,
+        runtime=job_minutes("build_case"),
     shell:
         "{YADE} -j1 yade_scripts/build_case.py --config {params.config} --case {wildcards.case}"
         " --seed {wildcards.seed} --packing {input.packing} --materials {RESULTS}/materials"
@@ -87,7 +87,7 @@ rule find_steps_per_cycle:
     threads: 1
     resources:
         mem_mb=2000,
-        runtime=240,
+        runtime=job_minutes("find_steps_per_cycle"),
     shell:
         # --resume: the candidates an interrupted attempt finished are kept (steps_per_cycle_run/), the one it
         # was running goes on from its last cycle; files of another build or config are not used
@@ -121,7 +121,7 @@ rule simulate_case:
     threads: 1
     resources:
         mem_mb=3000,
-        runtime=24 * 60,
+        runtime=job_minutes("simulate_case"),
     shell:
         # --resume continues from the last checkpoint if an earlier attempt was interrupted
         "{YADE} -j{threads} yade_scripts/load_case.py --config {input.config} --case {wildcards.case}"

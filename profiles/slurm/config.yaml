@@ -1,23 +1,26 @@
-# Snakemake's SLURM executor (optional: `.venv/bin/pip install snakemake-executor-plugin-slurm`).
+# Snakemake's SLURM executor (`.venv/bin/pip install -r requirements-slurm.txt`).
 #   .venv/bin/snakemake --profile profiles/slurm --config scale=paper
-# Each rule declares threads, mem_mb and runtime (minutes); these are the cluster-wide defaults.
+# The knobs a cluster needs, each also a command-line option:
+#   slurm_partition          the partition (below, or --default-resources slurm_partition=NAME)
+#   slurm_account            the account to charge (--default-resources slurm_account=NAME); on a
+#                            cluster without accounting, `slurm-no-account: true` instead
+#   slurm-status-command     how finished jobs are seen: sacct (needs the accounting database) or
+#                            squeue (needs MinJobAge in slurm.conf longer than the status interval)
+#   slurm-requeue            let SLURM requeue a preempted or failed job; a DEM job resumes from its
+#                            checkpoint (every dem.checkpoint_every_cycles) when it runs again
+# Each rule's runtime (minutes) comes from the study's own benchmarks at each scale
+# (rules/common.smk JOB_MINUTES); its memory from the rule (the quick jobs peak at 0.28 GB).
+# `make test-slurm` runs the smoke study through this profile on a one-node SLURM and checks its
+# tables against a local run (profiles/slurm/test_local.py: no accounting, squeue, no account).
 executor: slurm
 jobs: 100
 latency-wait: 60
 rerun-incomplete: true
 printshellcmds: true
 default-resources:
-  slurm_partition: ""      # set your partition here or with --default-resources slurm_partition=...
+  slurm_partition: ""      # your partition, or --default-resources slurm_partition=...
   mem_mb: 4000
   runtime: 60
-set-resources:
-  simulate_case:
-    runtime: 5760          # a paper-scale case: several days at ~50 steps/s (see make bench-dem)
-    mem_mb: 4000
-  build_case:
-    runtime: 1440          # a paper-scale build: settles of up to 8 x 4000 steps and the zero-load drift check
-    mem_mb: 4000
-  find_steps_per_cycle:
-    runtime: 1440          # a few cycles at each candidate, from the built model
-  calibrate_material:
-    runtime: 720
+# slurm-no-account: true
+# slurm-status-command: squeue
+# slurm-requeue: true

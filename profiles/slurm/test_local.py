@@ -1,7 +1,9 @@
 """The SLURM profile run for real on a one-node SLURM started here (``make test-slurm``).
 
 Starts munge and a one-node SLURM (Debian's slurmctld and slurmd; no accounting database,
-``proctrack/linuxproc``, ``select/cons_tres``) with every file under a temporary directory, runs the
+``proctrack/linuxproc``, ``select/cons_tres``) with every file under a temporary directory (and,
+while it runs, a link to its configuration at /etc/slurm/slurm.conf, where srun inside a job
+looks; the test refuses to run where a SLURM is configured), runs the
 smoke study through ``profiles/slurm`` in one copy of the workflow and locally (``profiles/default``)
 in another, checks that their Tables 2 and 3 are equal to the digit (one thread per job: the runs
 repeat exactly), prints how long each took, and stops the daemons by their own pid files.
@@ -26,6 +28,9 @@ import time
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PARTITION = "local"
+# where srun inside a job looks for the configuration (a job's environment does not carry
+# SLURM_CONF through slurmd): a link to the temporary one while the test runs
+SYSTEM_CONF = "/etc/slurm/slurm.conf"
 WORKFLOW = ("Snakefile", "config.yaml", "rules", "schemas", "gesc", "theory", "profiles", "yade_scripts", "analysis",
             "report")
 TABLES = ("table2.csv", "table3.csv")
@@ -89,6 +94,11 @@ def start_daemons(tmp):
     with open(conf, "w") as fh:
         fh.write(slurm_conf(tmp, host, os.cpu_count(), memory_mb, munge_socket))
     env = dict(os.environ, SLURM_CONF=conf)
+    if os.path.lexists(SYSTEM_CONF):
+        raise SystemExit("test-slurm: %s exists: this test starts a SLURM of its own and must not shadow the"
+                         " machine's; run it where no SLURM is configured" % SYSTEM_CONF)
+    os.makedirs(os.path.dirname(SYSTEM_CONF), exist_ok=True)
+    os.symlink(conf, SYSTEM_CONF)
     subprocess.run(["slurmctld", "-f", conf], check=True, env=env)
     subprocess.run(["slurmd", "-f", conf], check=True, env=env)
     for _ in range(60):
@@ -101,7 +111,8 @@ def start_daemons(tmp):
 
 
 def stop_daemons(tmp):
-    """Stop slurmd, slurmctld and munged by their pid files (the ones this run started)."""
+    """Stop slurmd, slurmctld and munged by their pid files (the ones this run started); remove the
+    link to the configuration if it is this run's."""
     for name in ("slurmd", "slurmctld", "munged"):
         pidfile = os.path.join(tmp, name + ".pid")
         if not os.path.exists(pidfile):
@@ -115,6 +126,8 @@ def stop_daemons(tmp):
             os.kill(pid, signal.SIGKILL)
         except (ProcessLookupError, ValueError):
             pass
+    if os.path.islink(SYSTEM_CONF) and os.readlink(SYSTEM_CONF) == os.path.join(tmp, "slurm.conf"):
+        os.remove(SYSTEM_CONF)
 
 
 def copy_workflow(dest):
@@ -139,7 +152,9 @@ def snakemake(work, args, env, log_name):
 def slurm_args(extra=()):
     return ["--profile", "profiles/slurm", "--config", "scale=smoke", "--jobs", "2",
             "--default-resources", "slurm_partition=%s" % PARTITION, "--slurm-no-account",
-            "--slurm-status-command", "squeue"] + list(extra)
+            "--slurm-status-command", "squeue",
+            # a one-node cluster here answers at once: status every 5 s instead of the 40 s a busy one wants
+            "--slurm-init-seconds-before-status-checks", "5"] + list(extra)
 
 
 def read_rows(path):
@@ -158,13 +173,14 @@ def kill_and_resume(work, env, reference):
             ck = glob.glob(os.path.join(work, "results", "smoke", "dem", "*", "seed1", "checkpoint.yade.gz"))
             if ck:
                 case = ck[0].split(os.sep)[-3]
-                jobs = subprocess.run(["squeue", "-h", "-o", "%i %j"], env=env, capture_output=True, text=True).stdout
-                ids = [line.split()[0] for line in jobs.splitlines() if line.strip()]
-                for i in ids:
-                    info = subprocess.run(["scontrol", "show", "job", i], env=env, capture_output=True, text=True).stdout
-                    if "simulate_case" in info and ("case=%s" % case in info or "/dem/%s/" % case in info):
-                        subprocess.run(["scancel", i], env=env, check=True)
-                        killed = (case, i)
+                # the executor's comment names the rule and its wildcards (case, seed)
+                jobs = subprocess.run(["squeue", "-h", "-t", "running", "-o", "%i %k"], env=env, capture_output=True,
+                                      text=True).stdout
+                for line in jobs.splitlines():
+                    job, _, comment = line.strip().partition(" ")
+                    if comment.startswith("rule_simulate_case_wildcards_%s_" % case):
+                        subprocess.run(["scancel", job], env=env, check=True)
+                        killed = (case, job)
                         break
                 if killed:
                     break
