@@ -84,16 +84,16 @@ def control_terms(cfg, routes=("numeric", "closed")):
 def cyclic_ratio(cfg, ens, terms, route="numeric", control=None):
     """m of Eq 1 as configured: a number, from the control case, or fitted (theory.cyclic_ratio_m).
 
-    ``control``: :func:`control_terms` (from_control: the m with which Eq 1 gives back the control's
-    settlement after the last cycle, theory.settlement.cyclic_ratio_from_control)."""
+    ``control``: :func:`control_terms` (from_control: the control's settlement after the last cycle
+    over its elastic settlement in the theory, theory.settlement.cyclic_ratio_from_control)."""
     mode = cfg["theory"]["cyclic_ratio_m"]
     if not isinstance(mode, str):
         return float(mode), "config"
     if mode == "from_control":
         ctrl = ens[ens["case"] == control_case(cfg)].iloc[0]
         control = control if control is not None else control_terms(cfg, (route,))
-        return cyclic_ratio_from_control(ctrl["w_dem_mm"] * MM, control["w1_%s_m" % route], control["w2_m"],
-                                         control["w3_m"]), "from_control"
+        elastic = control["w1_%s_m" % route] + control["w2_m"] + control["w3_m"]
+        return cyclic_ratio_from_control(ctrl["w_dem_mm"] * MM, elastic), "from_control"
     cols = [c for c in terms]
     w1 = [terms[c]["w1_%s_m" % route] for c in cols]
     rest = [terms[c]["w2_m"] + terms[c]["w3_m"] for c in cols]
@@ -153,7 +153,11 @@ def table3(cfg, ens):
                 row["w_priebe_mm"] = ctrl["w_dem_mm"] / t["priebe_n0"]
                 row["w_balaam_booker_mm"] = ctrl["w_dem_mm"] * t["balaam_booker_settlement_ratio"]
         rows.append(row)
+    # beside it, the m with which Eq 1 would give back the control exactly, (w_A - w2 - w3) / w1
+    m_eq1 = ((ctrl["w_dem_mm"] * MM - ctrl_terms["w2_m"] - ctrl_terms["w3_m"]) / ctrl_terms["w1_numeric_m"]
+             if ctrl_terms is not None else float("nan"))
     meta = {"m": m_num, "m_closed": m_closed, "m_as_printed": m_printed, "m_method": how,
+            "m_giving_back_the_control": m_eq1,
             "load_model": cfg["theory"]["load_model"], "reading": cfg["theory"].get("reading", "consistent"),
             "material_properties": cfg["theory"]["material_properties"],
             "materials": {k: {q: cfg["materials"][k].get(q) for q in ("youngs_modulus_MPa", "poisson_ratio",

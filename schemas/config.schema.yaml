@@ -225,7 +225,7 @@ $defs:
       xi_R: {type: number, minimum: 0.5, maximum: 1.0, description: "paper: 0.5 to 1.0"}
       lambda: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "lambda, correction coefficient of Eq 49 (w1 = lambda w12)"}
       cyclic_ratio_m:
-        description: "m of Eq 1: a number; from_control (the m with which Eq 1 gives back case A's settlement after the last cycle, from the theory's elastic terms of the unreinforced ground); or fit (least squares over the column cases)"
+        description: "m of Eq 1: a number; from_control (case A: its DEM settlement after the last cycle over its elastic settlement in the theory, w1 + w2 + w3 of the unreinforced ground); or fit (least squares over the column cases)"
         oneOf:
           - {type: number, exclusiveMinimum: 0, maximum: 1000}
           - {enum: [from_control, fit]}

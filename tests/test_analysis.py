@@ -102,15 +102,17 @@ def test_tables_have_the_columns_and_m_from_control():
     assert list(t2.columns) == TABLE2_COLUMNS
     t3, meta = table3(cfg, ens)
     assert list(t3.columns) == TABLE3_COLUMNS
-    # m from the control: Eq 1 with the unreinforced ground's elastic terms gives back A's 4.0 mm,
-    # in each reading and route with its own m
+    # m from the control: A's 4.0 mm over its elastic settlement in the theory (the unreinforced
+    # ground's w1 + w2 + w3), in each reading and route with its own m
     assert meta["m_method"] == "from_control"
     for m_key, terms_key, w1_key in (("m", "control_elastic_terms", "w1_numeric_m"),
                                      ("m_closed", "control_elastic_terms", "w1_closed_m"),
                                      ("m_as_printed", "control_elastic_terms_as_printed", "w1_closed_m")):
         ct = meta[terms_key]
-        assert meta[m_key] * ct[w1_key] + ct["w2_m"] + ct["w3_m"] == pytest.approx(4.0e-3, rel=1e-9)
+        assert meta[m_key] * (ct[w1_key] + ct["w2_m"] + ct["w3_m"]) == pytest.approx(4.0e-3, rel=1e-9)
     assert meta["m"] != pytest.approx(8.0)          # not A's settlement over its own first peak
+    ct = meta["control_elastic_terms"]              # and the m that gives A back through Eq 1
+    assert meta["m_giving_back_the_control"] * ct["w1_numeric_m"] + ct["w2_m"] + ct["w3_m"] == pytest.approx(4.0e-3)
     a = t3[t3["case"] == "A"].iloc[0]
     assert a["w_elastic_theory_mm"] > 0
     d = t3[t3["case"] == "D"].iloc[0]

@@ -51,17 +51,18 @@ def total_settlement(m, w1, w2, w3):
     return m * w1 + w2 + w3
 
 
-def cyclic_ratio_from_control(settlement_after_last_cycle, w1, w2, w3):
-    """m of Eq 1 from the control case A (-): the m with which Eq 1 gives back the control's settlement.
+def cyclic_ratio_from_control(settlement_after_last_cycle, elastic_settlement):
+    """m of Eq 1 from the control case A (-): its cyclic settlement over its static one.
 
-    w_A = m w1 + w2 + w3, so m = (w_A - w2 - w3) / w1, with w1, w2, w3 the theory's elastic terms
-    of the control (the unreinforced ground: the column of soil, n = 1, r_e = r) and w_A the
-    control's DEM settlement after the last cycle (m; any one length unit). The paper calls m 'the
-    ratio of cyclic displacement' and never gives a number; Eq 1 applies it to w1 only.
+    m = w_A / w_el, w_A the control's DEM settlement after the last cycle and w_el its elastic
+    settlement in the theory, w1 + w2 + w3 of the unreinforced ground (the column of soil, n = 1,
+    r_e = r), in one length unit. The paper calls m 'the ratio of cyclic displacement' and never
+    gives a number. Eq 1 applies m to w1 only, so it does not give back w_A exactly (the m that
+    would, (w_A - w2 - w3) / w1, is reported beside it by analysis.tables).
     """
-    if w1 <= 0:
-        raise ValueError("the control's elastic w1 must be > 0, got %r" % w1)
-    return (settlement_after_last_cycle - w2 - w3) / w1
+    if elastic_settlement <= 0:
+        raise ValueError("the control's elastic settlement must be > 0, got %r" % elastic_settlement)
+    return settlement_after_last_cycle / elastic_settlement
 
 
 def cyclic_ratio_fit(w1, w_rest, w_target):
