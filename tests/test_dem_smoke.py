@@ -419,7 +419,9 @@ def test_every_disc_of_a_build_weighs_its_own_area(built_D, nominal_config, tmp_
     import pandas as pd
     from analysis import ground_state
     discs, contacts, info = ground_state.read_state(str(tmp_path))
-    assert set(discs["material"]) == {"sand", "aggregate", "encasement"}
+    # the default build's membrane runs through sand and aggregate discs: no encasement material
+    expected = {"sand", "aggregate"} if info["column_build"] == "encased_membrane" else {"sand", "aggregate", "encasement"}
+    assert set(discs["material"]) == expected
     weight, inertia = ground_state.disc_mass_errors(discs, info)
     assert weight < 1e-5 and inertia < 1e-5, "mass off its area by %.3g (weight), %.3g (inertia)" % (weight, inertia)
     table = ground_state.region_table(discs, contacts, info)
