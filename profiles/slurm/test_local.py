@@ -205,20 +205,19 @@ def kill_and_resume(work, env, reference):
     return ok
 
 
-def _same_history(a, b, rel=1e-6):
-    """Every history row equal within ``rel`` (the resume tolerance of the suite); elapsed_s aside."""
-    if len(a) != len(b) or a[0] != b[0]:
+def _same_history(a, b):
+    """The same cycles, and each cycle's peak settlement within the suite's resume tolerance
+    (tests/test_dem_smoke.py test_kill_and_resume_matches: a tenth of that cycle's increment plus
+    0.001 mm; YADE rebuilds the contact order on load, so a resume is not bit-identical)."""
+    if a[0] != b[0] or [r[0] for r in a[1:]] != [r[0] for r in b[1:]]:
         return False
-    skip = {a[0].index("elapsed_s")} if "elapsed_s" in a[0] else set()
+    k = a[0].index("settlement_peak_mm")
+    previous = 0.0
     for ra, rb in zip(a[1:], b[1:]):
-        for k, (x, y) in enumerate(zip(ra, rb)):
-            if k in skip or x == y:
-                continue
-            try:
-                if abs(float(x) - float(y)) > rel * max(abs(float(y)), 1e-12):
-                    return False
-            except ValueError:
-                return False
+        wa, wb = float(ra[k]), float(rb[k])
+        if abs(wb - wa) > 0.1 * abs(wa - previous) + 1e-3:
+            return False
+        previous = wa
     return True
 
 
