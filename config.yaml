@@ -176,8 +176,8 @@ scales:                      # each overrides only what it must
     dem: {checkpoint_every_cycles: 25, fine_record_cycles: [1],
           steps_per_cycle_candidates: [1000, 2000, 4000, 8000, 16000, 32000]}
     cases: [A, D]
-  paper:                     # the paper's model: 22,286 particles, 1500 cycles
+  paper:                     # the paper's model: 22,286 particles, 1500 cycles (a cluster job: docs/performance.md)
     packing: {particle_count: 22286}
     load: {cycles: 1500}
-    dem: {steps_per_cycle: 4000, checkpoint_every_cycles: 25,
-          steps_per_cycle_candidates: [16000, 32000, 64000]}
+    dem: {steps_per_cycle: 4000, steps_per_cycle_source: model_time, cycle_model_time_s: 0.27,
+          checkpoint_every_cycles: 25, steps_per_cycle_candidates: [16000, 32000, 64000]}
