@@ -53,7 +53,7 @@ rule calibrate_material:
         f"{RESULTS}/benchmarks/calibrate_{{material}}.tsv"
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=job_mem_mb(),
         runtime=job_minutes("calibrate_material"),
     shell:
         "{YADE} -j1 yade_scripts/biaxial.py --config {params.config} --material {wildcards.material}"

@@ -38,6 +38,18 @@ def job_minutes(rule):
     return JOB_MINUTES.get(SCALE, JOB_MINUTES["paper"])[rule]
 
 
+# Memory (MB) of a DEM job, by scale: the quick study's `make bench` peaks (0.27-0.28 GB for the
+# packing, the calibrations, the builds and the runs; 2026-12-18) times about four; smoke and long
+# are smaller models. The paper scale's peak is not measured: a 22,286-disc model holds about six
+# times quick's discs and contacts, hence 2 GB.
+JOB_MEM_MB = {"smoke": 1000, "quick": 1200, "long": 1000, "paper": 2000}
+
+
+def job_mem_mb():
+    """The memory (MB) a DEM job asks for at this scale (:data:`JOB_MEM_MB`)."""
+    return JOB_MEM_MB.get(SCALE, JOB_MEM_MB["paper"])
+
+
 def write_if_changed(path, data):
     """Write ``data`` as YAML-compatible JSON to ``path`` unless the file already holds it."""
     text = json.dumps(data, indent=1, sort_keys=True) + "\n"

@@ -30,7 +30,7 @@ rule packing:
         f"{RESULTS}/benchmarks/packing_seed{{seed}}.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=job_mem_mb(),
         runtime=job_minutes("packing"),
     shell:
         # one thread: a seed gives the same particles every time
@@ -58,7 +58,7 @@ rule build_case:
         f"{RESULTS}/benchmarks/build_{{case}}_seed{{seed}}.tsv"
     threads: 1
     resources:
-        mem_mb=3000,
+        mem_mb=job_mem_mb(),
         runtime=job_minutes("build_case"),
     shell:
         "{YADE} -j1 yade_scripts/build_case.py --config {params.config} --case {wildcards.case}"
@@ -86,7 +86,7 @@ rule find_steps_per_cycle:
         f"{RESULTS}/benchmarks/steps_per_cycle.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=job_mem_mb(),
         runtime=job_minutes("find_steps_per_cycle"),
     shell:
         # --resume: the candidates an interrupted attempt finished are kept (steps_per_cycle_run/), the one it
@@ -120,7 +120,7 @@ rule simulate_case:
         f"{RESULTS}/benchmarks/simulate_{{case}}_seed{{seed}}.tsv"
     threads: 1
     resources:
-        mem_mb=3000,
+        mem_mb=job_mem_mb(),
         runtime=job_minutes("simulate_case"),
     shell:
         # --resume continues from the last checkpoint if an earlier attempt was interrupted

@@ -9,7 +9,7 @@
 #   slurm-requeue            let SLURM requeue a preempted or failed job; a DEM job resumes from its
 #                            checkpoint (every dem.checkpoint_every_cycles) when it runs again
 # Each rule's runtime (minutes) comes from the study's own benchmarks at each scale
-# (rules/common.smk JOB_MINUTES); its memory from the rule (the quick jobs peak at 0.28 GB).
+# (rules/common.smk JOB_MINUTES), and its memory likewise (JOB_MEM_MB: the quick jobs peak at 0.28 GB).
 # `make test-slurm` runs the smoke study through this profile on a one-node SLURM and checks its
 # tables against a local run (profiles/slurm/test_local.py: no accounting, squeue, no account).
 executor: slurm
