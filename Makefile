@@ -176,14 +176,7 @@ unit-cell: venv
 SLURM_PACKAGES := slurmctld slurmd slurm-client munge
 .PHONY: test-slurm
 test-slurm: venv
-	@missing=""; for p in $(SLURM_PACKAGES); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	  echo "installing Debian packages:$$missing"; \
-	  $(SUDO) apt-get update -q && \
-	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
-	fi
+	$(MAKE) --no-print-directory system-deps APT_PACKAGES="$(SLURM_PACKAGES)"
 	$(VPY) -m pip install -q -r requirements-slurm.txt
 	time $(VPY) profiles/slurm/test_local.py $(if $(KILL),--kill-and-resume,)
 

@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from analysis.dem_io import read_history  # noqa: E402
@@ -48,7 +49,6 @@ def extrapolation_curve(n_last, w_last, w_target, paper_cycles=PAPER_CYCLES, poi
     ``paper_cycles``: w = w_last (N / n_last)^b, b = ln(w_target / w_last) / ln(paper_cycles / n_last).
     The fitted law of the case summary passes through its 1500-cycle value; drawn from our last cycle,
     it joins the run. Empty when there is nothing to draw (no value, or the run reaches 1500)."""
-    import numpy as np
     if not (w_last > 0 and w_target > 0 and paper_cycles > n_last >= 1):
         return np.array([]), np.array([])
     b = np.log(w_target / w_last) / np.log(paper_cycles / n_last)

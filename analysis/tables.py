@@ -16,7 +16,8 @@ from analysis.settlement import reduction_vs_control
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
 from gesc.units import MM
-from theory import case_from_config, cyclic_ratio_fit, cyclic_ratio_from_control, settlement_terms, total_settlement
+from theory import (case_from_config, cyclic_ratio_fit, cyclic_ratio_from_control, cyclic_ratio_giving_back,
+                    settlement_terms, total_settlement)
 from theory.paper_data import TABLE2, TABLE3
 
 TABLE2_COLUMNS = ["case", "r_mm", "l_mm", "n_dem", "n_dem_sd", "n_paper", "encasement_load_share", "n_dem_over_control"]
@@ -81,6 +82,11 @@ def control_terms(cfg, routes=("numeric", "closed")):
     return settlement_terms(case_from_config(c, r, r, l, 1.0), cfg["theory"]["numeric_segments"], routes)
 
 
+def elastic_settlement(terms, route="numeric"):
+    """w1 + w2 + w3 (m) of one case's settlement_terms by ``route``: Eq 1 at m = 1."""
+    return total_settlement(1.0, terms["w1_%s_m" % route], terms["w2_m"], terms["w3_m"])
+
+
 def cyclic_ratio(cfg, ens, terms, route="numeric", control=None):
     """m of Eq 1 as configured: a number, from the control case, or fitted (theory.cyclic_ratio_m).
 
@@ -92,8 +98,7 @@ def cyclic_ratio(cfg, ens, terms, route="numeric", control=None):
     if mode == "from_control":
         ctrl = ens[ens["case"] == control_case(cfg)].iloc[0]
         control = control if control is not None else control_terms(cfg, (route,))
-        elastic = control["w1_%s_m" % route] + control["w2_m"] + control["w3_m"]
-        return cyclic_ratio_from_control(ctrl["w_dem_mm"] * MM, elastic), "from_control"
+        return cyclic_ratio_from_control(ctrl["w_dem_mm"] * MM, elastic_settlement(control, route)), "from_control"
     cols = [c for c in terms]
     w1 = [terms[c]["w1_%s_m" % route] for c in cols]
     rest = [terms[c]["w2_m"] + terms[c]["w3_m"] for c in cols]
@@ -138,7 +143,7 @@ def table3(cfg, ens):
                "w_dem_1500_log_mm": r.get("w_1500_log_mm"),
                "reduction_vs_A_pct": reduction_vs_control(r["w_dem_mm"], ctrl["w_dem_mm"]) if ctrl is not None else float("nan")}
         if case == ctrl_name and ctrl_terms is not None:
-            row["w_elastic_theory_mm"] = (ctrl_terms["w1_numeric_m"] + ctrl_terms["w2_m"] + ctrl_terms["w3_m"]) / MM
+            row["w_elastic_theory_mm"] = elastic_settlement(ctrl_terms) / MM
         if case in terms:
             t, tp = terms[case], terms_printed[case]
             w = total_settlement(m_num, t["w1_numeric_m"], t["w2_m"], t["w3_m"]) / MM
@@ -147,15 +152,15 @@ def table3(cfg, ens):
             row.update({"w_theory_mm": w, "err_pct": 100 * (w - r["w_dem_mm"]) / r["w_dem_mm"],
                         "w_theory_closed_mm": wc, "err_closed_pct": 100 * (wc - r["w_dem_mm"]) / r["w_dem_mm"],
                         "w_theory_as_printed_mm": wp, "err_as_printed_pct": 100 * (wp - r["w_dem_mm"]) / r["w_dem_mm"],
-                        "w_elastic_theory_mm": (t["w1_numeric_m"] + t["w2_m"] + t["w3_m"]) / MM,
+                        "w_elastic_theory_mm": elastic_settlement(t) / MM,
                         "priebe_n0": t["priebe_n0"], "balaam_booker_ratio": t["balaam_booker_settlement_ratio"]})
             if ctrl is not None:
                 row["w_priebe_mm"] = ctrl["w_dem_mm"] / t["priebe_n0"]
                 row["w_balaam_booker_mm"] = ctrl["w_dem_mm"] * t["balaam_booker_settlement_ratio"]
         rows.append(row)
     # beside it, the m with which Eq 1 would give back the control exactly, (w_A - w2 - w3) / w1
-    m_eq1 = ((ctrl["w_dem_mm"] * MM - ctrl_terms["w2_m"] - ctrl_terms["w3_m"]) / ctrl_terms["w1_numeric_m"]
-             if ctrl_terms is not None else float("nan"))
+    m_eq1 = (cyclic_ratio_giving_back(ctrl["w_dem_mm"] * MM, ctrl_terms["w1_numeric_m"], ctrl_terms["w2_m"],
+                                      ctrl_terms["w3_m"]) if ctrl_terms is not None else float("nan"))
     meta = {"m": m_num, "m_closed": m_closed, "m_as_printed": m_printed, "m_method": how,
             "m_giving_back_the_control": m_eq1,
             "load_model": cfg["theory"]["load_model"], "reading": cfg["theory"].get("reading", "consistent"),

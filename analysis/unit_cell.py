@@ -17,25 +17,23 @@ import math
 
 import pandas as pd
 
-from gesc.biaxial import plane_strain_equivalent
+from analysis import elastic_twin as et
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
+from gesc.units import MPA
 from theory.design_methods import balaam_booker_plane_cell
 
 
-def constrained_modulus(E, nu):
-    """M = E (1 - nu) / ((1 + nu)(1 - 2 nu)), the plane-strain (oedometric) modulus, units of E."""
-    return E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))
-
-
 def in_place_constrained_modulus_MPa(cfg, settlement_mm, surface_mm):
-    """M_s (MPa) of the control's cell: q H / w, q the plate pressure, H the plate's depth of ground."""
+    """M (MPa) of a cell as an oedometer: q H / w, q the plate pressure, H the plate's depth of
+    ground (the inverse of analysis.elastic_twin.oedometric_settlement)."""
     q = cfg["load"]["peak_load_N"] / (cfg["plate"]["width_mm"] * cfg["model"]["out_of_plane_thickness_mm"])  # N/mm2
     return q * surface_mm / settlement_mm
 
 
 def youngs_from_constrained(M, nu):
-    """E = M (1 + nu)(1 - 2 nu) / (1 - nu), units of M: the inverse of :func:`constrained_modulus`."""
+    """E = M (1 + nu)(1 - 2 nu) / (1 - nu), units of M: the inverse of
+    analysis.elastic_twin.oedometric_modulus."""
     return M * (1 + nu) * (1 - 2 * nu) / (1 - nu)
 
 
@@ -45,44 +43,34 @@ def comparison(cfg, control, column, case, materials=None, in_place=None):
     ``control``, ``column``: the two single_loading.json dicts; ``case``: the column case's name;
     ``materials``: the calibration directory (E, nu of the biaxial tests), or None (nominal only);
     ``in_place``: (M_s, M_a) in MPa, the oedometric moduli of the cell filled with the sand and with
-    the aggregate (:func:`in_place_constrained_modulus_MPa`), turned into E with the calibrated
-    (else nominal) Poisson's ratios.
+    the aggregate (:func:`in_place_constrained_modulus_MPa`), with the last source's Poisson's ratios.
 
-    The config's and the calibration's E and nu are a biaxial test's in-plane (2D) values, as PFC2D
-    calibrations report them; Balaam & Booker's plane cell is a plane-strain continuum, so they
-    enter it as their plane-strain equivalents (gesc.biaxial.plane_strain_equivalent: nu = nu'/(1 +
-    nu'), E = E'(1 - nu^2)), the columns ``E_*_ps``, ``nu_*_ps``.
+    The config's and the calibration's E and nu are a biaxial test's in-plane (2D) values; they
+    enter Balaam & Booker's plane-strain cell as the elastic twin's continuum does
+    (analysis.elastic_twin.continuum_moduli: their plane-strain equivalents, columns ``*_ps``).
     """
     c = cfg["cases"][case]
-    s = cfg["model"]["width_mm"]
-    a = 2 * c["column_radius_mm"] / s
-    w_a, w_c = control["settlement_peak_mm"], column["settlement_peak_mm"]
-    rows = []
+    a = 2 * c["column_radius_mm"] / cfg["model"]["width_mm"]
     sources = [("nominal", cfg)]
     if materials:
         sources.append(("calibrated", with_measured_macro(cfg, materials)))
+    # each source as the continuum's (E MPa, nu) of the sand and the aggregate
+    def continuum(material):
+        E, nu = et.continuum_moduli(material)
+        return E / MPA, nu
+    continua = [(name, [continuum(m["materials"][k]) for k in ("sand", "aggregate")]) for name, m in sources]
     if in_place:
-        base = sources[-1][1]
-        mat = {k: dict(base["materials"][k]) for k in ("sand", "aggregate")}
-        for k, M in zip(("sand", "aggregate"), in_place):
-            # the in-place M is a plane-strain constrained modulus: E' from it with the 2D nu'
-            _, nu = plane_strain_equivalent(1.0, mat[k]["poisson_ratio"])
-            E = youngs_from_constrained(M, nu)
-            mat[k]["youngs_modulus_MPa"] = E / (1 - nu ** 2)
-        sources.append(("in place", dict(base, materials=dict(base["materials"], **mat))))
-    for name, m in sources:
-        sand, agg = m["materials"]["sand"], m["materials"]["aggregate"]
-        Es, nus = plane_strain_equivalent(sand["youngs_modulus_MPa"], sand["poisson_ratio"])
-        Ea, nua = plane_strain_equivalent(agg["youngs_modulus_MPa"], agg["poisson_ratio"])
+        nus = [nu for _, nu in continua[-1][1]]
+        continua.append(("in place", [(youngs_from_constrained(M, nu), nu) for M, nu in zip(in_place, nus)]))
+    rows = []
+    for name, ((Es, nus), (Ea, nua)) in continua:
         ratio, n = balaam_booker_plane_cell(Ea, nua, Es, nus, a)
         rows.append({
-            "moduli": name, "E_s_MPa": sand["youngs_modulus_MPa"], "nu_s": sand["poisson_ratio"],
-            "E_a_MPa": agg["youngs_modulus_MPa"], "nu_a": agg["poisson_ratio"],
-            "E_s_ps_MPa": Es, "nu_s_ps": nus, "E_a_ps_MPa": Ea, "nu_a_ps": nua, "a": a,
-            "M_s_MPa": constrained_modulus(Es, nus), "M_a_MPa": constrained_modulus(Ea, nua),
+            "moduli": name, "E_s_ps_MPa": Es, "nu_s_ps": nus, "E_a_ps_MPa": Ea, "nu_a_ps": nua, "a": a,
+            "M_s_MPa": et.oedometric_modulus(Es, nus), "M_a_MPa": et.oedometric_modulus(Ea, nua),
             "bb_settlement_ratio": ratio, "bb_n": n,
-            "dem_settlement_ratio": w_c / w_a, "dem_n": column["stress_ratio_peak"],
-            "n_error_pct": 100.0 * (column["stress_ratio_peak"] / n - 1.0),
+            "dem_settlement_ratio": column["settlement_peak_mm"] / control["settlement_peak_mm"],
+            "dem_n": column["stress_ratio_peak"], "n_error_pct": 100.0 * (column["stress_ratio_peak"] / n - 1.0),
         })
     return pd.DataFrame(rows)
 

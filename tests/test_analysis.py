@@ -353,3 +353,24 @@ def test_fig7_draws_on_a_log_axis_to_1500(tmp_path):
     xs = [x for line in ax.get_lines() for x in line.get_xdata()]
     assert max(xs) == pytest.approx(1500)
     assert (tmp_path / "f.png").exists()
+
+
+def test_the_bulge_between_two_state_dumps_reads_the_membranes_discs():
+    from analysis.bulge import bulge_profile, encasement_from_states
+    info = {"height_mm": 330.0, "cushion_thickness_mm": 30.0, "column_length_mm": 250.0, "sand_radius_mm": [2.0, 4.0],
+            "column_x_mm": [100.0]}
+    # a path down the left (x 85), along the bottom (y 48) and up the right (x 115), and a sand disc
+    ids = list(range(7))
+    x = [85.0, 85.0, 85.0, 100.0, 115.0, 115.0, 115.0]
+    y = [250.0, 150.0, 60.0, 48.0, 60.0, 150.0, 250.0]
+    discs = pd.DataFrame({"id": ids + [9], "material": ["aggregate"] * 7 + ["sand"], "x_mm": x + [50.0],
+                          "y_mm": y + [200.0], "r_mm": [3.0] * 8})
+    springs = pd.DataFrame({"id1": ids[:-2], "id2": ids[2:], "kind": ["spring"] * 5})
+    after = discs.assign(x_mm=[x_ - 0.1 if x_ < 100 else (x_ + 0.1 if x_ > 100 else x_) for x_ in x] + [50.0])
+    rows = encasement_from_states((discs, springs, info), (after, springs, info))
+    assert set(rows["id"]) == set(ids)                       # the sand disc is no part of it
+    first = rows[rows["cycle"] == 0].set_index("id")
+    assert list(first.loc[[0, 1, 2], "side"]) == ["left"] * 3 and first.loc[3, "side"] == "bottom"
+    assert list(first.loc[[4, 5, 6], "side"]) == ["right"] * 3
+    profile = bulge_profile(rows, 300.0, 10.0)
+    assert profile["widening_mm"].max() == pytest.approx(0.2)   # 0.1 mm outward on each side

@@ -410,6 +410,26 @@ def test_bare_and_a_bad_setting_are_refused_for_staged_cycles(built_D, nominal_c
 
 
 # ----------------------------------------------------------------------------- diagnostics of the build
+def quick_build_state(build, packing, config, tmp_path):
+    """A short smoke build of case D with ``columns.build`` = ``build`` (few settle steps, one drift
+    window) and its state dump; returns the dump's directory."""
+    settings = ["--set", "columns.build=" + build, "--set", "dem.settle_steps=200",
+                "--set", "dem.zero_load_drift_max_windows=1"]
+    res = yade(script("build"), "--config", config, "--scale", "smoke", "--case", "D", "--packing", packing,
+               *settings, "--out", str(tmp_path / "b"))
+    assert res.returncode == 0, res.stderr[-3000:]
+    res = yade(script("build_state"), "--config", config, "--scale", "smoke", "--case", "D", *settings,
+               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--out", str(tmp_path))
+    assert res.returncode == 0, res.stderr[-3000:]
+    return str(tmp_path)
+
+
+def packed_radii_mm(packing):
+    """The sorted radii (mm) of a packing file (SpherePack.save: x y z r per line)."""
+    return sorted(float(p.split()[3]) * 1000 for p in open(packing)
+                  if p.strip() and not p.startswith("#") and len(p.split()) >= 4)
+
+
 def test_every_disc_of_a_build_weighs_its_own_area(built_D, nominal_config, tmp_path):
     """The mass of every disc is its density times its own area times t (the chain and the
     aggregate: times their inertia scale, their weight kept), also for sand discs shrunk at a
@@ -519,19 +539,10 @@ def test_a_build_that_resizes_sand_gives_every_disc_its_own_mass(build, smoke_pa
     column's edge: each must weigh its own new area (it kept its old mass once, up to 16 times).
     `encased_in_place` here (its search for the discs is clear_sand's too); `encased` passes it as
     well (`-k resizes` with "encased" added), left out of the suite for its time."""
-    settings = ["--set", "columns.build=" + build, "--set", "dem.settle_steps=200",
-                "--set", "dem.zero_load_drift_max_windows=1"]
-    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
-               *settings, "--out", str(tmp_path / "b"))
-    assert res.returncode == 0, res.stderr[-3000:]
-    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D", *settings,
-               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--out", str(tmp_path))
-    assert res.returncode == 0, res.stderr[-3000:]
     from analysis import ground_state
-    discs, _, info = ground_state.read_state(str(tmp_path))
+    discs, _, info = ground_state.read_state(quick_build_state(build, smoke_packing, nominal_config, tmp_path))
     assert info["column_build"] == build and set(discs["material"]) == {"sand", "aggregate", "encasement"}
-    packed = sorted(float(p.split()[3]) * 1000 for p in open(smoke_packing)
-                    if p.strip() and not p.startswith("#") and len(p.split()) >= 4)
+    packed = packed_radii_mm(smoke_packing)
     sand = sorted(discs[discs["material"] != "encasement"]["r_mm"])
     assert sand[0] < packed[0] - 1e-3, "no sand disc was made smaller: the resize is not exercised"
     weight, inertia = ground_state.disc_mass_errors(discs, info)
@@ -549,8 +560,7 @@ def test_the_membrane_moves_resizes_and_re_materials_no_disc(built_D, smoke_pack
     discs, contacts, info = ground_state.read_state(str(tmp_path))
     assert info["column_build"] == "encased_membrane"
     assert set(discs["material"]) == {"sand", "aggregate"}
-    packed = sorted(float(p.split()[3]) * 1000 for p in open(smoke_packing)
-                    if p.strip() and not p.startswith("#") and len(p.split()) >= 4)
+    packed = packed_radii_mm(smoke_packing)
     assert len(discs) == len(packed)
     assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed)) < 1e-5
     weight, inertia = ground_state.disc_mass_errors(discs, info)
@@ -574,18 +584,10 @@ def test_the_membrane_moves_resizes_and_re_materials_no_disc(built_D, smoke_pack
 
 def test_the_grain_encasement_moves_and_resizes_no_disc(smoke_packing, nominal_config, tmp_path):
     """encased_grains makes its chain of the packing's own discs: every radius kept."""
-    settings = ["--set", "columns.build=encased_grains", "--set", "dem.settle_steps=200",
-                "--set", "dem.zero_load_drift_max_windows=1"]
-    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
-               *settings, "--out", str(tmp_path / "b"))
-    assert res.returncode == 0, res.stderr[-3000:]
-    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D", *settings,
-               "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--out", str(tmp_path))
-    assert res.returncode == 0, res.stderr[-3000:]
     from analysis import ground_state
-    discs, _, info = ground_state.read_state(str(tmp_path))
+    discs, _, info = ground_state.read_state(quick_build_state("encased_grains", smoke_packing, nominal_config,
+                                                               tmp_path))
     assert info["column_build"] == "encased_grains"
-    packed = sorted(float(p.split()[3]) * 1000 for p in open(smoke_packing)
-                    if p.strip() and not p.startswith("#") and len(p.split()) >= 4)
+    packed = packed_radii_mm(smoke_packing)
     assert len(discs) == len(packed)
     assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed)) < 1e-5

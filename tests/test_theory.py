@@ -83,24 +83,21 @@ def test_priebe_check_value():
     assert priebe_improvement_factor(math.radians(35), 1 / 3, 0.1) == pytest.approx(1.402, abs=5e-4)
 
 
-def test_balaam_booker_limits():
-    ratio, n = balaam_booker_unit_cell(E_S, NU_S, E_S, NU_S, 0.2)
+@pytest.mark.parametrize("cell", [balaam_booker_unit_cell, balaam_booker_plane_cell])
+def test_balaam_booker_limits(cell):
+    # axisymmetric and plane alike: equal materials change nothing; with nu = 0 the strains
+    # decouple and the settlement ratio is 1 / (1 + a (E_c/E_s - 1)), n = E_c/E_s
+    ratio, n = cell(E_S, NU_S, E_S, NU_S, 0.2)
     assert ratio == pytest.approx(1.0, abs=1e-12) and n == pytest.approx(1.0, abs=1e-12)
     for a in (0.05, 0.25, 0.5):
-        ratio, n = balaam_booker_unit_cell(40e6, 0.0, 10e6, 0.0, a)
+        ratio, n = cell(40e6, 0.0, 10e6, 0.0, a)
         assert ratio == pytest.approx(1 / (1 + a * (4 - 1)), rel=1e-12)
         assert n == pytest.approx(4.0, rel=1e-12)
-    ratio, n = balaam_booker_unit_cell(30e6, 0.25, 10e6, 0.3, 0.25)
+    ratio, n = cell(30e6, 0.25, 10e6, 0.3, 0.25)
     assert 0 < ratio < 1 and n > 1
 
 
-def test_balaam_booker_plane_cell_limits_and_equations():
-    ratio, n = balaam_booker_plane_cell(E_S, NU_S, E_S, NU_S, 0.2)
-    assert ratio == pytest.approx(1.0, abs=1e-12) and n == pytest.approx(1.0, abs=1e-12)
-    for a in (0.05, 0.25, 0.5):
-        ratio, n = balaam_booker_plane_cell(40e6, 0.0, 10e6, 0.0, a)
-        assert ratio == pytest.approx(1 / (1 + a * (4 - 1)), rel=1e-12)
-        assert n == pytest.approx(4.0, rel=1e-12)
+def test_balaam_booker_plane_cell_solves_its_equations():
     # against the plane-strain equations solved here directly: unknowns eps_x in column and soil,
     # one sigma_x, the walls fixed, one vertical strain
     Ec, nuc, Es, nus, a = 30e6, 0.25, 10e6, 0.3, 0.26

@@ -29,7 +29,8 @@ def test_the_cell_is_the_model_cut_to_one_spacing(scale):
 
 
 def test_the_comparison_reads_n_and_the_settlement_ratio():
-    from analysis.unit_cell import comparison, constrained_modulus
+    from analysis.unit_cell import comparison, youngs_from_constrained
+    from analysis.elastic_twin import oedometric_modulus
     from theory.design_methods import balaam_booker_plane_cell
     cell = validate_config(unit_cell_config(load_config(scale="quick")))
     control = {"settlement_peak_mm": 0.10, "settlement_recovered_mm": 0.09, "stress_ratio_peak": 1.0}
@@ -40,7 +41,7 @@ def test_the_comparison_reads_n_and_the_settlement_ratio():
     ratio, n = balaam_booker_plane_cell(30.0 * (1 - 0.2 ** 2), 0.2, 10.0 * (1 - (0.3 / 1.3) ** 2), 0.3 / 1.3, a)
     assert row["a"] == pytest.approx(a) and row["bb_n"] == pytest.approx(n) and row["bb_settlement_ratio"] == pytest.approx(ratio)
     assert row["dem_settlement_ratio"] == pytest.approx(0.8) and row["n_error_pct"] == pytest.approx(100 * (2.0 / n - 1))
-    assert constrained_modulus(10.0, 0.3) == pytest.approx(10.0 * 0.7 / (1.3 * 0.4))
+    assert youngs_from_constrained(oedometric_modulus(10.0, 0.3), 0.3) == pytest.approx(10.0)
     # the moduli in place: the oedometric M of each filled cell comes back as M in the row
     row = comparison(cell, control, column, "D", in_place=(9.0, 16.0)).iloc[-1]
     assert row["moduli"] == "in place"

@@ -12,12 +12,12 @@ from .load_model import column_and_soil_load, plate_pressure, replacement_ratio,
 from .numeric import solve_compatibility
 from .problem import PileSoilUnit
 from .readings import AS_PRINTED, CONSISTENT, READINGS, Reading, get_reading
-from .settlement import cyclic_ratio_fit, cyclic_ratio_from_control, total_settlement
+from .settlement import cyclic_ratio_fit, cyclic_ratio_from_control, cyclic_ratio_giving_back, total_settlement
 
 __all__ = [
     "bulging_length", "equivalent_radius", "FoundationCase", "case_from_config", "pile_soil_unit",
     "settlement_terms", "balaam_booker_unit_cell", "balaam_booker_plane_cell", "priebe_improvement_factor", "priebe_stress_ratio",
     "column_and_soil_load", "plate_pressure", "replacement_ratio", "stress_split", "solve_compatibility",
-    "PileSoilUnit", "cyclic_ratio_fit", "cyclic_ratio_from_control", "total_settlement",
+    "PileSoilUnit", "cyclic_ratio_fit", "cyclic_ratio_from_control", "cyclic_ratio_giving_back", "total_settlement",
     "AS_PRINTED", "CONSISTENT", "READINGS", "Reading", "get_reading",
 ]

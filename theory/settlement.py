@@ -65,6 +65,16 @@ def cyclic_ratio_from_control(settlement_after_last_cycle, elastic_settlement):
     return settlement_after_last_cycle / elastic_settlement
 
 
+def cyclic_ratio_giving_back(settlement, w1, w2, w3):
+    """The m with which Eq 1 gives back ``settlement``: m = (w - w2 - w3) / w1 (-), any one length unit.
+
+    Reported beside :func:`cyclic_ratio_from_control` for the control: Eq 1 applies m to w1 only.
+    """
+    if w1 <= 0:
+        raise ValueError("w1 must be > 0, got %r" % w1)
+    return (settlement - w2 - w3) / w1
+
+
 def cyclic_ratio_fit(w1, w_rest, w_target):
     """Least-squares m of Eq 1 over several cases: minimise sum (m w1 + w2 + w3 - w_target)^2.
 

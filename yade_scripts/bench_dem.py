@@ -44,7 +44,7 @@ from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: 
 from checkpoints import load_scene, load_tmp  # noqa: E402
 from loading import install_load, peak_record, run_cycles, stress_geometry  # noqa: E402
 from scene import build  # noqa: E402
-from steps_search import model_time_steps, steps_per_cycle  # noqa: E402
+from steps_search import count_at, steps_per_cycle  # noqa: E402
 
 
 
@@ -116,8 +116,7 @@ def main(argv):
         t0 = time.time()
         scene = build(cfg, a.case, packing, a.seed)
         build_s = time.time() - t0
-    if spc is None:                     # dem.steps_per_cycle_source: model_time
-        spc = model_time_steps(cfg, scene.dt)
+    spc = count_at(cfg, spc, scene.dt)     # (dem.steps_per_cycle_source: model_time: from the scene's dt)
     install_load(cfg, scene, spc)
     O.saveTmp("bench")
     n = a.steps

@@ -22,7 +22,7 @@ from diagnostics import (CREEP_RECORD_EVERY, SINGLE_LOADING_RECORDS, creep_test,
 from loading import run_cycles, staged, start_loading
 from run_record import run_report
 from scene import build, particle_counts
-from steps_search import REPO, STEPS_FILE, model_time_steps, search_steps_per_cycle, steps_per_cycle
+from steps_search import REPO, STEPS_FILE, count_at, search_steps_per_cycle, steps_per_cycle
 
 JOBS = ("build", "steps_per_cycle", "load", "creep_test", "single_loading", "build_state")
 SCRIPTS = {"build": "build_case.py", "steps_per_cycle": "steps_per_cycle.py", "load": "load_case.py",
@@ -185,11 +185,11 @@ def run(job, argv, description):
         scene = resume(out, cfg)
         if scene is not None:
             restore_records(out, scene.cycle)
-            return finish_loading(cfg, args, scene, count_at(cfg, steps, scene), seed, micro_source)
+            return finish_loading(cfg, args, scene, count_at(cfg, steps, scene.dt), seed, micro_source)
     fresh_out(out)
     scene = scene_of(cfg, args, seed)
     if job in ("load", "creep_test"):
-        steps = count_at(cfg, steps, scene)
+        steps = count_at(cfg, steps, scene.dt)
     if job == "build":
         save_built(scene, cfg, out)
     elif job == "steps_per_cycle":
@@ -218,17 +218,6 @@ def run(job, argv, description):
     else:
         start_loading(cfg, scene, steps)
         finish_loading(cfg, args, scene, steps, seed, micro_source)
-
-
-def count_at(cfg, steps, scene):
-    """The steps per cycle of a loading run: ``steps`` as chosen, or (dem.steps_per_cycle_source:
-    model_time) the cycle's model time over the scene's frozen time step."""
-    if steps is not None:
-        return steps
-    steps = model_time_steps(cfg, scene.dt)
-    dem2d.log("steps per cycle: %g s of model time per cycle at dt %.3e s: %d steps"
-              % (cfg["dem"]["cycle_model_time_s"], scene.dt, steps))
-    return steps
 
 
 def finish_loading(cfg, args, scene, steps, seed, micro_source):

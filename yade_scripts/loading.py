@@ -215,7 +215,7 @@ def stress_geometry(cfg, scene):
     chain = frozenset(encasement_bodies(scene))
     return ((m["height_mm"] - m["cushion_thickness_mm"]) * MM, cfg["dem"]["stress_band_mm"] * MM, xs,
             radius + 2 * rg, cfg["plate"]["width_mm"] * MM, m["out_of_plane_thickness_mm"] * MM, chain,
-            frozenset(membrane_pairs(scene)))
+            membrane_pairs(scene))
 
 
 def peak_record(scene, geometry):

@@ -49,6 +49,14 @@ def _fmt(v):
     return v
 
 
+def is_spring(interaction, springs):
+    """Whether an interaction is one of the membrane's springs (``springs``: a set of frozenset id
+    pairs, encased_membrane) with its bond intact: a broken spring's pair may touch again later,
+    and that contact is the ground's."""
+    return frozenset((interaction.id1, interaction.id2)) in springs and \
+        not getattr(interaction.phys, "cohesionBroken", True)
+
+
 def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, plate_width, thickness,
                   encasement_ids=(), membrane_pairs=()):
     """Vertical stresses (Pa) in the band of ``band_height`` below the column-head level, split by footprint.
@@ -66,7 +74,7 @@ def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, pla
     """
     y_lo = y_head - band_height
     chain = frozenset(encasement_ids)        # the same object when the caller passes a frozenset
-    springs = frozenset(membrane_pairs)
+    springs = {frozenset(p) for p in membrane_pairs}
     f_col = f_soil = f_enc = 0.0
     half = 0.5 * plate_width
     for i in O.interactions:
@@ -79,8 +87,7 @@ def head_stresses(y_head, band_height, column_x, column_half_width, plate_x, pla
         if b1.shape.__class__.__name__ != "Sphere" or b2.shape.__class__.__name__ != "Sphere":
             continue
         fl = (i.phys.normalForce + i.phys.shearForce)[1] * (b2.state.pos[1] - b1.state.pos[1])
-        if springs and ((i.id1, i.id2) in springs or (i.id2, i.id1) in springs) and \
-                not getattr(i.phys, "cohesionBroken", True):
+        if springs and is_spring(i, springs):
             f_col += fl
             f_enc += fl
         elif any(abs(cp[0] - xc) <= column_half_width for xc in column_x):

@@ -8,7 +8,7 @@ import column as col
 import recorders as rec
 from gesc.units import MM
 from loading import settlement_mm, staged
-from scene import encasement_bodies, particle_counts
+from scene import particle_counts
 
 
 # run.json's layout: 1 before 2026-12-17 (no steps_per_cycle_source), 2 with it, 3 with format_version
@@ -19,11 +19,11 @@ def run_report(cfg, scene, steps, n_cycles, seed, bare, steps_source, micro_sour
     """run.json of a finished loading run: what was run, how, what it cost, and checks of the contact law."""
     broken, tension = rec.bond_state(scene.pairs)
     loading_steps = O.iter - scene.load_start_iter
-    chain_count = len(encasement_bodies(scene))
+    counts = particle_counts(scene)
     report = {
         "format_version": RUN_FORMAT_VERSION,
         "complete": True, "case": scene.case, "scale": cfg["scale"], "seed": seed, "cycles": n_cycles,
-        "particles": dict(particle_counts(scene), total=len(scene.sand) + len(scene.aggregate) + chain_count),
+        "particles": dict(counts, total=counts["sand"] + counts["aggregate"] + counts["encasement"]),
         "bonds": len(scene.pairs), "broken_bonds": broken, "max_bond_tension_N": tension,
         "columns": len(scene.column_x), "cohesive_interactions": _cohesive_interactions(),
         "rolling_resistance": _rolling_resistance(cfg),

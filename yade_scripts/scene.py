@@ -86,7 +86,7 @@ def build(cfg, case_name, packing_file, seed):
     dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["side_wall"])
 
     case = cfg["cases"][case_name]
-    chains, pairs, aggregate, xs, radius, membrane, membrane_gaps = [], [], [], [], None, False, 0
+    chains, pairs, aggregate, xs, radius, membrane_gaps = [], [], [], [], None, 0
     if case["column_radius_mm"] is not None and cfg["columns"]["build"] == "material_swap":
         radius = case["column_radius_mm"] * MM
         xs = col.column_centres(cfg)
@@ -111,8 +111,8 @@ def build(cfg, case_name, packing_file, seed):
                       % (k, sum(len(ids) for _, ids in loop), tol))
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs, touching = col.membrane_springs(loops, cfg)
-        membrane, membrane_gaps = True, touching
-        apply_mass_scaling(cfg, [], aggregate)
+        membrane_gaps = touching
+        apply_mass_scaling(cfg, [], aggregate)      # the path's discs are ground discs
         dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
                   " springs (%d pairs left without one: in contact)" % (len(aggregate), len(pairs), touching))
         _stage("membrane linked", t_start)
@@ -222,7 +222,8 @@ def build(cfg, case_name, packing_file, seed):
     dt = dem2d.freeze_timestep()
     dem2d.tune_collider_for_loading()
     return Scene(case=case_name, seed=seed, build_settings=build_settings(cfg, case_name), plate=plate, sand=sand,
-                 aggregate=aggregate, chains=chains, pairs=pairs, membrane=membrane, membrane_gaps=membrane_gaps, column_x=xs, column_radius=radius, plate_x=xm,
+                 aggregate=aggregate, chains=chains, pairs=pairs, membrane_gaps=membrane_gaps, column_x=xs,
+                 column_radius=radius, plate_x=xm,
                  y_ref=pb.state.pos[1], dt=dt,
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
                  build_wall_s=time.time() - t_start, build_steps=O.iter, bond_kn=bond_kn, cycle=0,
@@ -255,10 +256,16 @@ def encasement_ids(chains):
     return [i for _, _, ids in chains for i in ids]
 
 
+def has_membrane(scene):
+    """Whether the scene's encasement is a membrane of springs through ground discs (encased_membrane),
+    as its build settings say."""
+    return scene.build_settings["columns"]["build"] == "encased_membrane"
+
+
 def encasement_bodies(scene):
     """Ids of the discs that are encasement material: the chain's discs, or none where the encasement
     is a membrane of springs through ground discs that keep their own material (encased_membrane)."""
-    return [] if getattr(scene, "membrane", False) else encasement_ids(scene.chains)
+    return [] if has_membrane(scene) else encasement_ids(scene.chains)
 
 
 def particle_counts(scene):
@@ -266,7 +273,7 @@ def particle_counts(scene):
     (encased_membrane) also ``membrane_path``: the ground discs its springs link, counted in sand
     or aggregate."""
     counts = {"sand": len(scene.sand), "aggregate": len(scene.aggregate), "encasement": len(encasement_bodies(scene))}
-    if getattr(scene, "membrane", False):
+    if has_membrane(scene):
         counts["membrane_path"] = len(encasement_ids(scene.chains))
         counts["membrane_gaps"] = getattr(scene, "membrane_gaps", 0)
     return counts
@@ -274,19 +281,19 @@ def particle_counts(scene):
 
 def membrane_pairs(scene):
     """The membrane's spring pairs (encased_membrane), else none."""
-    return [tuple(p) for p in scene.pairs] if getattr(scene, "membrane", False) else []
+    return [tuple(p) for p in scene.pairs] if has_membrane(scene) else []
 
 
-def mass_scaled_groups(cfg, chains, aggregate):
-    """[(ids, factor)]: the chain and the aggregate discs with their ``dem.*_mass_scale``."""
-    return [(encasement_ids(chains), cfg["dem"]["encasement_mass_scale"]),
+def mass_scaled_groups(cfg, encasement, aggregate):
+    """[(ids, factor)]: the encasement's and the aggregate's discs with their ``dem.*_mass_scale``."""
+    return [(encasement, cfg["dem"]["encasement_mass_scale"]),
             (aggregate, cfg["dem"]["aggregate_mass_scale"])]
 
 
 def apply_mass_scaling(cfg, chains, aggregate):
     """Scale the inertia of the chain and the aggregate, weight kept (dem2d.scale_inertia)."""
     g = cfg["model"]["gravity_m_per_s2"]
-    for ids, factor in mass_scaled_groups(cfg, chains, aggregate):
+    for ids, factor in mass_scaled_groups(cfg, encasement_ids(chains), aggregate):
         for i in ids:
             dem2d.scale_inertia(O.bodies[i], factor, g)
 
@@ -294,8 +301,7 @@ def apply_mass_scaling(cfg, chains, aggregate):
 def restore_weight_compensation(cfg, scene):
     """Permanent forces are not part of a checkpoint: set them again after loading one."""
     g = cfg["model"]["gravity_m_per_s2"]
-    chains = [] if getattr(scene, "membrane", False) else scene.chains
-    for ids, factor in mass_scaled_groups(cfg, chains, scene.aggregate):
+    for ids, factor in mass_scaled_groups(cfg, encasement_bodies(scene), scene.aggregate):
         for i in ids:
             dem2d.compensate_weight(O.bodies[i], O.bodies[i].state.mass / factor, factor, g)
 

@@ -19,6 +19,7 @@ from yade import *  # noqa: F401,F403
 
 import column
 from diagnostics import disc_materials
+from recorders import is_spring
 from scene import membrane_pairs
 from gesc.units import MM
 
@@ -62,8 +63,7 @@ def write_contacts(out, kind, springs=()):
             f = it.phys.normalForce + it.phys.shearForce
             cp = it.geom.contactPoint
             l = (b2.state.pos - b1.state.pos) if both else (0.0 * b1.state.pos)
-            spring = frozenset((it.id1, it.id2)) in springs and not getattr(it.phys, "cohesionBroken", True)
-            sort = ("spring" if spring else "disc") if both else "wall"
+            sort = ("spring" if is_spring(it, springs) else "disc") if both else "wall"
             w.writerow([it.id1, it.id2, sort, "%.6f" % (cp[0] / MM), "%.6f" % (cp[1] / MM),
                         "%.9g" % f[0], "%.9g" % f[1], "%.6f" % (l[0] / MM), "%.6f" % (l[1] / MM)])
     os.replace(contacts + ".tmp", contacts)

@@ -226,3 +226,14 @@ def model_time_steps(cfg, dt):
     time step each case's particles allow."""
     steps = 2 * int(round(0.5 * cfg["dem"]["cycle_model_time_s"] / dt))
     return max(20, steps)
+
+
+def count_at(cfg, steps, dt):
+    """The steps per cycle of a loading run: ``steps`` as :func:`steps_per_cycle` chose them, or
+    (``None``: dem.steps_per_cycle_source model_time) :func:`model_time_steps` at the scene's ``dt``."""
+    if steps is not None:
+        return steps
+    steps = model_time_steps(cfg, dt)
+    dem2d.log("steps per cycle: %g s of model time per cycle at dt %.3e s: %d steps"
+              % (cfg["dem"]["cycle_model_time_s"], dt, steps))
+    return steps
