@@ -101,11 +101,11 @@ dem:                         # numerical settings of the YADE model (reasons: do
   encasement_mass_scale: 10.0  # chain discs' inertia x this (weight kept), so that they do not set dt
   aggregate_mass_scale: 4.0    # aggregate inertia scaled up likewise (quasi-static; weight kept)
   steps_per_cycle: 1000      # steps per quasi-static load cycle (checked by the calibration run)
-  # calibration: the runs take the search's count (steps_per_cycle.json); config: steps_per_cycle above;
-  # model_time: each case's count is cycle_model_time_s over its own time step
+  # calibration: the runs take the search's model time per cycle (steps_per_cycle.json), each case
+  # its count at its own time step; config: steps_per_cycle above; model_time: cycle_model_time_s
   steps_per_cycle_source: calibration
-  cycle_model_time_s: 0.54   # model time per cycle where steps_per_cycle_source is model_time (one rate for every case)
-  steps_per_cycle_candidates: [250, 500, 1000, 2000, 4000, 8000]  # searched in order, to the first converged pair
+  cycle_model_time_s: 0.27   # model time per cycle where steps_per_cycle_source is model_time (one rate for every case)
+  rate_band: true            # every case run again at twice the model time per cycle: how much the rate moves the answer
   # continuous: each half-sine in steps_per_cycle steps; staged: force levels, each held to rest
   loading_protocol: continuous
   staged_loading:
@@ -116,9 +116,9 @@ dem:                         # numerical settings of the YADE model (reasons: do
     rest_fraction: 0           # ... or, when > 0, this fraction of the level's own settlement ...
     max_unbalanced_force: 0.01 # ... and YADE's unbalanced force ratio is at most this
     max_steps_per_level: 64000 # a level not at rest by then ends anyway (counted)
-  step_calibration:          # a count passes when, against twice as many steps, both the peak after
-    cycles: 10               #   this many cycles and the settlement accumulated from the peak of
-    accumulation_from_cycle: 2  # this cycle to it are within 5 %
+  step_calibration:          # the search of the model time per cycle (steps_per_cycle_source: calibration):
+    candidates_s: [0.0675, 0.135, 0.27, 0.54, 1.08]  # one cycle each, in order, each twice the one before;
+    tolerance: 0.05          # the first whose first peak and n are within 5 % of its double's (and I <= calibration's)
   settle_steps: 4000         # minimum equilibration steps after building, before loading
   settle_unbalanced_force: 0.01  # ... and until YADE's unbalanced force ratio is below this
   settle_max_factor: 8       # ... or until settle_steps times this
@@ -157,27 +157,24 @@ scales:                      # each overrides only what it must
     calibration: {sample_particles: 300, max_iterations: 2, inertial_number: 1.0e-3, max_axial_strain: 0.03}  # pipeline check only
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, settle_max_factor: 3,
           checkpoint_every_cycles: 2,
-          fine_record_cycles: [1], steps_per_cycle_candidates: [250, 500, 1000], zero_load_drift_max_windows: 2,
-          step_calibration: {cycles: 3, accumulation_from_cycle: 1}}  # pipeline check only
-  quick:                     # default: 4,000 discs, 10 cycles of 0.27 s model time each (docs/performance.md)
+          fine_record_cycles: [1], zero_load_drift_max_windows: 2,
+          step_calibration: {candidates_s: [0.005, 0.01, 0.02]}}  # pipeline check only
+  quick:                     # default: 4,000 discs, 10 cycles at the searched model time (docs/performance.md)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,
               aggregate_radius_min_mm: 1.2, aggregate_radius_max_mm: 1.8, encasement_radius_mm: 0.9}
     load: {cycles: 10}
     calibration: {sample_particles: 1000, max_iterations: 6}
-    # one loading rate for every case: each case's count is 0.27 s over its own time step (the
-    # rate table of docs/validation.md); steps_per_cycle_source: calibration runs the search instead
-    dem: {steps_per_cycle: 64000, steps_per_cycle_source: model_time, cycle_model_time_s: 0.27,
-          checkpoint_every_cycles: 5, settle_steps: 2000,
-          steps_per_cycle_candidates: [500, 1000, 2000, 4000, 8000, 16000, 32000, 64000, 128000]}
+    # one loading rate for every case: the search's model time per cycle, each case's count that
+    # time over its own time step (docs/validation.md, "Step count and rate")
+    dem: {steps_per_cycle: 8000, checkpoint_every_cycles: 5, settle_steps: 2000}
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
     packing: *smoke_packing  # make validate-extrapolation: each case's own steps-per-cycle search
     load: {cycles: 1500}
     calibration: {micro_parameters: config}
-    dem: {checkpoint_every_cycles: 25, fine_record_cycles: [1],
-          steps_per_cycle_candidates: [1000, 2000, 4000, 8000, 16000, 32000]}
+    dem: {checkpoint_every_cycles: 25, fine_record_cycles: [1]}
     cases: [A, D]
   paper:                     # the paper's model: 22,286 particles, 1500 cycles (a cluster job: docs/performance.md)
     packing: {particle_count: 22286}
     load: {cycles: 1500}
     dem: {steps_per_cycle: 4000, steps_per_cycle_source: model_time, cycle_model_time_s: 0.27,
-          checkpoint_every_cycles: 25, steps_per_cycle_candidates: [16000, 32000, 64000]}
+          rate_band: false, checkpoint_every_cycles: 25}   # the band would double 300 h a case

@@ -14,6 +14,11 @@ def first_peak_settlement(history):
     return float(history["settlement_peak_mm"].iloc[0])
 
 
+def accumulated_over_cycles(history):
+    """Settlement the cycles add after the first load peak (mm): last peak minus first peak."""
+    return float(history["settlement_peak_mm"].iloc[-1] - history["settlement_peak_mm"].iloc[0])
+
+
 def reduction_vs_control(w_case, w_control):
     """Settlement reduction against the pure-sand control, in % (positive = less settlement)."""
     return 100.0 * (w_control - w_case) / w_control

@@ -25,7 +25,9 @@ TABLE3_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "w_dem_mm", "w_theory_mm", "e
                   "w_theory_paper_mm", "reduction_vs_A_pct", "w_dem_sd_mm", "re_sd_mm", "n_dem", "w_theory_closed_mm",
                   "err_closed_pct", "w_theory_as_printed_mm", "err_as_printed_pct", "w_elastic_theory_mm",
                   "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m", "m_closed",
-                  "m_as_printed", "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm", "w_dem_1500_log_mm"]
+                  "m_as_printed", "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm", "w_dem_1500_log_mm",
+                  "cycle_model_time_s", "accumulated_mm", "accumulated_2T_mm", "w_dem_2T_mm", "w_dem_1500_2T_mm",
+                  "w_dem_1500_band_lo_mm", "w_dem_1500_band_hi_mm"]
 
 
 def control_case(cfg):
@@ -141,6 +143,11 @@ def table3(cfg, ens):
                # the logarithmic law a + c ln N beside it: the check at the long scale found either law
                # off by far more than the power law's band, depending on the case (README)
                "w_dem_1500_log_mm": r.get("w_1500_log_mm"),
+               # the rate band: the same case at twice the model time per cycle (dem.rate_band)
+               "cycle_model_time_s": r.get("cycle_model_time_s"), "accumulated_mm": r.get("accumulated_mm"),
+               "accumulated_2T_mm": r.get("accumulated_2T_mm"), "w_dem_2T_mm": r.get("w_dem_2T_mm"),
+               "w_dem_1500_2T_mm": r.get("w_1500_2T_mm"), "w_dem_1500_band_lo_mm": r.get("w_1500_band_lo_mm"),
+               "w_dem_1500_band_hi_mm": r.get("w_1500_band_hi_mm"),
                "reduction_vs_A_pct": reduction_vs_control(r["w_dem_mm"], ctrl["w_dem_mm"]) if ctrl is not None else float("nan")}
         if case == ctrl_name and ctrl_terms is not None:
             row["w_elastic_theory_mm"] = elastic_settlement(ctrl_terms) / MM

@@ -135,6 +135,8 @@ PACKING_READS = {
     "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm", "deposit", "surface",
                 "levelling_pressure_kPa"),
     "materials": ("sand",),
+    # the deposit is made under the sand's contact law (the calibrated one, as configured)
+    "calibration": ("micro_parameters",),
 }
 
 
@@ -149,18 +151,19 @@ def packing_inputs(eff):
 # of their fingerprints (rules/common.smk), and changing one reruns the loading runs only.
 LOADING_RUN_KEYS = {
     "load": ("cycles",),
-    "dem": ("steps_per_cycle", "steps_per_cycle_source", "cycle_model_time_s", "stress_band_mm", "fine_record_cycles", "vtk",
+    "dem": ("steps_per_cycle", "steps_per_cycle_source", "cycle_model_time_s", "rate_band", "stress_band_mm",
+            "fine_record_cycles", "vtk",
             "checkpoint_every_cycles", "loading_protocol", "staged_loading"),
 }
 # What only the step calibration reads (its candidates and criterion): the packing and the builds
 # leave these out too; a change reruns the step calibration and, through steps_per_cycle.json, the runs.
 STEP_CALIBRATION_KEYS = {
-    "dem": ("steps_per_cycle_candidates", "step_calibration"),
+    "dem": ("step_calibration",),
 }
 # What one candidate of the step calibration does not depend on: what only the loading run reads
-# (a candidate runs its own count for step_calibration.cycles, continuously, and records nothing of
-# the run's), the list of candidates (extending it keeps those done) and the thread count.
-CANDIDATE_IGNORES = (LOADING_RUN_KEYS, {"dem": ("steps_per_cycle_candidates", "threads")})
+# (a candidate runs one cycle of its own model time and records nothing of the run's), the search's
+# candidates and tolerance (extending the list keeps those done) and the thread count.
+CANDIDATE_IGNORES = (LOADING_RUN_KEYS, {"dem": ("step_calibration", "threads")})
 
 
 def without_keys(data, *key_sets):
@@ -278,19 +281,16 @@ def cross_field_errors(config, eff):
             problems.append("config key `dem.fine_record_cycles` = %r: every entry must be at most `load.cycles` = %d"
                             % (eff["dem"]["fine_record_cycles"], cycles))
             break
-    cands = eff["dem"]["steps_per_cycle_candidates"]
-    if list(cands) != sorted(set(cands)):
-        problems.append("config key `dem.steps_per_cycle_candidates` = %r: must be strictly increasing" % (cands,))
     st = eff["dem"].get("staged_loading")     # a continuous run's stage config leaves it out
     if eff["dem"]["loading_protocol"] == "staged" and st is None:
         problems.append("config key `dem.loading_protocol` = 'staged': needs the `dem.staged_loading` block")
     if st and st["max_steps_per_level"] < st["window_steps"]:
         problems.append("config key `dem.staged_loading.max_steps_per_level` = %d: must be at least"
                         " `dem.staged_loading.window_steps` = %d" % (st["max_steps_per_level"], st["window_steps"]))
-    sc = eff["dem"]["step_calibration"]
-    if not 1 <= sc["accumulation_from_cycle"] < sc["cycles"]:
-        problems.append("config key `dem.step_calibration.accumulation_from_cycle` = %d: must be at least 1 and less"
-                        " than `dem.step_calibration.cycles` = %d" % (sc["accumulation_from_cycle"], sc["cycles"]))
+    cands = eff["dem"]["step_calibration"]["candidates_s"]
+    if any(abs(b / a - 2.0) > 1e-6 for a, b in zip(cands, cands[1:])):
+        problems.append("config key `dem.step_calibration.candidates_s` = %r: each model time must be twice the one"
+                        " before (each candidate is judged against its double)" % (cands,))
     cal = eff["calibration"]
     sig = cal["confining_stresses_kPa"]
     if not min(sig) <= cal["reference_confining_kPa"] <= max(sig):
@@ -321,6 +321,15 @@ def cross_field_errors(config, eff):
                 problems.append("config key `scales.%s.cases` names case %r: must be one of %s"
                                 % (name, c, sorted(config.get("cases", {}))))
     return problems
+
+
+def for_case(cfg, case):
+    """The effective config of one case's DEM runs: the case entry's own ``encasement`` keys (if
+    any) over ``materials.encasement``. Every other key is the study's: one model for all cases."""
+    own = (cfg["cases"][case] or {}).get("encasement")
+    if not own:
+        return cfg
+    return dict(cfg, materials=dict(cfg["materials"], encasement=dict(cfg["materials"]["encasement"], **own)))
 
 
 def validate_config(config, scale=None):

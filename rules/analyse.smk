@@ -10,11 +10,14 @@ rule case_summary:
         run=f"{RESULTS}/dem/{{case}}/seed{{seed}}/run.json",
         history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
         encasement=f"{RESULTS}/dem/{{case}}/seed{{seed}}/encasement.csv",
+        # the rate band: the same case at twice the model time per cycle
+        twice_the_time=f"{RESULTS}/dem/{{case}}/seed{{seed}}/{RATE_BAND_DIR}/run.json" if RATE_BAND else [],
     output:
         bulge=f"{RESULTS}/analysis/{{case}}/seed{{seed}}/bulge.csv",
         summary=f"{RESULTS}/analysis/{{case}}/seed{{seed}}/summary.json",
     params:
         run_dir=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
+        band=lambda w: f" --twice-the-time {RESULTS}/dem/{w.case}/seed{w.seed}/{RATE_BAND_DIR}" if RATE_BAND else "",
     log:
         f"{RESULTS}/logs/case_summary_{{case}}_seed{{seed}}.log",
     threads: 1
@@ -23,4 +26,4 @@ rule case_summary:
         runtime=10,
     shell:
         "{PYTHON} -m analysis.case_summary --config {input.config} --case {wildcards.case} --run {params.run_dir}"
-        " --bulge {output.bulge} --summary {output.summary} > {log} 2>&1"
+        "{params.band} --bulge {output.bulge} --summary {output.summary} > {log} 2>&1"

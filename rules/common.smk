@@ -88,6 +88,10 @@ STAGED = STUDY["dem"]["loading_protocol"] == "staged"
 # continuous cycles at the step calibration's count (steps_per_cycle.json), or at dem.steps_per_cycle as
 # configured (dem.steps_per_cycle_source: config): then no step calibration runs
 CALIBRATED_STEPS = not STAGED and STUDY["dem"]["steps_per_cycle_source"] == "calibration"
+# the rate band (dem.rate_band): every case loaded again at twice the model time per cycle, in
+# results/<scale>/dem/<case>/seed<k>/twice_the_time/ (continuous cycles only)
+RATE_BAND = not STAGED and STUDY["dem"]["rate_band"]
+RATE_BAND_DIR = "twice_the_time"
 # which keys each stage leaves out of its fingerprint: gesc/config.py (LOADING_RUN_KEYS, read by the
 # loading runs only; STEP_CALIBRATION_KEYS, by the step calibration only), shared with the step
 # search's own resume check (yade_scripts/steps_search.py)

@@ -18,6 +18,8 @@ def calibration_case():
 rule packing:
     input:
         fingerprint=PACKING_CONFIG,
+        # deposited under the sand's calibrated contact law, as the ground is loaded with
+        materials=[f for f in calibration_inputs() if f.endswith("/sand.json")],
     output:
         packing=f"{RESULTS}/packing/seed{{seed}}.txt",
         stats=f"{RESULTS}/packing/seed{{seed}}.txt.json",
@@ -35,7 +37,7 @@ rule packing:
     shell:
         # one thread: a seed gives the same particles every time
         "{YADE} -j1 yade_scripts/packing.py --config {params.config} --seed {wildcards.seed}"
-        " --out {output.packing} > {log} 2>&1"
+        " --materials {RESULTS}/materials --out {output.packing} > {log} 2>&1"
 
 
 rule build_case:
@@ -128,3 +130,34 @@ rule simulate_case:
         " --seed {wildcards.seed} --from-built {input.built}{params.steps}"
         " --materials {RESULTS}/materials --out {params.out}"
         " --resume > {log} 2>&1"
+
+
+# The rate band: every case loaded again at twice the model time per cycle (half the rate), from
+# the same built model. What the cycles accumulate approaches its slow-loading limit slowly
+# (docs/validation.md, "Step count and rate"): the two runs bound how much the rate moves it.
+rule simulate_case_at_twice_the_time:
+    input:
+        config=lambda w: CASE_CONFIG[w.case],
+        built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
+        steps=f"{RESULTS}/steps_per_cycle.json" if CALIBRATED_STEPS else [],
+        materials=lambda w: calibration_inputs(w.case),
+    output:
+        history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/{RATE_BAND_DIR}/history.csv",
+        run=f"{RESULTS}/dem/{{case}}/seed{{seed}}/{RATE_BAND_DIR}/run.json",
+    params:
+        out=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}/{RATE_BAND_DIR}",
+        steps=f" --steps-file {RESULTS}/steps_per_cycle.json" if CALIBRATED_STEPS else "",
+    # after the runs at the study's own rate: the tables need those first
+    priority: -5
+    log:
+        f"{RESULTS}/logs/simulate_{{case}}_seed{{seed}}_{RATE_BAND_DIR}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/simulate_{{case}}_seed{{seed}}_{RATE_BAND_DIR}.tsv"
+    threads: 1
+    resources:
+        mem_mb=job_mem_mb(),
+        runtime=2 * job_minutes("simulate_case"),
+    shell:
+        "{YADE} -j{threads} yade_scripts/load_case.py --config {input.config} --case {wildcards.case}"
+        " --seed {wildcards.seed} --from-built {input.built}{params.steps} --cycle-time-factor 2"
+        " --materials {RESULTS}/materials --out {params.out} --resume > {log} 2>&1"

@@ -23,8 +23,8 @@ properties:
   materials: {allOf: [{$ref: "#/$defs/materials"}, {required: [sand, aggregate, encasement]}], description: "macro targets and contact micro-parameters of sand, aggregate and encasement (paper §2.2)"}
   calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}], description: "the biaxial material calibration that sets the sand's and the aggregate's micro-parameters (paper §2.2)"}
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm, build]}], description: "arrangement of the encased columns under the plate (Fig 1)"}
-  dem: {description: "numerical settings of the YADE model: damping, time step, steps per cycle, loading protocol, settling, recorders", allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, cycle_model_time_s, steps_per_cycle_candidates, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
-       {properties: {step_calibration: {required: [cycles, accumulation_from_cycle]},
+  dem: {description: "numerical settings of the YADE model: damping, time step, steps per cycle, loading protocol, settling, recorders", allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, cycle_model_time_s, rate_band, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
+       {properties: {step_calibration: {required: [candidates_s, tolerance]},
                      staged_loading: {required: [levels_per_half_cycle, ramp_steps, window_steps, rest_settlement_mm, rest_fraction, max_unbalanced_force, max_steps_per_level]}}}]}
   theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}], description: "constants and choices of the analytical settlement model (paper §3-4)"}
   cases:
@@ -180,13 +180,9 @@ $defs:
       encasement_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the chain discs' mass and inertia, so that they do not set dt (their weight is kept)"}
       aggregate_mass_scale: {type: number, minimum: 1, maximum: 1000, description: "factor on the aggregate discs' mass and inertia, likewise"}
       steps_per_cycle: {type: integer, minimum: 20, maximum: 1000000, description: "steps per continuous load cycle where no step calibration gives them (steps_per_cycle_source: config, or a run by hand)"}
-      steps_per_cycle_source: {enum: [calibration, config, model_time], description: "calibration: the runs take the step calibration's count (steps_per_cycle.json); config: dem.steps_per_cycle, no step calibration; model_time: every case is loaded at dem.cycle_model_time_s of model time per cycle, its count that time over its own time step"}
+      steps_per_cycle_source: {enum: [calibration, config, model_time], description: "calibration: the runs take the search's model time per cycle (steps_per_cycle.json), each case its count at its own time step; config: dem.steps_per_cycle, no step calibration; model_time: every case is loaded at dem.cycle_model_time_s of model time per cycle, its count that time over its own time step"}
       cycle_model_time_s: {type: number, exclusiveMinimum: 0, maximum: 100, description: "model time of one load cycle, s, where steps_per_cycle_source is model_time: the count of a case is this over its frozen time step (rounded to an even number), so that every case is loaded at one rate"}
-      steps_per_cycle_candidates:
-        description: "counts the step calibration tries, in order, up to the first that passes against twice as many"
-        type: array
-        minItems: 2
-        items: {type: integer, minimum: 20, maximum: 1000000}
+      rate_band: {type: boolean, description: "true: every case is loaded a second time at twice the model time per cycle (continuous cycles), and Table 3 gives its accumulation and 1500-cycle extrapolation beside the study's"}
       loading_protocol: {enum: [continuous, staged], description: "continuous: half-sine in steps_per_cycle steps; staged: force levels held to rest, needs staged_loading"}
       staged_loading:
         description: "settings of the staged protocol (loading_protocol: staged)"
@@ -201,12 +197,16 @@ $defs:
           max_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "largest YADE unbalanced-force ratio at rest"}
           max_steps_per_level: {type: integer, minimum: 10, maximum: 100000000, description: "at least window_steps"}
       step_calibration:
-        description: "the step calibration's criterion: peak and accumulated settlement within 5 % of twice the count"
+        description: "the search of the model time per cycle (steps_per_cycle_source: calibration): the shortest candidate whose first-peak settlement and n are within tolerance of twice its time, at an inertial number at most the calibration's"
         type: object
         additionalProperties: false
         properties:
-          cycles: {type: integer, minimum: 2, maximum: 1000, description: "cycles run at each candidate count"}
-          accumulation_from_cycle: {type: integer, minimum: 1, maximum: 999, description: "the accumulated settlement is counted from this cycle's peak; less than cycles"}
+          candidates_s:
+            description: "model times per cycle tried in order, s, each twice the one before"
+            type: array
+            minItems: 2
+            items: {type: number, exclusiveMinimum: 0, maximum: 100}
+          tolerance: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "largest relative change of the first peak and of n against twice the time"}
       settle_steps: {type: integer, minimum: 0, maximum: 10000000, description: "minimum steps of each settling stage of the build; a zero-load drift window is half of it"}
       settle_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a settling stage may end once YADE's unbalanced-force ratio is below this"}
       settle_max_factor: {type: integer, minimum: 1, maximum: 100, description: "a settle stops after this many times settle_steps"}
@@ -241,6 +241,9 @@ $defs:
       column_radius_mm: {type: [number, "null"], exclusiveMinimum: 0, description: "r, column radius, mm; null for the control"}
       column_length_mm: {type: [number, "null"], exclusiveMinimum: 0, description: "l, column length, mm; null for the control"}
       remark: {type: string, description: "free text"}
+      encasement:
+        description: "this case's own encasement keys (e.g. tensile_stiffness_kN_per_m: a study of J is a few cases), merged over materials.encasement for this case's DEM runs; the aggregate is calibrated once per study, so its keys are not per case"
+        $ref: "#/$defs/encasement_material"
   scale_override:
     type: object
     additionalProperties: false

@@ -90,12 +90,26 @@ def yade(*args, timeout=600):
 
 
 # ----------------------------------------------------------------------------- shared DEM work
+def write_nominal_config(directory):
+    """config.yaml with the config's own contact values (calibration.micro_parameters: config) in
+    ``directory``: the DEM alone, no biaxial calibration needed. Returns its path."""
+    text = open(os.path.join(REPO, "config.yaml")).read()
+    old = "micro_parameters: calibrated"
+    assert text.count(old) == 1, "config.yaml no longer says '%s'" % old
+    path = os.path.join(str(directory), "config.yaml")
+    with open(path, "w") as fh:
+        fh.write(text.replace(old, "micro_parameters: config"))
+    return path
+
+
 @pytest.fixture(scope="session")
 def smoke_packing(tmp_path_factory):
-    """The smoke packing of seed 1 (packing.py straight from config.yaml), shared by tests/test_dem_smoke.py
-    and tests/test_workflow.py (which checks that the workflow's own packing of seed 1 is this one)."""
+    """The smoke packing of seed 1 under the config's own contact law (packing.py from config.yaml with
+    micro_parameters: config), shared by the DEM tests of tests/test_dem_smoke.py."""
     out = str(tmp_path_factory.mktemp("packing") / "seed1.txt")
-    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke", "--seed", "1", "--out", out)
+    config = write_nominal_config(tmp_path_factory.mktemp("packing_config"))
+    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--config", config, "--scale", "smoke", "--seed", "1",
+               "--out", out)
     assert res.returncode == 0, res.stderr[-3000:]
     return out
 

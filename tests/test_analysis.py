@@ -374,3 +374,18 @@ def test_the_bulge_between_two_state_dumps_reads_the_membranes_discs():
     assert list(first.loc[[4, 5, 6], "side"]) == ["right"] * 3
     profile = bulge_profile(rows, 300.0, 10.0)
     assert profile["widening_mm"].max() == pytest.approx(0.2)   # 0.1 mm outward on each side
+
+
+def test_the_rate_search_table_marks_the_time_chosen_and_each_change():
+    from analysis.rate_search import search_table
+    found = {"case": "D", "cycle_model_time_s": 0.1, "steps_per_cycle": 3000, "dt_s": 3.3e-5, "converged": True,
+             "inertial_number_limit": 1e-4,
+             "results": {"0.1": {"steps": 3000, "peak_mm": 0.100, "stress_ratio": 1.60, "residual_mm": 0.010,
+                                 "inertial_number": 5e-5, "passes": True,
+                                 "change_against_double": {"peak": -0.02, "stress_ratio": 0.01}},
+                         "0.2": {"steps": 6000, "peak_mm": 0.102, "stress_ratio": 1.58, "residual_mm": 0.008,
+                                 "inertial_number": 2.5e-5}}}
+    lines = search_table(found)
+    assert lines[2].startswith("| **0.1** | 3000 | 0.1000 | 1.600 |") and "-2.0 %" in lines[2] and "yes" in lines[2]
+    assert lines[3].startswith("| 0.2 | 6000 |") and lines[3].endswith("|  |  |  |")
+    assert "T = 0.1 s per cycle (3000 steps for D" in lines[-1]

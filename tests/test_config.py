@@ -6,7 +6,8 @@ from concurrent.futures import ThreadPoolExecutor
 import pytest
 import yaml
 
-from gesc.config import ConfigError, effective_config, load_config, read_yaml, unresolved_cases, validate_config
+from gesc.config import (ConfigError, effective_config, for_case, load_config, read_yaml, unresolved_cases,
+                         validate_config)
 from tests.conftest import REPO, copy_workflow, run, snakemake_exe
 
 BASE = read_yaml(os.path.join(REPO, "config.yaml"))
@@ -99,9 +100,30 @@ BAD = [
     ("stress band longer than the shortest column", "dem.stress_band_mm", 200.0, "dem.stress_band_mm"),
     ("stress band of zero height", "dem.stress_band_mm", 0.0, "dem.stress_band_mm"),
     ("unknown source of the steps per cycle", "dem.steps_per_cycle_source", "guess", "dem.steps_per_cycle_source"),
-    ("step-calibration accumulation counted from its last cycle", "dem.step_calibration.accumulation_from_cycle",
-     10, "dem.step_calibration.accumulation_from_cycle"),
+    ("search candidates not each twice the one before", "dem.step_calibration.candidates_s",
+     [0.1, 0.3, 0.6], "dem.step_calibration.candidates_s"),
+    ("search tolerance out of range", "dem.step_calibration.tolerance", 0.9, "dem.step_calibration.tolerance"),
+    ("a case's own J below zero", "cases.D.encasement", {"tensile_stiffness_kN_per_m": -3.0},
+     "cases.D.encasement.tensile_stiffness_kN_per_m"),
+    ("a case's own aggregate key (calibrated once per study)", "cases.D.encasement", {"youngs_modulus_MPa": 60.0},
+     "youngs_modulus_MPa"),
 ]
+
+
+def test_a_case_entry_sets_its_own_encasement_and_nothing_else():
+    cfg = copy.deepcopy(BASE)
+    cfg["cases"]["J3"] = {"column_radius_mm": 12.5, "column_length_mm": 250.0,
+                          "encasement": {"tensile_stiffness_kN_per_m": 3.0}}
+    eff = validate_config(cfg)
+    own, d = for_case(eff, "J3"), for_case(eff, "D")
+    assert own["materials"]["encasement"]["tensile_stiffness_kN_per_m"] == 3.0
+    assert d["materials"]["encasement"]["tensile_stiffness_kN_per_m"] == \
+        BASE["materials"]["encasement"]["tensile_stiffness_kN_per_m"] != 3.0
+    assert eff["materials"]["encasement"]["tensile_stiffness_kN_per_m"] != 3.0     # the study's own is kept
+    for key in eff["materials"]["encasement"]:
+        if key != "tensile_stiffness_kN_per_m":
+            assert own["materials"]["encasement"][key] == d["materials"]["encasement"][key]
+    assert own["materials"]["sand"] == d["materials"]["sand"] and own["dem"] == d["dem"]
 
 
 def _bad_config(dotted, value):

@@ -5,7 +5,7 @@ import os
 
 import pytest
 
-from tests.conftest import REPO, yade
+from tests.conftest import REPO, write_nominal_config, yade
 
 def script(job):
     """The entry script of one job on a case (yade_scripts/case_cli.py)."""
@@ -26,12 +26,7 @@ def nominal_config(tmp_path_factory):
     These tests check the DEM model alone; the calibrated micro-parameters are checked end to end
     in tests/test_workflow.py.
     """
-    text = open(os.path.join(REPO, "config.yaml")).read()
-    old = "micro_parameters: calibrated"
-    assert text.count(old) == 1, "config.yaml no longer says '%s'" % old
-    path = tmp_path_factory.mktemp("config") / "config.yaml"
-    path.write_text(text.replace(old, "micro_parameters: config"))
-    return str(path)
+    return write_nominal_config(tmp_path_factory.mktemp("config"))
 
 
 def read_csv(path):
@@ -167,59 +162,69 @@ def test_kill_and_resume_matches(run_from_built_D, built_D, nominal_config, tmp_
 
 
 def test_the_step_calibration_runs_the_model_the_run_runs(built_D, steps_search_D, nominal_config, tmp_path):
-    # the calibration tries each count from an in-memory copy of the built model (O.saveTmp /
+    # the search tries each model time from an in-memory copy of the built model (O.saveTmp /
     # O.loadTmp); what a saved scene does not hold (the permanent forces that keep the mass-scaled
-    # chain and aggregate discs at their physical weight) must be set again, or the calibration
-    # loads heavier columns than the run it calibrates
+    # chain and aggregate discs at their physical weight) must be set again, or the search
+    # loads heavier columns than the run it sets the rate of
     runs = str(tmp_path / "run")
     common = ["--config", nominal_config, "--scale", "smoke", "--case", "D"]
-    scene = built_D
-    steps = json.load(open(os.path.join(steps_search_D, "steps_per_cycle.json")))
-    first = min(steps["results"], key=int)
-    peaks = steps["results"][first]["peaks_mm"]
-    res = yade(script("load"), *common, "--from-built", scene, "--out", runs, "--steps-per-cycle", first,
-               "--cycles", str(len(peaks)))
+    found = json.load(open(os.path.join(steps_search_D, "steps_per_cycle.json")))
+    first = min(found["results"], key=float)
+    cand = found["results"][first]
+    res = yade(script("load"), *common, "--from-built", built_D, "--out", runs, "--steps-per-cycle",
+               str(cand["steps"]), "--cycles", "1")
     assert res.returncode == 0, res.stderr[-3000:]
-    hist = [float(r["settlement_peak_mm"]) for r in read_csv(os.path.join(runs, "history.csv"))]
-    assert len(hist) == len(peaks)
+    row = read_csv(os.path.join(runs, "history.csv"))[0]
     # both start from the same file on one thread: the same numbers (history.csv keeps 9 digits)
-    for k, (w_cal, w_run) in enumerate(zip(peaks, hist)):
-        assert abs(w_cal - w_run) <= 1e-6 + 1e-8 * abs(w_run), \
-            "cycle %d at %s steps: calibration %.6f mm, run %.6f mm" % (k + 1, first, w_cal, w_run)
+    for key, name in (("peak_mm", "settlement_peak_mm"), ("residual_mm", "settlement_residual_mm"),
+                      ("stress_ratio", "stress_ratio")):
+        assert abs(cand[key] - float(row[name])) <= 1e-6 + 1e-8 * abs(cand[key]), (key, cand[key], row[name])
+    # and the chosen time is one of the candidates, its count at D's own time step
+    assert found["cycle_model_time_s"] in [float(k) for k in found["results"]]
+    assert found["steps_per_cycle"] == found["results"]["%.6g" % found["cycle_model_time_s"]]["steps"]
+
+
+def test_the_search_judges_each_time_against_its_double(steps_search_D):
+    found = json.load(open(os.path.join(steps_search_D, "steps_per_cycle.json")))
+    times = sorted(found["results"], key=float)
+    assert len(times) >= 2
+    for short, long_ in zip(times, times[1:]):
+        a, b = found["results"][short], found["results"][long_]
+        assert float(long_) == pytest.approx(2 * float(short))
+        change = a["change_against_double"]
+        assert change["peak"] == pytest.approx((a["peak_mm"] - b["peak_mm"]) / b["peak_mm"])
+        assert a["passes"] == (abs(change["peak"]) <= 0.05 and abs(change["stress_ratio"]) <= 0.05
+                               and a["inertial_number"] <= found["inertial_number_limit"])
+    passed = [t for t in times if found["results"][t].get("passes")]
+    assert found["converged"] == bool(passed)
+    if passed:   # the first that passes is taken, and no longer time is run after its double
+        assert found["cycle_model_time_s"] == float(passed[0]) and times[-1] == "%.6g" % (2 * float(passed[0]))
 
 
 def test_an_interrupted_step_calibration_resumes(built_D, steps_search_D, nominal_config, tmp_path):
-    # a calibration to 128,000 steps per cycle outlasts a working day: it keeps the candidates
-    # done and checkpoints the running one after every cycle, and --resume goes on from there
+    # the search keeps the candidates done, and --resume goes on from there
     common = ["--config", nominal_config, "--scale", "smoke", "--case", "D", "--from-built", built_D]
     whole, cut = steps_search_D, str(tmp_path / "cut")
     a = json.load(open(os.path.join(whole, "steps_per_cycle.json")))
-    first, second = sorted(a["results"], key=int)[:2]
-    n = a["cycles"]
-    # stopped in the second candidate's first cycle: no answer yet, the first candidate kept
-    res = yade(script("steps_per_cycle"), *common, "--out", cut, "--stop-after-cycle", str(n + 1))
+    first = sorted(a["results"], key=float)[0]
+    # stopped after the first candidate: no answer yet, the first candidate kept
+    res = yade(script("steps_per_cycle"), *common, "--out", cut, "--stop-after-cycle", "1")
     assert res.returncode == 0, res.stderr[-3000:]
     assert not os.path.exists(os.path.join(cut, "steps_per_cycle.json"))
-    assert os.path.exists(os.path.join(cut, "step_calibration_checkpoint.yade.gz"))
     kept = json.load(open(os.path.join(cut, "step_calibration_progress.json")))["results"]
     assert sorted(kept) == [first]
     res = yade(script("steps_per_cycle"), *common, "--out", cut, "--resume")
     assert res.returncode == 0, res.stderr[-3000:]
-    assert "%s steps/cycle done before" % first in res.stderr
-    assert "resumed %s steps/cycle after cycle 1" % second in res.stderr
+    assert "%g s per cycle done before" % float(first) in res.stderr
     b = json.load(open(os.path.join(cut, "steps_per_cycle.json")))
-    assert b["resumed"] == [{"steps": int(second), "after_cycle": 1}] and not a["resumed"]
-    assert sorted(b["results"], key=int) == sorted(a["results"], key=int)
-    assert b["results"][first]["peaks_mm"] == a["results"][first]["peaks_mm"]    # read back, not rerun
-    pa, pb = a["results"][second]["peaks_mm"], b["results"][second]["peaks_mm"]
-    assert pb[0] == pa[0]                     # the cycle before the interruption
-    # after it, not bit-identical (contacts rebuilt on load): the run resume's tolerance
-    incr = pa[-1] - pa[0]
-    assert abs(pb[-1] - pa[-1]) <= 0.1 * abs(incr) + 1e-3, (pa, pb)
-    for later in sorted(a["results"], key=int)[2:]:   # from the built model again: the same numbers
-        assert b["results"][later]["peaks_mm"] == a["results"][later]["peaks_mm"]
+    assert sorted(b["results"]) == sorted(a["results"])
+    assert b["results"][first]["wall_s"] == kept[first]["wall_s"]     # read back, not rerun
+    for t in a["results"]:        # each from the built model, on one thread: the same numbers
+        assert b["results"][t]["peak_mm"] == a["results"][t]["peak_mm"]
+    assert b["cycle_model_time_s"] == a["cycle_model_time_s"]
     # a resume under another load is a fresh start, not a mix of two models
-    res = yade(script("steps_per_cycle"), *common, "--out", cut, "--resume", "--set", "load.peak_load_N=1400", "--stop-after-cycle", "1")
+    res = yade(script("steps_per_cycle"), *common, "--out", cut, "--resume", "--set", "load.peak_load_N=1400",
+               "--stop-after-cycle", "1")
     assert res.returncode == 0, res.stderr[-3000:]
     assert "of another build or config; starting afresh" in res.stderr
     assert not os.path.exists(os.path.join(cut, "steps_per_cycle.json"))
@@ -515,11 +520,11 @@ def test_each_job_refuses_a_bad_argument_before_building(job, args, named, smoke
     assert not out.exists(), "a refused job wrote %s" % sorted(os.listdir(out))
 
 
-def test_a_frictionless_first_deposit_is_better_connected(smoke_packing, tmp_path):
+def test_a_frictionless_first_deposit_is_better_connected(smoke_packing, nominal_config, tmp_path):
     """packing.deposit: frictionless_first settles the grown packing frictionless under gravity before
     friction holds it, as the biaxial samples are compacted: more contacts than the frictional deposit
-    of the same seed, at least as dense."""
-    text = open(os.path.join(REPO, "config.yaml")).read()
+    of the same seed (both under the config's contact law), at least as dense."""
+    text = open(nominal_config).read()
     old = "  deposit: frictional"
     assert text.count(old) == 1, "config.yaml no longer says '%s'" % old
     config = tmp_path / "config.yaml"

@@ -1,5 +1,6 @@
 """The real workflow at the smoke scale, end to end (YADE included), and what reruns when."""
 import csv
+import json
 import contextlib
 import os
 import re
@@ -9,7 +10,7 @@ import sys
 import pytest
 import yaml
 
-from tests.conftest import run, smoke_study_result, snakemake_exe
+from tests.conftest import REPO, run, smoke_study_result, snakemake_exe
 
 TABLE2 = "case,r_mm,l_mm,n_dem,n_dem_sd,n_paper,encasement_load_share,n_dem_over_control".split(",")
 TABLE3 = ("case,r_mm,re_mm,l_mm,w_dem_mm,w_theory_mm,err_pct,w_dem_paper_mm,w_theory_paper_mm,"
@@ -84,12 +85,22 @@ def test_every_output_exists_and_parses(smoke_study):
         assert os.path.exists(os.path.join(r, "benchmarks", "simulate_%s_seed1.tsv" % case))
 
 
-def test_packing_is_reproducible_from_its_seed(smoke_study, smoke_packing):
-    # the workflow's packing job and packing.py run straight from config.yaml (tests/conftest.py), both
-    # of seed 1: the same particles (the packing reads only gesc/config.py's PACKING_READS)
-    ours = os.path.join(smoke_study, "results", "smoke", "packing", "seed1.txt")
-    with open(smoke_packing) as a, open(ours) as b:
+def test_packing_is_reproducible_from_its_seed(smoke_study, tmp_path):
+    # the workflow's packing job and packing.py run straight from config.yaml with the study's
+    # sand calibration, both of seed 1: the same particles (the packing reads only gesc/config.py's
+    # PACKING_READS and the sand's calibrated contact law)
+    r = os.path.join(smoke_study, "results", "smoke")
+    out = str(tmp_path / "seed1.txt")
+    res = run(["yade", "-n", "-x", "-j1", os.path.join(REPO, "yade_scripts", "packing.py"), "--scale", "smoke",
+               "--seed", "1", "--materials", os.path.join(r, "materials"), "--out", out], cwd=REPO, timeout=900)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "sand.json" in res.stderr        # deposited under the calibrated law, as the workflow's
+    with open(out) as a, open(os.path.join(r, "packing", "seed1.txt")) as b:
         assert a.read() == b.read(), "the same seed gave different particles"
+    stats = json.load(open(os.path.join(r, "packing", "seed1.txt.json")))
+    cal = json.load(open(os.path.join(r, "materials", "sand.json")))["micro"]
+    assert stats["contact_law"]["kn_N_per_m"] == cal["kn_N_per_m"]
+    assert stats["contact_law"]["ks_ratio"] == cal["ks_ratio"]
 
 
 def test_dem_benchmark_runs_from_the_built_model(smoke_study):
@@ -262,7 +273,7 @@ def test_a_step_calibration_setting_reruns_it_and_the_runs_but_no_build(smoke_st
     # the candidates and the criterion of the step calibration are read by it alone; its
     # steps_per_cycle.json feeds every loading run (rules/common.smk: STEP_CALIBRATION_KEYS)
     def edit(cfg):
-        cfg["scales"]["smoke"]["dem"]["step_calibration"]["cycles"] += 1
+        cfg["scales"]["smoke"]["dem"]["step_calibration"]["tolerance"] = 0.04
     with edited_config(smoke_study, edit):
         jobs, out = _dry_run_jobs(smoke_study)
         assert {"find_steps_per_cycle", "simulate_case", "case_summary"} <= jobs, out[-3000:]

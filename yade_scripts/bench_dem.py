@@ -44,7 +44,7 @@ from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: 
 from checkpoints import load_scene, load_tmp  # noqa: E402
 from loading import install_load, peak_record, run_cycles, stress_geometry  # noqa: E402
 from scene import build  # noqa: E402
-from steps_search import count_at, steps_per_cycle  # noqa: E402
+from steps_search import count_at, steps_at_model_time, steps_per_cycle  # noqa: E402
 
 
 
@@ -193,9 +193,9 @@ def main(argv):
         "physical_time_per_wall_s_gain_vs_naive": (bare_rate * dt_tuned) / (naive_rate * dt_naive_safety),
         "steps_per_cycle": spc, "steps_per_cycle_source": spc_source, "micro_parameters": micro_source,
         "seconds_per_cycle": per_cycle, "projected_1500_cycles_h": 1500 * per_cycle / 3600.0,
-        # the same rate at other step counts (the step calibration has not converged by 2000)
-        "projected_1500_cycles_h_at": {str(k): 1500 * k / full_rate / 3600.0
-                                       for k in sorted(set(cfg["dem"]["steps_per_cycle_candidates"] + [spc]))},
+        # the same rate at the search's other model times per cycle (count = T / dt)
+        "projected_1500_cycles_h_at": {"%g s" % T: 1500 * steps_at_model_time(T, dt_tuned) / full_rate / 3600.0
+                                       for T in cfg["dem"]["step_calibration"]["candidates_s"]},
     }
     # the step counts other scales calibrated (a finer scale needs at least as many: more grain layers)
     others = {}
@@ -205,6 +205,7 @@ def main(argv):
             with open(path) as fh:
                 st = json.load(fh)
             others[sc] = {"steps_per_cycle": st["steps_per_cycle"], "converged": st.get("converged"),
+                          "cycle_model_time_s": st.get("cycle_model_time_s"),
                           "projected_1500_cycles_h": 1500 * st["steps_per_cycle"] / full_rate / 3600.0}
     report["steps_per_cycle_of_other_scales"] = others
     lines = [
@@ -227,8 +228,9 @@ def main(argv):
             spc, spc_source, per_cycle, report["projected_1500_cycles_h"]),
         "  1500 cycles at other steps per cycle: " + ", ".join(
             "%s -> %.1f h" % kv for kv in report["projected_1500_cycles_h_at"].items()),
-    ] + ["  steps per cycle calibrated at the %s scale: %d (converged: %s) -> 1500 cycles here %.1f h per case"
-         % (sc, o["steps_per_cycle"], o["converged"], o["projected_1500_cycles_h"]) for sc, o in others.items()]
+    ] + ["  steps per cycle searched at the %s scale: %d (%s s per cycle, converged: %s) -> 1500 cycles here"
+         " %.1f h per case" % (sc, o["steps_per_cycle"], o["cycle_model_time_s"], o["converged"],
+                               o["projected_1500_cycles_h"]) for sc, o in others.items()]
     sys.stderr.write("\n".join(lines) + "\n")
     if a.out:
         with open(a.out, "w") as fh:

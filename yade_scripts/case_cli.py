@@ -15,7 +15,7 @@ from yade import utils
 
 import dem2d
 from gesc.calibration import with_micro_parameters
-from gesc.config import ConfigError, exit_on_config_error, load_config
+from gesc.config import ConfigError, exit_on_config_error, for_case, load_config
 from checkpoints import RECORD_FILES, load_scene, remove_record_copies, restore_records, resume, save_built, write_json
 from diagnostics import (CREEP_RECORD_EVERY, SINGLE_LOADING_RECORDS, creep_test, single_loading, write_creep,
                          write_single_loading)
@@ -48,12 +48,15 @@ def parser(job, description):
         ap.add_argument("--from-built", default=None, help="start from a model saved by build_case.py")
     if job in ("load", "creep_test"):
         ap.add_argument("--steps-per-cycle", type=int, default=None)
-        ap.add_argument("--steps-file", default=None, help="JSON with steps_per_cycle (the steps-per-cycle search)")
+        ap.add_argument("--steps-file", default=None,
+                        help="JSON of the search (cycle_model_time_s, or a count steps_per_cycle)")
+        ap.add_argument("--cycle-time-factor", type=float, default=1.0,
+                        help="the count (or model time) per cycle times this: 2 runs the rate band's slower loading")
     if job in ("load", "steps_per_cycle"):
         ap.add_argument("--resume", action="store_true", help="continue from the last checkpoint in --out")
         ap.add_argument("--stop-after-cycle", type=int, default=None,
                         help="exit after this cycle (tests of resume); for the search, after this many"
-                             " cycles, counted over the candidates")
+                             " candidates (one cycle each)")
     if job == "load":
         ap.add_argument("--cycles", type=int, default=None, help="override load.cycles")
         ap.add_argument("--bare", action="store_true", help="no recorders (benchmark baseline)")
@@ -104,6 +107,8 @@ def check_inputs(cfg, args, steps):
         problems.append("--seed %r: must be >= 0" % args.seed)
     if steps is not None and (steps < 20 or steps % 2):
         problems.append("steps per cycle %r: must be an even number >= 20" % steps)
+    if getattr(args, "cycle_time_factor", 1.0) not in (1.0,) and not 0.1 <= args.cycle_time_factor <= 16:
+        problems.append("--cycle-time-factor %r: must be in [0.1, 16]" % args.cycle_time_factor)
     if args.cycles is not None and args.cycles < 1:
         problems.append("--cycles %r: must be >= 1" % args.cycles)
     if args.from_built and not os.path.exists(args.from_built):
@@ -127,6 +132,8 @@ def check_inputs(cfg, args, steps):
 def configure(args):
     """(config with the micro-parameters in place, their source, the steps per cycle or None)."""
     cfg = load_config(args.config, args.scale, settings=args.set)
+    if args.case in cfg["cases"]:        # (an unknown case: check_inputs names it)
+        cfg = for_case(cfg, args.case)   # the case entry's own encasement keys
     steps = steps_per_cycle(cfg, args) if args.job in ("load", "creep_test") else None
     check_inputs(cfg, args, steps)
     # the contact micro-parameters: from the material calibration (or the config's, as configured)

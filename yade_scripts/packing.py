@@ -7,6 +7,8 @@ cloud is far slower):
 1. a random cloud of the gradation at 60 % of its radii in the closed model box (seeded:
    ``makeCloud(seed=...)``; one thread makes every later step bit-identical too);
 2. the radii grown back to full size in stages, frictionless and without gravity;
+   (the contact law throughout is the sand's: its calibrated kn and ks/kn with
+   ``calibration.micro_parameters: calibrated``, as the ground is loaded with; else the config's);
 3. gravity switched on and the deposit settled, frictionless first or with friction at once
    (``packing.deposit``); with ``packing.surface: levelled`` the lid stays on, free to move down,
    pressing the surface at ``packing.levelling_pressure_kPa`` (a screed: the surface grains
@@ -30,6 +32,7 @@ from yade import *  # noqa: E402,F401,F403
 from yade import pack, utils  # noqa: E402
 
 import dem2d  # noqa: E402
+from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import load_config, packing_inputs  # noqa: E402
 from gesc.units import MM  # noqa: E402
 
@@ -48,6 +51,9 @@ def parse(argv):
     ap.add_argument("--scale", default=None)
     ap.add_argument("--seed", type=int, required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--materials", default=None,
+                    help="directory of the material calibration (default: results/<scale>/materials); its"
+                         " sand.json gives the contact law when calibration.micro_parameters is 'calibrated'")
     return ap.parse_args(argv)
 
 
@@ -139,6 +145,8 @@ def build_packing(cfg, seed):
     out.fromSimulation()
     area = sum(math.pi * r * r for _, r in out)
     stats = {
+        "contact_law": {"kn_N_per_m": kn, "ks_ratio": sand["contact_stiffness_ratio"],
+                        "friction_deg": sand["contact_friction_deg"]},
         "seed": seed, "scale": cfg["scale"], "particles_requested": n, "particles": len(out),
         "area_fraction": area / (W * H), "unbalanced_force": unbalanced, "steps": O.iter,
         "wall_time_s": time.time() - t0, "threads": O.numThreads,
@@ -150,6 +158,12 @@ def build_packing(cfg, seed):
 def main(argv):
     args = parse(argv)
     cfg = packing_inputs(load_config(args.config, args.scale))   # nothing else may matter
+    cfg, source = with_micro_parameters(cfg, args.materials or os.path.join(REPO, "results", cfg["scale"], "materials"),
+                                        ("sand",))
+    sand = cfg["materials"]["sand"]
+    dem2d.log("packing: the sand's contact law (%s): kn %.4g N/m, ks/kn %.3f, friction %.1f deg"
+              % (source["sand"]["file"] if isinstance(source["sand"], dict) else "config",
+                 sand["contact_normal_stiffness_N_per_m"], sand["contact_stiffness_ratio"], sand["contact_friction_deg"]))
     if O.numThreads != 1:
         dem2d.log("packing: running on %d threads; only one thread gives bit-identical packings" % O.numThreads)
     sp, stats = build_packing(cfg, args.seed)

@@ -34,6 +34,7 @@ def run_report(cfg, scene, steps, n_cycles, seed, bare, steps_source, micro_sour
         # staged: the steps per cycle are the levels' own (stages.csv); this is their mean
         "steps_per_cycle": int(round(loading_steps / n_cycles)) if staged(cfg) else steps,
         "steps_per_cycle_source": "staged levels (stages.csv)" if staged(cfg) else steps_source,
+        "cycle_model_time_s": None if staged(cfg) else steps * O.dt,
         "staged_loading": dict(cfg["dem"]["staged_loading"],
                                levels_not_at_rest=getattr(scene, "levels_not_at_rest", 0)) if staged(cfg) else None,
         "build_wall_s": scene.build_wall_s, "loading_wall_s": scene.loading_wall_s,

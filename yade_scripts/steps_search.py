@@ -1,5 +1,6 @@
-"""The steps-per-cycle search: candidates run from the same built model, each against twice as many
-steps, resumable from its own progress file.
+"""The search of the model time per load cycle: candidates run one cycle each from the same built
+model, each against twice its time, resumable from its own progress file; and how a run's count
+of steps per cycle follows from the time (its case's own time step).
 """
 import hashlib
 import json
@@ -14,9 +15,11 @@ from yade import *  # noqa: E402,F401,F403
 
 import dem2d  # noqa: E402
 from gesc.config import CANDIDATE_IGNORES, without_keys  # noqa: E402
-from gesc.convergence import accumulated_settlement, relative_change  # noqa: E402
-from checkpoints import load_scene, load_tmp, save_scene, write_json  # noqa: E402
-from loading import install_load, settlement_mm  # noqa: E402
+from gesc.convergence import relative_change  # noqa: E402
+from gesc.units import MM  # noqa: E402
+from checkpoints import load_tmp, write_json  # noqa: E402
+from diagnostics import plate_inertial_number  # noqa: E402
+from loading import install_load, peak_record, settlement_mm, stress_geometry  # noqa: E402
 from scene import Scene, build_settings  # noqa: E402
 
 
@@ -24,23 +27,21 @@ from scene import Scene, build_settings  # noqa: E402
 STEPS_FILE = "steps_per_cycle.json"
 
 
-CALIBRATION_TOLERANCE = 0.05   # a count passes within 5 % of twice as many steps
-
-
-# what the step calibration keeps in --out while it runs, so that an interrupted one resumes
-# (``--resume``): the results of the candidates done, and the candidate running, cycle by cycle
+# what the search keeps in --out while it runs, so that an interrupted one resumes (``--resume``):
+# the results of the candidates done
 CALIBRATION_PROGRESS = "step_calibration_progress.json"
 
-CALIBRATION_CHECKPOINT = "step_calibration_checkpoint.yade.gz"
+# the loading half of a candidate's cycle is run in this many chunks: the plate's speed is read
+# over each, and its largest value gives the peak inertial number
+SPEED_CHUNKS = 10
 
 
 def calibration_identity(cfg, scene):
-    """What a candidate's peaks depend on: the built scene, what it was built from (with the
+    """What a candidate's first cycle depends on: the built scene, what it was built from (with the
     micro-parameters), the load and the dem settings but those it ignores (gesc/config.py:
-    CANDIDATE_IGNORES: what only the loading run reads, the candidate list, the threads).
+    CANDIDATE_IGNORES: what only the loading run reads, the search's own settings, the threads).
 
-    A progress file or checkpoint of another identity (another build, material, load or
-    criterion) is not resumed from.
+    A progress file of another identity (another build, material or load) is not resumed from.
     """
     settings = build_settings(cfg, scene.case)
     settings.update(without_keys({"load": cfg["load"], "dem": cfg["dem"]}, *CANDIDATE_IGNORES))
@@ -48,142 +49,132 @@ def calibration_identity(cfg, scene):
                                      sort_keys=True, default=str).encode()).hexdigest()
 
 
-def calibration_progress(out, identity, resume):
-    """The candidates done so far ({steps: result}) and the running candidate's checkpoint (or None).
+def time_key(T):
+    """The progress file's key of a candidate model time (s)."""
+    return "%.6g" % T
 
-    Without ``resume``, or with files of another identity, both are removed: a fresh start.
-    """
-    prog, ck = os.path.join(out, CALIBRATION_PROGRESS), os.path.join(out, CALIBRATION_CHECKPOINT)
+
+def calibration_progress(out, identity, resume):
+    """The candidates done so far ({time_key: result}). Without ``resume``, or with a file of another
+    identity, the file is removed: a fresh start."""
+    prog = os.path.join(out, CALIBRATION_PROGRESS)
     done = {}
     if resume and os.path.exists(prog):
         with open(prog) as fh:
             saved = json.load(fh)
         if saved.get("identity") == identity:
-            done = {int(k): v for k, v in saved["results"].items()}
+            done = saved["results"]
         else:
             dem2d.log("step calibration: %s is of another build or config; starting afresh" % prog)
             resume = False
-    if not resume:
-        for f in (prog, ck):
-            if os.path.exists(f):
-                os.remove(f)
-    return done, (ck if resume and os.path.exists(ck) else None)
+    if not resume and os.path.exists(prog):
+        os.remove(prog)
+    return done
 
 
-def calibration_candidate(cfg, scene, steps, n_cycles, identity, out, checkpoint_path, budget):
-    """Run (or go on with) one candidate of the step calibration: ``n_cycles`` cycles of ``steps``.
+def first_cycle(cfg, scene, T):
+    """One load cycle of ``T`` s of model time from the built model (O.loadTmp "built").
 
-    ``checkpoint_path``: the running candidate's checkpoint, or None; it is resumed when it is of
-    this identity and count, else the candidate starts from the built model (O.loadTmp "built").
-    ``budget``: the cycles this process may still run (None: no limit; tests of resume).
-    Returns (peaks mm, the scene, wall s, the cycle resumed after or None, the cycles run), peaks
-    short of ``n_cycles`` when the budget ran out; the checkpoint is written after every cycle.
+    Returns the first peak's settlement (mm), its stress ratio n and encasement share, the
+    settlement left at the end of the cycle (mm), the steps, and the peak inertial number of the
+    loading half: I = (v_max / D) d sqrt(rho / p) (:func:`diagnostics.plate_inertial_number`),
+    v_max the plate's largest speed over the tenths of the loading half, D the plate width, d the
+    mean sand diameter, rho the sand's density and p the peak plate pressure F_peak / (D t).
     """
-    s, peaks, wall_before, resumed_after = None, [], 0.0, None
-    if checkpoint_path:
-        s = load_scene(checkpoint_path, cfg)
-        state = json.loads(O.tags["gesc_step_calibration"])
-        if state["identity"] == identity and state["steps"] == steps:
-            peaks, wall_before, resumed_after = state["peaks_mm"], state["wall_s"], len(state["peaks_mm"])
-            dem2d.log("step calibration: resumed %d steps/cycle after cycle %d" % (steps, resumed_after))
-        else:
-            s = None
-    if s is None:
-        s = Scene.from_json(scene.to_json())
-        load_tmp("built", cfg, s)
-        install_load(cfg, s, steps)
-    t_wall, run = time.time() - wall_before, 0
-    while len(peaks) < n_cycles and (budget is None or run < budget):
-        O.run(steps // 2, True)
-        peaks.append(settlement_mm(s))
-        O.run(steps - steps // 2, True)
-        run += 1
-        k, wall = len(peaks), time.time() - t_wall
-        dem2d.log("step calibration: %d steps/cycle, cycle %d of %d, peak %.4f mm, elapsed %.0f s, ETA %.0f s,"
-                  " %.0f steps/s" % (steps, k, n_cycles, peaks[-1], wall, wall * (n_cycles - k) / k, k * steps / wall))
-        if k < n_cycles:
-            O.tags["gesc_step_calibration"] = json.dumps({"identity": identity, "steps": steps,
-                                                          "peaks_mm": peaks, "wall_s": wall})
-            save_scene(s, os.path.join(out, CALIBRATION_CHECKPOINT))
-    return peaks, s, time.time() - t_wall, resumed_after, run
+    s = Scene.from_json(scene.to_json())
+    load_tmp("built", cfg, s)
+    steps = steps_at_model_time(T, O.dt)
+    install_load(cfg, s, steps)
+    geometry = stress_geometry(cfg, s)
+    D, t = cfg["plate"]["width_mm"] * MM, cfg["model"]["out_of_plane_thickness_mm"] * MM
+    rmin, rmax = dem2d.gradation(cfg, "sand")
+    pressure = cfg["load"]["peak_load_N"] / (D * t)
+    half, done, w_prev, v_max, t_wall = steps // 2, 0, settlement_mm(s), 0.0, time.time()
+    chunk = max(1, half // SPEED_CHUNKS)
+    while done < half:
+        n = min(chunk, half - done)
+        O.run(n, True)
+        done += n
+        w = settlement_mm(s)
+        v_max, w_prev = max(v_max, (w - w_prev) * MM / (n * O.dt)), w
+    peak = peak_record(s, geometry)
+    O.run(steps - half, True)
+    return {"cycle_model_time_s": T, "steps": steps, "peak_mm": peak["settlement_peak_mm"],
+            "stress_ratio": peak["stress_ratio"], "encasement_load_share": peak["encasement_load_share"],
+            "residual_mm": settlement_mm(s), "plate_speed_max_mm_per_s": v_max / MM,
+            "inertial_number": plate_inertial_number(v_max, D, rmin + rmax, cfg["materials"]["sand"]["density_kg_m3"],
+                                                     pressure),
+            "wall_s": time.time() - t_wall}
 
 
 def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
-    """Smallest steps per cycle whose settlement is within 5 % of the count twice as large.
+    """The model time per cycle: the shortest candidate whose first cycle the one twice as long confirms.
 
-    Two quantities must agree with the double count, both within 5 %: the peak settlement after
-    ``dem.step_calibration.cycles`` cycles, and the settlement accumulated from the peak of cycle
-    ``dem.step_calibration.accumulation_from_cycle`` to that last peak. The second is what 1500
-    cycles are made of: a count can match the first after 3 cycles and still ratchet faster over
-    hundreds (README, "the step criterion"). The candidates run in increasing order from the same
-    built model; the search stops at the first count whose double meets both (the larger counts
-    cost the most and decide nothing more). Without such a pair the largest candidate is taken and
-    ``converged`` is false.
+    Candidates (``dem.step_calibration.candidates_s``, each twice the one before) run one cycle
+    each, in increasing order, from the same built model. A time T passes when, against 2T, its
+    first-peak settlement and first-peak stress ratio n are within ``dem.step_calibration.tolerance``
+    and its peak inertial number (:func:`first_cycle`) is at most the biaxial calibration's
+    (``calibration.inertial_number``). The first T that passes is taken; the longer candidates
+    are not run. Without one, the longest candidate is taken and ``converged`` is false.
+
+    The settlement a cycle leaves behind is recorded, not judged: it approaches its slow-loading
+    limit far more slowly than the response carried by the contacts (docs/validation.md, "Step
+    count and rate"); the runs at twice the time (the rate band) measure it.
 
     Resumable: each candidate's result goes to ``out``/step_calibration_progress.json when it is
-    done, and the running candidate is checkpointed after every cycle. With ``resume`` the
-    candidates done are read back (not run again) and the running one continues from its last
-    cycle (not bit-identical, like every YADE resume). ``stop_after``: return None after this
-    many calibration cycles of this process, counted over the candidates (tests of resume).
+    done; with ``resume`` the candidates done are read back, not run again. ``stop_after``: return
+    None after this many candidates run by this process (tests of resume).
     """
     sc = cfg["dem"]["step_calibration"]
-    n_cycles, k0 = sc["cycles"], sc["accumulation_from_cycle"]
-    cands = sorted(cfg["dem"]["steps_per_cycle_candidates"])
+    tol, cands = sc["tolerance"], sorted(sc["candidates_s"])
+    limit = cfg["calibration"]["inertial_number"]
     if os.path.exists(os.path.join(out, STEPS_FILE)):    # an earlier answer is not this one's
         os.remove(os.path.join(out, STEPS_FILE))
     identity = calibration_identity(cfg, scene)
-    done, checkpoint_path = calibration_progress(out, identity, resume)
+    done = calibration_progress(out, identity, resume)
     O.saveTmp("built")
-    results, chosen, resumed, cycles_run = {}, None, [], 0
-    for steps in cands:
-        if stop_after is not None and cycles_run >= stop_after:
-            dem2d.log("step calibration: stopped after %d cycles (--stop-after-cycle)" % cycles_run)
-            return None
-        if steps in done and len(done[steps]["peaks_mm"]) == n_cycles:
-            results[steps] = done[steps]
-            peaks = results[steps]["peaks_mm"]
-            dem2d.log("step calibration: %d steps/cycle done before (%s), peak %.4f mm"
-                      % (steps, CALIBRATION_PROGRESS, peaks[-1]))
+    results, chosen, run = {}, None, 0
+    for T in cands:
+        key = time_key(T)
+        if key in done:
+            results[key] = done[key]
+            dem2d.log("step calibration: %g s per cycle done before (%s), first peak %.4f mm"
+                      % (T, CALIBRATION_PROGRESS, results[key]["peak_mm"]))
         else:
-            peaks, s, wall, resumed_after, run = calibration_candidate(
-                cfg, scene, steps, n_cycles, identity, out, checkpoint_path,
-                None if stop_after is None else stop_after - cycles_run)
-            checkpoint_path, cycles_run = None, cycles_run + run
-            if resumed_after is not None:
-                resumed.append({"steps": steps, "after_cycle": resumed_after})
-            if len(peaks) < n_cycles:
-                dem2d.log("step calibration: stopped after cycle %d of %d steps/cycle (--stop-after-cycle)"
-                          % (len(peaks), steps))
+            if stop_after is not None and run >= stop_after:
+                dem2d.log("step calibration: stopped after %d candidates (--stop-after-cycle)" % run)
                 return None
-            results[steps] = {"peak_mm": peaks[-1], "residual_mm": settlement_mm(s),
-                              "accumulated_mm": accumulated_settlement(peaks, k0), "peaks_mm": peaks, "wall_s": wall}
-            write_json(os.path.join(out, CALIBRATION_PROGRESS), {
-                "identity": identity, "results": {str(k): v for k, v in results.items()}})
-            if os.path.exists(os.path.join(out, CALIBRATION_CHECKPOINT)):
-                os.remove(os.path.join(out, CALIBRATION_CHECKPOINT))
-        half = results.get(steps // 2) if steps % 2 == 0 else None
-        change = None
-        if half:
-            change = {"peak": relative_change(half["peak_mm"], peaks[-1]),
-                      "accumulated": relative_change(half["accumulated_mm"], results[steps]["accumulated_mm"])}
-            half["change_against_double"] = change["peak"]
-            half["accumulated_change_against_double"] = change["accumulated"]
-        dem2d.log("step calibration: %d steps/cycle -> peak %.4f mm, accumulated from cycle %d %.4f mm, residual"
-                  " %.4f mm%s" % (steps, peaks[-1], k0, results[steps]["accumulated_mm"], results[steps]["residual_mm"],
-                                  "" if change is None else ", %d steps/cycle differs by %s (peak), %s (accumulated)"
-                                  % (steps // 2, percent(change["peak"]), percent(change["accumulated"]))))
-        if change is not None and all(c is not None and abs(c) <= CALIBRATION_TOLERANCE for c in change.values()):
-            chosen = steps // 2
+            results[key] = first_cycle(cfg, scene, T)
+            run += 1
+            write_json(os.path.join(out, CALIBRATION_PROGRESS), {"identity": identity, "results": results})
+        r = results[key]
+        dem2d.log("step calibration: %g s per cycle (%d steps) -> first peak %.4f mm, n %.3f, left %.4f mm, I %.2g"
+                  " (candidate %d of %d)" % (T, r["steps"], r["peak_mm"], r["stress_ratio"], r["residual_mm"],
+                                             r["inertial_number"], cands.index(T) + 1, len(cands)))
+        half = results.get(time_key(T / 2))
+        if half is None:
+            continue
+        change = {"peak": relative_change(half["peak_mm"], r["peak_mm"]),
+                  "stress_ratio": relative_change(half["stress_ratio"], r["stress_ratio"])}
+        half["change_against_double"] = change
+        half["passes"] = (all(c is not None and abs(c) <= tol for c in change.values())
+                          and half["inertial_number"] <= limit)
+        dem2d.log("step calibration: %g s against %g s: first peak %s, n %s, I %.2g (limit %.2g): %s"
+                  % (T / 2, T, percent(change["peak"]), percent(change["stress_ratio"]), half["inertial_number"],
+                     limit, "passes" if half["passes"] else "does not pass"))
+        if half["passes"]:
+            chosen = T / 2
             break
     converged = chosen is not None
     if chosen is None:
         chosen = cands[-1]
-    return {"steps_per_cycle": chosen, "converged": converged,
-            "criterion": "peak settlement after %d cycles and the settlement accumulated from the peak of cycle %d"
-                         " to it both within %g %% of the count twice as large" % (n_cycles, k0, 100 * CALIBRATION_TOLERANCE),
-            "cycles": n_cycles, "accumulation_from_cycle": k0, "case": scene.case,
-            "results": {str(k): v for k, v in results.items()}, "dt_s": O.dt,
-            "local_damping": O.engines[-1].damping, "resumed": resumed}
+    return {"cycle_model_time_s": chosen, "steps_per_cycle": results[time_key(chosen)]["steps"],
+            "converged": converged,
+            "criterion": "first-peak settlement and first-peak n within %g %% of twice the model time per cycle,"
+                         " and the peak inertial number of the plate's loading at most the calibration's %g"
+                         % (100 * tol, limit),
+            "case": scene.case, "results": results, "dt_s": O.dt, "inertial_number_limit": limit,
+            "local_damping": O.engines[-1].damping}
 
 
 def percent(change):
@@ -193,39 +184,50 @@ def percent(change):
 def steps_per_cycle(cfg, args):
     """--steps-per-cycle, else --steps-file, else as ``dem.steps_per_cycle_source`` says.
 
-    ``config``: the config's ``dem.steps_per_cycle``, whatever step calibration lies in results/.
-    ``calibration``: the scale's step calibration (results/<scale>/steps_per_cycle.json) if it
-    exists, else the config's count (a run by hand before any calibration). ``model_time``: None,
-    the count follows from the scene's time step (:func:`model_time_steps`).
-    Where the count came from is kept in ``args.steps_per_cycle_source`` (for run.json).
+    ``config``: the config's ``dem.steps_per_cycle``, whatever search lies in results/.
+    ``calibration``: the scale's search (results/<scale>/steps_per_cycle.json) if it exists, else
+    the config's model time; its model time per cycle is put in ``cfg`` (``dem.cycle_model_time_s``)
+    and None is returned. ``model_time``: None, the count follows from the scene's time step
+    (:func:`model_time_steps`). ``args.cycle_time_factor`` (the rate band: 2) multiplies the
+    count or the model time. Where the count came from is kept in ``args.steps_per_cycle_source``
+    (for run.json).
     """
+    factor = getattr(args, "cycle_time_factor", 1) or 1
+    tag = "" if factor == 1 else ", times %g (--cycle-time-factor)" % factor
+    source = cfg["dem"]["steps_per_cycle_source"]
     if args.steps_per_cycle:
-        args.steps_per_cycle_source = "--steps-per-cycle"
-        return args.steps_per_cycle
-    if not args.steps_file and cfg["dem"]["steps_per_cycle_source"] == "model_time":
-        args.steps_per_cycle_source = ("model time (dem.cycle_model_time_s: %g s per cycle at the case's time step)"
-                                       % cfg["dem"]["cycle_model_time_s"])
-        return None
-    if not args.steps_file and cfg["dem"]["steps_per_cycle_source"] == "config":
-        args.steps_per_cycle_source = "config (dem.steps_per_cycle_source: config)"
-        return int(cfg["dem"]["steps_per_cycle"])
+        args.steps_per_cycle_source = "--steps-per-cycle" + tag
+        return int(args.steps_per_cycle * factor)
+    if not args.steps_file and source == "config":
+        args.steps_per_cycle_source = "config (dem.steps_per_cycle_source: config)" + tag
+        return int(cfg["dem"]["steps_per_cycle"] * factor)
     default = os.path.join(REPO, "results", cfg["scale"], STEPS_FILE)
-    if not args.steps_file and os.path.exists(default):
+    if not args.steps_file and source == "calibration" and os.path.exists(default):
         args.steps_file = default
     if args.steps_file:
-        args.steps_per_cycle_source = "steps-per-cycle search (%s)" % os.path.relpath(args.steps_file, REPO)
         with open(args.steps_file) as fh:
-            return int(json.load(fh)["steps_per_cycle"])
-    args.steps_per_cycle_source = "config (dem.steps_per_cycle)"
-    return int(cfg["dem"]["steps_per_cycle"])
+            found = json.load(fh)
+        args.steps_per_cycle_source = "steps-per-cycle search (%s)%s" % (os.path.relpath(args.steps_file, REPO), tag)
+        if "cycle_model_time_s" not in found:     # a file of counts: the count itself
+            return int(found["steps_per_cycle"] * factor)
+        cfg["dem"]["cycle_model_time_s"] = float(found["cycle_model_time_s"]) * factor
+        return None
+    args.steps_per_cycle_source = ("model time (dem.cycle_model_time_s: %g s per cycle at the case's time step)"
+                                   % (cfg["dem"]["cycle_model_time_s"] * factor)) + tag
+    cfg["dem"]["cycle_model_time_s"] *= factor
+    return None
+
+
+def steps_at_model_time(T, dt):
+    """Steps of one load cycle of ``T`` s of model time at the time step ``dt`` (s): the nearest even
+    number, at least 20. One model time for every case is one loading rate, whatever time step
+    each case's particles allow."""
+    return max(20, 2 * int(round(0.5 * T / dt)))
 
 
 def model_time_steps(cfg, dt):
-    """Steps of one load cycle of ``dem.cycle_model_time_s`` (s) at the time step ``dt`` (s): the
-    nearest even number, at least 20. One model time for every case is one loading rate, whatever
-    time step each case's particles allow."""
-    steps = 2 * int(round(0.5 * cfg["dem"]["cycle_model_time_s"] / dt))
-    return max(20, steps)
+    """:func:`steps_at_model_time` of ``dem.cycle_model_time_s``."""
+    return steps_at_model_time(cfg["dem"]["cycle_model_time_s"], dt)
 
 
 def count_at(cfg, steps, dt):
