@@ -77,7 +77,8 @@ bench-dem: $(BENCH)/dem/D/seed1/built.yade.gz
 
 $(BENCH)/packing/seed1.txt: | venv
 	mkdir -p $(BENCH)/packing $(BENCH)/logs
-	yade -n -x -j1 yade_scripts/packing.py --scale $(BENCH_SCALE) --seed 1 --out $@ > $(BENCH)/logs/packing_seed1.log 2>&1
+	yade -n -x -j1 yade_scripts/packing.py --scale $(BENCH_SCALE) --seed 1 $(if $(BENCH_MATERIALS),--materials $(BENCH_MATERIALS)) \
+	  --out $@ > $(BENCH)/logs/packing_seed1.log 2>&1
 
 $(BENCH)/dem/D/seed1/built.yade.gz: $(BENCH)/packing/seed1.txt
 	@[ -n "$(BENCH_MATERIALS)" ] || { echo "bench-dem: no material calibration (run make study, or set BENCH_MATERIALS=DIR)"; exit 2; }
@@ -85,8 +86,8 @@ $(BENCH)/dem/D/seed1/built.yade.gz: $(BENCH)/packing/seed1.txt
 	yade -n -x -j$(BUILD_THREADS) yade_scripts/build_case.py --scale $(BENCH_SCALE) --case D --seed 1 --packing $< \
 	  --materials $(BENCH_MATERIALS) --out $(BENCH)/dem/D/seed1 > $(BENCH)/logs/build_D_seed1.log 2>&1
 
-# the steps-per-cycle search of the benchmark scene: at the paper scale 3 cycles of 16,000, 32,000 (and
-# 64,000) steps from the build above, hours on one core; bench-dem then projects with its count
+# the search of the model time per cycle on the benchmark scene: one cycle per candidate
+# (dem.step_calibration.candidates_s) from the build above, hours on one core at the paper scale
 bench-steps: $(BENCH)/steps_per_cycle.json
 $(BENCH)/steps_per_cycle.json: $(BENCH)/dem/D/seed1/built.yade.gz
 	mkdir -p $(BENCH)/steps_per_cycle_run $(BENCH)/logs
@@ -143,8 +144,8 @@ unit-cell: venv
 	  results/$(CELL_SCALE)/materials/sand.json results/$(CELL_SCALE)/materials/aggregate.json
 	mkdir -p $(CELL)
 	$(VPY) -m gesc.unit_cell --scale $(CELL_SCALE) --out $(CELL)/config.yaml
-	yade -n -x -j1 yade_scripts/packing.py --config $(CELL)/config.yaml --seed 1 --out $(CELL)/packing.txt \
-	  > $(CELL)/packing.log 2>&1
+	yade -n -x -j1 yade_scripts/packing.py --config $(CELL)/config.yaml --seed 1 --materials results/$(CELL_SCALE)/materials \
+	  --out $(CELL)/packing.txt > $(CELL)/packing.log 2>&1
 	set -e; for c in A $(CELL_CASE); do \
 	  common="--config $(CELL)/config.yaml --case $$c --seed 1 --materials results/$(CELL_SCALE)/materials"; \
 	  yade -n -x -j1 yade_scripts/build_case.py $$common --packing $(CELL)/packing.txt --out $(CELL)/build_$$c \

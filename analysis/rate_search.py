@@ -23,7 +23,7 @@ def search_table(found):
         r = found["results"][key]
         ch = r.get("change_against_double") or {}
         passes = r.get("passes")
-        lines.append("| %s | %d | %.4f | %.3f | %.4f | %.2g | %s | %s | %s |" % (
+        lines.append("| %s | %d | %.4f | %.3f | %.4f | %.3g | %s | %s | %s |" % (
             "**%s**" % key if float(key) == found["cycle_model_time_s"] else key, r["steps"], r["peak_mm"],
             r["stress_ratio"], r["residual_mm"], r["inertial_number"], _pct(ch.get("peak")),
             _pct(ch.get("stress_ratio")), "" if passes is None else ("yes" if passes else "no")))

@@ -5,7 +5,8 @@
 Reads table3.csv and, for the first seed of each case, dem/<case>/seed<k>/run.json and
 analysis/<case>/seed<k>/summary.json; prints one row per case with what the
 DEM study reports (final settlement, stress ratio, broken bonds, steps per cycle, wall time)
-and the loading's inertial number. A study still running has no table3.csv yet: then the rows
+and the loading's inertial number, the settlement against the control's, and with the rate band the
+run at twice the model time per cycle (its settlement, both accumulations, the 1500-cycle band). A study still running has no table3.csv yet: then the rows
 are the cases whose summary.json exists, from it alone (the theory and the paper's DEM left blank).
 """
 import glob
@@ -46,17 +47,25 @@ def study_table(results):
             summ = json.load(fh)
         r = t3.loc[case] if t3 is not None else {"r_mm": summ.get("r_mm"), "l_mm": summ.get("l_mm"),
                                                  "w_dem_mm": summ["w_dem_mm"], "re_mm": summ.get("re_mm")}
-        r = {k: r.get(k) for k in ("r_mm", "l_mm", "w_dem_mm", "re_mm", "w_theory_mm", "w_dem_paper_mm")}
+        r = {k: r.get(k) for k in ("r_mm", "l_mm", "w_dem_mm", "re_mm", "w_theory_mm", "w_dem_paper_mm",
+                                   "reduction_vs_A_pct")}
         sources.setdefault(steps_per_cycle_source(run), []).append(case)
-        rows.append([case, _fmt(r["r_mm"], 1), _fmt(r["l_mm"], 0), _fmt(r["w_dem_mm"]), _fmt(summ.get("n_limit")),
-                     _fmt(r["re_mm"]), str(run["broken_bonds"]), str(run["steps_per_cycle"]),
-                     str(run["zero_load_drift_ok"]), _fmt(run["zero_load_drift_mm"], 4), "%.0f" % run["build_wall_s"],
+        against = r.get("reduction_vs_A_pct")
+        band = (summ.get("w_1500_band_lo_mm"), summ.get("w_1500_band_hi_mm"))
+        rows.append([case, _fmt(r["r_mm"], 1), _fmt(r["l_mm"], 0), _fmt(r["w_dem_mm"], 4),
+                     "" if against is None or against != against or case == "A" else "%+.1f %%" % -against,
+                     _fmt(summ.get("w_dem_2T_mm"), 4),
+                     "; ".join(_fmt(summ.get(k), 4) for k in ("accumulated_mm", "accumulated_2T_mm") if k in summ),
+                     "%.3f–%.3f" % band if None not in band else _fmt(summ.get("w_1500_mm"), 3),
+                     _fmt(summ.get("n_limit")), _fmt(r["re_mm"]), str(run["broken_bonds"]), str(run["steps_per_cycle"]),
+                     str(run["zero_load_drift_ok"]), _fmt(run["zero_load_drift_mm"], 5), "%.0f" % run["build_wall_s"],
                      "%.0f" % run["loading_wall_s"], "%.1e" % summ["loading_inertial_number"]
-                     if summ.get("loading_inertial_number") else "", _fmt(r["w_theory_mm"]),
+                     if summ.get("loading_inertial_number") else "", _fmt(r["w_theory_mm"], 4),
                      _fmt(r["w_dem_paper_mm"])])
-    head = ["case", "r mm", "l mm", "w DEM mm (last peak)", "n DEM", "r_e mm", "broken bonds", "steps/cycle",
-            "zero-load drift ok", "drift mm/window", "build s", "loading s", "I loading", "w theory mm",
-            "w paper DEM mm"]
+    head = ["case", "r mm", "l mm", "w DEM mm (last peak)", "against A", "w at 2T mm",
+            "accumulated after the first peak mm (T; 2T)", "w 1500 mm (band)", "n DEM", "r_e mm", "broken bonds",
+            "steps/cycle", "zero-load drift ok", "drift mm/window", "build s", "loading s", "I loading",
+            "w theory mm", "w paper DEM mm"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     lines += ["| " + " | ".join(r) + " |" for r in rows]
     lines += ["", "steps per cycle from: " + "; ".join(

@@ -26,6 +26,8 @@ rule packing:
     params:
         # the full DEM config is read, but only what the fingerprint holds matters
         config=DEM_CONFIG,
+    # on the longest path (sand calibration, packing, builds, search): ahead of the small jobs
+    priority: 20
     log:
         f"{RESULTS}/logs/packing_seed{{seed}}.log",
     benchmark:
