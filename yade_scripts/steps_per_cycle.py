@@ -1,11 +1,13 @@
-"""The steps-per-cycle search on one built model: the smallest count within 5 % of twice as many.
+"""The search of the model time per cycle on one built model: the shortest time its double confirms.
 
     yade -n -x -j1 yade_scripts/steps_per_cycle.py --case D --scale quick --from-built FILE --out DIR [--resume]
 
-Candidates (``dem.steps_per_cycle_candidates``) are run from the same built model, each against
-twice as many steps, over ``dem.step_calibration.cycles`` cycles; the count passes when the peak
-settlement after them and the settlement accumulated from ``accumulation_from_cycle`` agree within
-5 %. Writes ``DIR/steps_per_cycle.json``; an interrupted search resumes from its progress file (``--resume``).
+Candidates (``dem.step_calibration.candidates_s``, each twice the one before) run one cycle each
+from the same built model; a time passes when its first-peak settlement and stress ratio are
+within ``dem.step_calibration.tolerance`` of those at twice the time and its peak inertial number
+is at most ``calibration.inertial_number`` (steps_search.search_steps_per_cycle). Writes
+``DIR/steps_per_cycle.json`` (``cycle_model_time_s``, and its count at this case's time step);
+an interrupted search resumes from its progress file (``--resume``).
 """
 import os
 import sys
