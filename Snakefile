@@ -3,7 +3,8 @@
 # Method (paper §2-5), one rule file per stage:
 #   rules/common.smk   the validated configuration of the chosen scale, written once per scale
 #   rules/calibrate.smk biaxial tests calibrate the micro-parameters of sand and aggregate (§2.2)
-#   rules/simulate.smk the DEM (§2): sand packing per seed, steps-per-cycle calibration, each case
+#   rules/simulate.smk the DEM (§2): sand packing per seed, the search of the loading rate, each case
+#                      at that rate and at half of it
 #   rules/analyse.smk  bulge profile, l0 and r_e, stress ratio, settlement per case and seed (§5)
 #   rules/theory.smk   the analytical settlement model (§3-4) on the paper's own inputs (Table 3)
 #   rules/elastic_twin.smk the same box as a plane-strain linear-elastic FE model: w and n per case

@@ -14,6 +14,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from analysis.dem_io import read_history  # noqa: E402
+from gesc.dem_files import RATE_BAND_DIR  # noqa: E402
 from gesc.config import load_config  # noqa: E402
 from theory.paper_data import PAPER_CYCLES, TABLE2, TABLE3  # noqa: E402
 
@@ -56,19 +57,28 @@ def extrapolation_curve(n_last, w_last, w_target, paper_cycles=PAPER_CYCLES, poi
     return n, w_last * (n / n_last) ** b
 
 
-def fig7_settlement(histories, path, t3=None, paper_cycles=PAPER_CYCLES):
-    """Settlement at the load peak against the cycle, log axis to the paper's 1500: our runs, the
-    power-law extrapolation from our last cycle to 1500 with its 1-sd band (Table 3's
-    w_dem_1500_mm, _lo_, _hi_), and the paper's DEM value at 1500 cycles."""
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+def fig7_settlement(histories, path, t3=None, paper_cycles=PAPER_CYCLES, slower=None):
+    """Settlement at the load peak against the cycle, log axis to the paper's 1500.
+
+    Top row, against the paper: our runs, the power-law extrapolation from our last cycle to 1500
+    with its 1-sd band (Table 3's w_dem_1500_mm, _lo_, _hi_), and the paper's DEM value at 1500
+    cycles. Bottom row, on our runs' own scale (a hundredth of the paper's): the same runs and
+    extrapolations, with the rate band where ``slower`` ({case: history at twice the model time
+    per cycle}) is given: those runs dotted, and the 1500-cycle band over both rates (Table 3's
+    w_dem_1500_band_lo_mm, _hi_) as a bar at 1500 cycles.
+    """
+    slower = slower or {}
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), sharex=True)
     rows = {r["case"]: r for _, r in t3.iterrows()} if t3 is not None else {}
-    for ax, (title, cases) in zip(axes, GROUPS):
+    for col, (title, cases) in enumerate(GROUPS):
+        top, own = axes[0][col], axes[1][col]
         for case in cases:
             if case not in histories:
                 continue
             h = histories[case]
-            line, = ax.plot(h["cycle"], h["settlement_peak_mm"], label="%s DEM" % case)
+            line, = top.plot(h["cycle"], h["settlement_peak_mm"], label="%s DEM" % case)
             colour = line.get_color()
+            own.plot(h["cycle"], h["settlement_peak_mm"], color=colour, label="%s DEM" % case)
             n_last, w_last = float(h["cycle"].iloc[-1]), float(h["settlement_peak_mm"].iloc[-1])
             r = rows.get(case)
             if r is not None:
@@ -76,20 +86,32 @@ def fig7_settlement(histories, path, t3=None, paper_cycles=PAPER_CYCLES):
                 if len(n):
                     _, lo = extrapolation_curve(n_last, w_last, r.get("w_dem_1500_lo_mm", float("nan")), paper_cycles)
                     _, hi = extrapolation_curve(n_last, w_last, r.get("w_dem_1500_hi_mm", float("nan")), paper_cycles)
-                    ax.plot(n, w, ls="--", color=colour, lw=1)
-                    if len(lo) and len(hi):
-                        ax.fill_between(n, lo, hi, color=colour, alpha=0.15, lw=0)
+                    for ax in (top, own):
+                        ax.plot(n, w, ls="--", color=colour, lw=1)
+                        if len(lo) and len(hi):
+                            ax.fill_between(n, lo, hi, color=colour, alpha=0.15, lw=0)
+                band = (r.get("w_dem_1500_band_lo_mm"), r.get("w_dem_1500_band_hi_mm"))
+                if all(b is not None and np.isfinite(b) for b in band):
+                    own.plot([paper_cycles] * 2, band, color=colour, lw=4, alpha=0.6, solid_capstyle="butt")
+            if case in slower:
+                hs = slower[case]
+                own.plot(hs["cycle"], hs["settlement_peak_mm"], ls=":", color=colour,
+                         label="%s DEM at twice the time per cycle" % case)
             if case in TABLE3:
-                ax.plot([paper_cycles], [TABLE3[case][3]], marker="*", ms=10, color=colour,
-                        linestyle="none", label="%s paper DEM at %d cycles" % (case, paper_cycles))
-        ax.set_xscale("log")
-        ax.set_xlim(1, paper_cycles * 1.2)
-        ax.set_xlabel("load cycle N (-)")
-        ax.set_title(title)
-        ax.legend(fontsize=7)
-    axes[0].set_ylabel("plate settlement at the load peak (mm)")
+                top.plot([paper_cycles], [TABLE3[case][3]], marker="*", ms=10, color=colour,
+                         linestyle="none", label="%s paper DEM at %d cycles" % (case, paper_cycles))
+        for ax in (top, own):
+            ax.set_xscale("log")
+            ax.set_xlim(1, paper_cycles * 1.2)
+            ax.legend(fontsize=7)
+        top.set_title(title)
+        own.set_title("%s: this study's scale" % title, fontsize=9)
+        own.set_xlabel("load cycle N (-)")
+    axes[0][0].set_ylabel("plate settlement at the load peak (mm)")
+    axes[1][0].set_ylabel("plate settlement at the load peak (mm)")
     fig.suptitle("Fig 7: settlement against cycles (lines: DEM; dashed and shaded: power-law extrapolation and its "
-                 "1-sd band; stars: the paper at %d cycles)" % paper_cycles, fontsize=9)
+                 "1-sd band; stars: the paper at %d cycles;\nbelow, dotted: the rate band's runs at twice the time, "
+                 "bars: the 1500-cycle band over both rates)" % paper_cycles, fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -145,7 +167,10 @@ def main(argv=None):
     histories = {case: read_history(d) for case, d in _pairs(a.runs).items()}
     fig6_bulge(_pairs(a.bulges), cfg, os.path.join(a.out_dir, "fig6_bulge.png"))
     t3 = pd.read_csv(a.table3)
-    fig7_settlement(histories, os.path.join(a.out_dir, "fig7_settlement.png"), t3)
+    # the rate band's runs (dem.rate_band), beside each run in twice_the_time/
+    slower = {case: read_history(os.path.join(d, RATE_BAND_DIR)) for case, d in _pairs(a.runs).items()
+              if os.path.exists(os.path.join(d, RATE_BAND_DIR, "history.csv"))}
+    fig7_settlement(histories, os.path.join(a.out_dir, "fig7_settlement.png"), t3, slower=slower)
     fig8_geometry(t3, os.path.join(a.out_dir, "fig8_settlement_vs_geometry.png"))
     fig_stress_ratio(histories, os.path.join(a.out_dir, "stress_ratio.png"))
     return 0

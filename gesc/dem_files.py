@@ -6,3 +6,7 @@ FINE_COLUMNS = ["cycle", "step_in_cycle", "phase", "plate_force_N", "settlement_
 ENCASEMENT_COLUMNS = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
 STAGE_COLUMNS = ["cycle", "level", "phase", "plate_force_N", "settlement_mm", "level_steps", "cycle_steps", "at_rest",
                  "unbalanced_force", "rest_tolerance_mm"]
+
+# where a case's rate-band run (dem.rate_band: the same case at twice the model time per cycle)
+# lies, beside the run: results/<scale>/dem/<case>/seed<k>/<RATE_BAND_DIR>/
+RATE_BAND_DIR = "twice_the_time"

@@ -16,17 +16,19 @@ wildcard_constraints:
 THEORY_SECTIONS = ("theory",)
 
 # Minutes a job of each DEM rule may run (the `runtime` a cluster scheduler gets; a local run
-# ignores it), by scale: the study's own `make bench` wall times times three (smoke: the test
-# suite's smoke study; quick: the quick study of 2026-12-18), the long scale's 1500-cycle runs
+# ignores it), by scale: at least the study's own `make bench` wall times times three (smoke: the
+# test suite's smoke study; quick: the quick studies of 2026-12-18, the loading at 0.27 s per cycle
+# and 131-167 steps/s; the search of the time, at most its five candidates' one cycle each, 2 s of
+# model time; the rate band's runs get twice simulate_case's), the long scale's 1500-cycle runs
 # (docs/performance.md), and at the paper scale the projection there (1500 cycles of 0.27 s at
 # dt 1.01e-5 s and 37.5 steps/s: 712 s a cycle, 297 h; a job that hits its limit resumes from
 # its checkpoint when resubmitted). A scale not listed takes the paper's.
 JOB_MINUTES = {
     "smoke": {"packing": 10, "calibrate_material": 15, "build_case": 10, "find_steps_per_cycle": 30,
               "simulate_case": 15},
-    "quick": {"packing": 10, "calibrate_material": 25, "build_case": 5, "find_steps_per_cycle": 24 * 60,
+    "quick": {"packing": 10, "calibrate_material": 25, "build_case": 5, "find_steps_per_cycle": 30,
               "simulate_case": 35},
-    "long": {"packing": 10, "calibrate_material": 15, "build_case": 10, "find_steps_per_cycle": 24 * 60,
+    "long": {"packing": 10, "calibrate_material": 15, "build_case": 10, "find_steps_per_cycle": 30,
              "simulate_case": 3 * 24 * 60},
     "paper": {"packing": 24 * 60, "calibrate_material": 60, "build_case": 3 * 60, "find_steps_per_cycle": 4 * 24 * 60,
               "simulate_case": 15 * 24 * 60},
@@ -85,13 +87,14 @@ DEM_CONFIG = write_if_changed(f"{RESULTS}/config/dem.json", stage_config(exclude
 
 # staged cycles (dem.loading_protocol): the runs need no step calibration (README, 'The staged cycle')
 STAGED = STUDY["dem"]["loading_protocol"] == "staged"
-# continuous cycles at the step calibration's count (steps_per_cycle.json), or at dem.steps_per_cycle as
-# configured (dem.steps_per_cycle_source: config): then no step calibration runs
+# continuous cycles at the search's model time per cycle (steps_per_cycle.json; each case its count
+# at its own time step), or as configured (dem.steps_per_cycle_source: model_time or config): then
+# no search runs
 CALIBRATED_STEPS = not STAGED and STUDY["dem"]["steps_per_cycle_source"] == "calibration"
 # the rate band (dem.rate_band): every case loaded again at twice the model time per cycle, in
 # results/<scale>/dem/<case>/seed<k>/twice_the_time/ (continuous cycles only)
 RATE_BAND = not STAGED and STUDY["dem"]["rate_band"]
-RATE_BAND_DIR = "twice_the_time"
+from gesc.dem_files import RATE_BAND_DIR
 # which keys each stage leaves out of its fingerprint: gesc/config.py (LOADING_RUN_KEYS, read by the
 # loading runs only; STEP_CALIBRATION_KEYS, by the step calibration only), shared with the step
 # search's own resume check (yade_scripts/steps_search.py)

@@ -1,7 +1,8 @@
-# §2: the DEM model. The sand packing of each seed is built once and every case starts from it;
-# each case's model is built and equilibrated once (columns inserted, plate placed, zero-load
-# drift checked); the steps per quasi-static load cycle are calibrated once per scale on the
-# built model of one case; then each built model is loaded cycle by cycle.
+# §2: the DEM model. The sand packing of each seed is built once, under the sand's calibrated
+# contact law, and every case starts from it; each case's model is built and equilibrated once
+# (columns inserted, plate placed, zero-load drift checked); the model time of a quasi-static load
+# cycle is searched once per scale on the built model of one case; then each built model is
+# loaded cycle by cycle at that time, and again at twice it (the rate band).
 # YADE runs under Debian's Python through the `yade` launcher, one thread per case (two cases
 # side by side at one thread each beat one case on two threads).
 
@@ -105,7 +106,7 @@ rule simulate_case:
     input:
         config=lambda w: CASE_CONFIG[w.case],
         built=f"{RESULTS}/dem/{{case}}/seed{{seed}}/built.yade.gz",
-        # continuous cycles: the step calibration's count (or the config's, dem.steps_per_cycle_source);
+        # continuous cycles: the search's model time per cycle (or the config's, dem.steps_per_cycle_source);
         # staged cycles hold each level to rest
         steps=f"{RESULTS}/steps_per_cycle.json" if CALIBRATED_STEPS else [],
         materials=lambda w: calibration_inputs(w.case),

@@ -337,7 +337,9 @@ def test_the_extrapolation_curve_joins_the_run_and_reaches_1500():
 def test_fig7_draws_on_a_log_axis_to_1500(tmp_path):
     from analysis import figures
     h = pd.DataFrame({"cycle": np.arange(1, 11), "settlement_peak_mm": np.linspace(0.1, 0.2, 10)})
-    t3 = pd.DataFrame([{"case": "D", "w_dem_1500_mm": 0.6, "w_dem_1500_lo_mm": 0.5, "w_dem_1500_hi_mm": 0.7}])
+    slow = pd.DataFrame({"cycle": np.arange(1, 11), "settlement_peak_mm": np.linspace(0.1, 0.19, 10)})
+    t3 = pd.DataFrame([{"case": "D", "w_dem_1500_mm": 0.6, "w_dem_1500_lo_mm": 0.5, "w_dem_1500_hi_mm": 0.7,
+                        "w_dem_1500_band_lo_mm": 0.45, "w_dem_1500_band_hi_mm": 0.72}])
     calls = {}
     real = figures.plt.subplots
 
@@ -347,13 +349,20 @@ def test_fig7_draws_on_a_log_axis_to_1500(tmp_path):
         return fig, axes
     figures.plt.subplots = spy
     try:
-        figures.fig7_settlement({"A": h, "D": h}, str(tmp_path / "f.png"), t3)
+        figures.fig7_settlement({"A": h, "D": h}, str(tmp_path / "f.png"), t3, slower={"D": slow})
     finally:
         figures.plt.subplots = real
-    ax = calls["axes"][0]
-    assert ax.get_xscale() == "log" and ax.get_xlim()[1] >= 1500
-    xs = [x for line in ax.get_lines() for x in line.get_xdata()]
-    assert max(xs) == pytest.approx(1500)
+    top, own = calls["axes"][0][0], calls["axes"][1][0]
+    for ax in (top, own):
+        assert ax.get_xscale() == "log" and ax.get_xlim()[1] >= 1500
+        xs = [x for line in ax.get_lines() for x in line.get_xdata()]
+        assert max(xs) == pytest.approx(1500)
+    # the paper's star above, not on our scale; the rate band's run and its 1500-cycle bar below
+    assert any(line.get_marker() == "*" for line in top.get_lines())
+    assert not any(line.get_marker() == "*" for line in own.get_lines())
+    dotted = [line for line in own.get_lines() if line.get_linestyle() == ":"]
+    assert len(dotted) == 1 and list(dotted[0].get_ydata()) == list(slow["settlement_peak_mm"])
+    assert any(list(line.get_ydata()) == [0.45, 0.72] for line in own.get_lines())
     assert (tmp_path / "f.png").exists()
 
 
