@@ -94,6 +94,7 @@ columns:                     # arrangement of the encased stone columns under th
   count_under_plate: 3       # a row of three columns under the plate: each unit cell is D/3 wide
   spacing_mm: 96.67          # centre-to-centre spacing (D/3, cells tile the plate)
   build: encased_membrane    # encased_membrane | encased_grains | encased | encased_in_place | material_swap (docs/methods.md)
+  consolidation: frictionless  # the swapped column settles frictionless under its own law first (docs/methods.md)
 
 dem:                         # numerical settings of the YADE model (reasons: docs/methods.md)
   local_damping: 0.7         # Cundall non-viscous damping in NewtonIntegrator

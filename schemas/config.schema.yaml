@@ -158,6 +158,7 @@ $defs:
     properties:
       count_under_plate: {type: integer, minimum: 1, maximum: 50, description: "number of columns in the row under the plate"}
       spacing_mm: {type: number, exclusiveMinimum: 0, description: "centre-to-centre spacing of the columns, mm (D/3: three unit cells tile the plate)"}
+      consolidation: {enum: [none, frictionless], description: "none: a swapped column (material_swap, encased_membrane) keeps the deposit's contacts; frictionless: its discs first settle frictionless under the aggregate's contact law, then get their friction (as the calibration samples are compacted); optional, default none"}
       build:
         enum: [encased, encased_in_place, encased_grains, encased_membrane, material_swap]
         description: "how a column enters the ground: encased (sand cleared, bonded chain, aggregate grown in);

@@ -87,11 +87,13 @@ def build(cfg, case_name, packing_file, seed):
 
     case = cfg["cases"][case_name]
     chains, pairs, aggregate, xs, radius, membrane_gaps = [], [], [], [], None, 0
+    agg_mat = mat["aggregate"]
     if case["column_radius_mm"] is not None and cfg["columns"]["build"] == "material_swap":
         radius = case["column_radius_mm"] * MM
         xs = col.column_centres(cfg)
+        agg_mat = swap_material(cfg)
         aggregate = col.swap_material(xs, radius, *col.column_extent(cfg, case), sand,
-                                      swap_material(cfg), mats["aggregate"]["density_kg_m3"], t)
+                                      agg_mat, mats["aggregate"]["density_kg_m3"], t)
         sand = [i for i in sand if i not in set(aggregate)]
         apply_mass_scaling(cfg, chains, aggregate)
         dem2d.log("build: material-swap columns, %d sand discs given the aggregate's contact parameters"
@@ -100,7 +102,8 @@ def build(cfg, case_name, packing_file, seed):
         radius = case["column_radius_mm"] * MM
         y_lo, y_hi = col.column_extent(cfg, case)
         xs = col.column_centres(cfg)
-        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, swap_material(cfg),
+        agg_mat = swap_material(cfg)
+        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, agg_mat,
                                       mats["aggregate"]["density_kg_m3"], t)
         sand = [i for i in sand if i not in set(aggregate)]
         band = 2 * dem2d.gradation_mean_radius(cfg, "sand")
@@ -184,11 +187,17 @@ def build(cfg, case_name, packing_file, seed):
         apply_mass_scaling(cfg, chains, aggregate)
         _stage("chain bonded", t_start)
     sand = [i for i in sand if O.bodies[i] is not None]
+    # columns.consolidation: frictionless: a swapped column (material_swap, encased_membrane) first
+    # settles frictionless under its own contact law, as the calibration samples are compacted
+    consolidate = bool(aggregate) and cfg["columns"].get("consolidation", "none") == "frictionless" and \
+        cfg["columns"]["build"] in ("material_swap", "encased_membrane")
+    if consolidate:
+        set_aggregate_friction(aggregate, 0.0, agg_mat)
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
-    if aggregate and chains and cfg["columns"]["build"] == "encased":
+    if (aggregate and chains and cfg["columns"]["build"] == "encased") or consolidate:
         _stage("settled, no friction", t_start)
-        set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), mat["aggregate"])
+        set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), agg_mat)
         settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     _stage("settled", t_start)
 
