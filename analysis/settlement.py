@@ -2,6 +2,7 @@
 import numpy as np
 
 from gesc.biaxial import inertial_number
+from gesc.convergence import accumulated_settlement
 
 
 def final_settlement(history):
@@ -15,8 +16,10 @@ def first_peak_settlement(history):
 
 
 def accumulated_over_cycles(history):
-    """Settlement the cycles add after the first load peak (mm): last peak minus first peak."""
-    return float(history["settlement_peak_mm"].iloc[-1] - history["settlement_peak_mm"].iloc[0])
+    """Settlement the cycles add after the first load peak (mm): gesc.convergence's accumulation
+    from cycle 1 to the last; NaN for a run of one cycle."""
+    peaks = [float(w) for w in history["settlement_peak_mm"]]
+    return accumulated_settlement(peaks, 1) if len(peaks) > 1 else float("nan")
 
 
 def reduction_vs_control(w_case, w_control):

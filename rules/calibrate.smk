@@ -26,12 +26,14 @@ MATERIAL_CONFIG = {m: write_if_changed(f"{RESULTS}/config/material_{m}.json", ma
                    for m in GRANULAR_MATERIALS}
 
 
-def calibration_inputs(case=None):
-    """The calibration files a foundation run reads (none when the config's micro values are used)."""
+def calibration_inputs(case=None, materials=None):
+    """The calibration files a foundation run reads (none when the config's micro values are used):
+    those of ``materials`` if given (the packing: the sand's), else the sand's and, for a column
+    case or any case (None), the aggregate's."""
     if STUDY["calibration"]["micro_parameters"] != "calibrated":
         return []
-    mats = ["sand"]
-    if case is None or STUDY["cases"][case]["column_radius_mm"] is not None:
+    mats = list(materials) if materials else ["sand"]
+    if not materials and (case is None or STUDY["cases"][case]["column_radius_mm"] is not None):
         mats.append("aggregate")
     return [f"{RESULTS}/materials/{m}.json" for m in mats]
 

@@ -20,7 +20,7 @@ rule packing:
     input:
         fingerprint=PACKING_CONFIG,
         # deposited under the sand's calibrated contact law, as the ground is loaded with
-        materials=[f for f in calibration_inputs() if f.endswith("/sand.json")],
+        materials=calibration_inputs(materials=("sand",)),
     output:
         packing=f"{RESULTS}/packing/seed{{seed}}.txt",
         stats=f"{RESULTS}/packing/seed{{seed}}.txt.json",
@@ -102,6 +102,14 @@ rule find_steps_per_cycle:
         " && mv {params.out}/steps_per_cycle.json {output.steps}"
 
 
+def loading_command(extra=""):
+    """load_case.py on one built case, resumable: the command of both loading rules (the study's
+    rate and the rate band's, which adds ``extra``)."""
+    return ("{YADE} -j{threads} yade_scripts/load_case.py --config {input.config} --case {wildcards.case}"
+            " --seed {wildcards.seed} --from-built {input.built}{params.steps}" + extra +
+            " --materials {RESULTS}/materials --out {params.out} --resume > {log} 2>&1")
+
+
 rule simulate_case:
     input:
         config=lambda w: CASE_CONFIG[w.case],
@@ -129,10 +137,7 @@ rule simulate_case:
         runtime=job_minutes("simulate_case"),
     shell:
         # --resume continues from the last checkpoint if an earlier attempt was interrupted
-        "{YADE} -j{threads} yade_scripts/load_case.py --config {input.config} --case {wildcards.case}"
-        " --seed {wildcards.seed} --from-built {input.built}{params.steps}"
-        " --materials {RESULTS}/materials --out {params.out}"
-        " --resume > {log} 2>&1"
+        loading_command()
 
 
 # The rate band: every case loaded again at twice the model time per cycle (half the rate), from
@@ -161,6 +166,4 @@ rule simulate_case_at_twice_the_time:
         mem_mb=job_mem_mb(),
         runtime=2 * job_minutes("simulate_case"),
     shell:
-        "{YADE} -j{threads} yade_scripts/load_case.py --config {input.config} --case {wildcards.case}"
-        " --seed {wildcards.seed} --from-built {input.built}{params.steps} --cycle-time-factor 2"
-        " --materials {RESULTS}/materials --out {params.out} --resume > {log} 2>&1"
+        loading_command(" --cycle-time-factor 2")

@@ -400,3 +400,39 @@ def test_the_rate_search_table_marks_the_time_chosen_and_each_change():
     assert lines[2].startswith("| **0.1** | 3000 | 0.1000 | 1.600 |") and "-2.0 %" in lines[2] and "yes" in lines[2]
     assert lines[3].startswith("| 0.2 | 6000 |") and lines[3].endswith("|  |  |  |")
     assert "T = 0.1 s per cycle (3000 steps for D" in lines[-1]
+
+
+def _write_run(run_dir, peaks, steps, dt, format_version=3):
+    from gesc.dem_files import HISTORY_COLUMNS
+    run_dir.mkdir(parents=True)
+    (run_dir / "run.json").write_text(json.dumps({"complete": True, "cycles": len(peaks), "steps_per_cycle": steps,
+                                                  "dt_s": dt, "format_version": format_version}))
+    rows = [{c: 0.0 for c in HISTORY_COLUMNS} for _ in peaks]
+    for k, (r, w) in enumerate(zip(rows, peaks)):
+        r.update(cycle=k + 1, settlement_peak_mm=w)
+    pd.DataFrame(rows, columns=HISTORY_COLUMNS).to_csv(run_dir / "history.csv", index=False)
+
+
+def test_the_rate_band_sets_the_slower_run_beside_the_run_and_bounds_both(tmp_path):
+    from analysis.case_summary import extrapolation, rate_band
+    from analysis.dem_io import read_history
+    peaks = [0.100 * (k + 1) ** 0.05 for k in range(10)]
+    slow = [0.101 * (k + 1) ** 0.03 for k in range(10)]
+    _write_run(tmp_path / "run", peaks, 2000, 3e-5)
+    _write_run(tmp_path / "slow", slow, 4000, 3e-5)
+    out = dict(extrapolation(read_history(str(tmp_path / "run"))), cycles=10)
+    rate_band(out, str(tmp_path / "slow"))
+    assert out["cycle_model_time_2T_s"] == pytest.approx(0.12)
+    assert out["w_dem_2T_mm"] == pytest.approx(slow[-1])
+    assert out["accumulated_2T_mm"] == pytest.approx(slow[-1] - slow[0])
+    ext_slow = extrapolation(read_history(str(tmp_path / "slow")))
+    assert out["w_1500_2T_mm"] == pytest.approx(ext_slow["w_1500_mm"])
+    # the band is the envelope of both rates' ranges: the slower law is flatter, so it sets the bottom
+    assert out["w_1500_band_lo_mm"] == pytest.approx(min(out["w_1500_lo_mm"], ext_slow["w_1500_lo_mm"]))
+    assert out["w_1500_band_hi_mm"] == pytest.approx(max(out["w_1500_hi_mm"], ext_slow["w_1500_hi_mm"]))
+    assert out["w_1500_band_lo_mm"] == pytest.approx(ext_slow["w_1500_lo_mm"])
+    assert ext_slow["w_1500_lo_mm"] < out["w_1500_lo_mm"]
+    # a slower run of another length is refused, not mixed in
+    _write_run(tmp_path / "short", slow[:5], 4000, 3e-5)
+    with pytest.raises(ValueError, match="5 cycles"):
+        rate_band(dict(out), str(tmp_path / "short"))

@@ -79,7 +79,7 @@ def parse(job, argv, description):
     ap = parser(job, description)
     args = ap.parse_args(argv)
     for name, default in (("from_built", None), ("steps_per_cycle", None), ("steps_file", None), ("resume", False),
-                          ("stop_after_cycle", None), ("cycles", None), ("bare", False)):
+                          ("stop_after_cycle", None), ("cycles", None), ("bare", False), ("cycle_time_factor", 1.0)):
         if not hasattr(args, name):
             setattr(args, name, default)
     args.job = job
@@ -95,6 +95,8 @@ def parse(job, argv, description):
         ap.error("--case and --out are required")
     if job == "build_state" and not args.from_built:
         ap.error("--from-built is required: the state of a saved build is dumped")
+    if not 0.1 <= args.cycle_time_factor <= 16:       # before any count is made from it
+        ap.error("--cycle-time-factor %r: must be in [0.1, 16]" % args.cycle_time_factor)
     return args
 
 
@@ -107,8 +109,6 @@ def check_inputs(cfg, args, steps):
         problems.append("--seed %r: must be >= 0" % args.seed)
     if steps is not None and (steps < 20 or steps % 2):
         problems.append("steps per cycle %r: must be an even number >= 20" % steps)
-    if getattr(args, "cycle_time_factor", 1.0) not in (1.0,) and not 0.1 <= args.cycle_time_factor <= 16:
-        problems.append("--cycle-time-factor %r: must be in [0.1, 16]" % args.cycle_time_factor)
     if args.cycles is not None and args.cycles < 1:
         problems.append("--cycles %r: must be >= 1" % args.cycles)
     if args.from_built and not os.path.exists(args.from_built):

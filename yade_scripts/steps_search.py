@@ -192,7 +192,7 @@ def steps_per_cycle(cfg, args):
     count or the model time. Where the count came from is kept in ``args.steps_per_cycle_source``
     (for run.json).
     """
-    factor = getattr(args, "cycle_time_factor", 1) or 1
+    factor = getattr(args, "cycle_time_factor", 1.0)     # (bench_dem's namespace has none)
     tag = "" if factor == 1 else ", times %g (--cycle-time-factor)" % factor
     source = cfg["dem"]["steps_per_cycle_source"]
     if args.steps_per_cycle:
