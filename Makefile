@@ -136,7 +136,8 @@ $(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/steps_per_cy
 CELL_SCALE := $(or $(SCALE),quick)
 CELL := results/$(CELL_SCALE)/unit_cell
 CELL_CASE ?= D
-CELL_RAMP_S ?= 0.54
+# the cell's plate is a third of the study's: at 1.08 s its I is under the calibration's 1e-4
+CELL_RAMP_S ?= 1.08
 .PHONY: unit-cell
 unit-cell: venv
 	[ -f results/$(CELL_SCALE)/materials/sand.json -a -f results/$(CELL_SCALE)/materials/aggregate.json ] || \
@@ -155,7 +156,7 @@ unit-cell: venv
 	  yade -n -x -j1 yade_scripts/single_loading.py $$common --from-built $(CELL)/build_$$c/built.yade.gz \
 	    --ramp-seconds $(CELL_RAMP_S) --out $(CELL)/single_$$c > $(CELL)/single_$$c.log 2>&1; \
 	done
-	# the cell filled with the aggregate (its micro-parameters given to the sand): M_a in place
+	# the cell filled with the aggregate (its micro-parameters given to the sand's deposit): M_a in place
 	mkdir -p $(CELL)/aggregate_as_sand
 	$(VPY) -c 'import json; d = json.load(open("results/$(CELL_SCALE)/materials/aggregate.json")); d["material"] = "sand"; \
 	  json.dump(d, open("$(CELL)/aggregate_as_sand/sand.json", "w"), indent=1)'

@@ -42,8 +42,10 @@ def comparison(cfg, control, column, case, materials=None, in_place=None):
 
     ``control``, ``column``: the two single_loading.json dicts; ``case``: the column case's name;
     ``materials``: the calibration directory (E, nu of the biaxial tests), or None (nominal only);
-    ``in_place``: (M_s, M_a) in MPa, the oedometric moduli of the cell filled with the sand and with
-    the aggregate (:func:`in_place_constrained_modulus_MPa`), with the last source's Poisson's ratios.
+    ``in_place``: {name: (M_s, M_a)} in MPa, the oedometric moduli of the cell filled with the sand
+    and with the aggregate (:func:`in_place_constrained_modulus_MPa`), one row each, with the last
+    source's Poisson's ratios: the secant moduli of the loading (from the peak) and the elastic ones
+    of the unloading (from the recovered part).
 
     The config's and the calibration's E and nu are a biaxial test's in-plane (2D) values; they
     enter Balaam & Booker's plane-strain cell as the elastic twin's continuum does
@@ -59,9 +61,9 @@ def comparison(cfg, control, column, case, materials=None, in_place=None):
         E, nu = et.continuum_moduli(material)
         return E / MPA, nu
     continua = [(name, [continuum(m["materials"][k]) for k in ("sand", "aggregate")]) for name, m in sources]
-    if in_place:
-        nus = [nu for _, nu in continua[-1][1]]
-        continua.append(("in place", [(youngs_from_constrained(M, nu), nu) for M, nu in zip(in_place, nus)]))
+    nus = [nu for _, nu in continua[-1][1]]
+    for name, moduli in (in_place or {}).items():
+        continua.append((name, [(youngs_from_constrained(M, nu), nu) for M, nu in zip(moduli, nus)]))
     rows = []
     for name, ((Es, nus), (Ea, nua)) in continua:
         ratio, n = balaam_booker_plane_cell(Ea, nua, Es, nus, a)
@@ -99,8 +101,12 @@ def main(argv=None):
     if a.aggregate_cell and a.surface_mm:
         with open(a.aggregate_cell) as fh:
             filled = json.load(fh)
-        in_place = (in_place_constrained_modulus_MPa(cfg, control["settlement_peak_mm"], a.surface_mm),
-                    in_place_constrained_modulus_MPa(cfg, filled["settlement_peak_mm"], a.surface_mm))
+        in_place = {"in place, loading (peak)": tuple(
+                        in_place_constrained_modulus_MPa(cfg, cell["settlement_peak_mm"], a.surface_mm)
+                        for cell in (control, filled)),
+                    "in place, unloading (recovered)": tuple(
+                        in_place_constrained_modulus_MPa(cfg, cell["settlement_recovered_mm"], a.surface_mm)
+                        for cell in (control, filled))}
     table = comparison(cfg, control, column, a.case, a.materials, in_place)
     print(table.to_markdown(index=False, floatfmt=".3f"))
     print("DEM: A %.4f mm, %s %.4f mm at the peak; n %.2f; recovered %.4f and %.4f mm"
@@ -112,8 +118,11 @@ def main(argv=None):
         print("the control's cell as an oedometer: M_s in place %.2f MPa from the peak, %.2f MPa from the"
               " recovered part" % (M, M_rec))
         if in_place:
-            print("the cell filled with the aggregate: M_a in place %.2f MPa from the peak; M_a / M_s = %.2f"
-                  % (in_place[1], in_place[1] / in_place[0]))
+            (Ms, Ma), (Ms_r, Ma_r) = in_place.values()
+            print("the cell filled with the aggregate: M_a in place %.2f MPa from the peak, %.2f MPa from the"
+                  " recovered part (%.0f %% of its peak recovered); M_a / M_s = %.2f and %.2f"
+                  % (Ma, Ma_r, 100.0 * filled["settlement_recovered_mm"] / filled["settlement_peak_mm"],
+                     Ma / Ms, Ma_r / Ms_r))
     if a.out:
         table.to_csv(a.out, index=False)
     if not math.isfinite(column["stress_ratio_peak"]):

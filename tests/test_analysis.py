@@ -436,3 +436,25 @@ def test_the_rate_band_sets_the_slower_run_beside_the_run_and_bounds_both(tmp_pa
     _write_run(tmp_path / "short", slow[:5], 4000, 3e-5)
     with pytest.raises(ValueError, match="5 cycles"):
         rate_band(dict(out), str(tmp_path / "short"))
+
+
+def _single(path, w, n, ramp=0.27, recovered=None):
+    import json
+    path.mkdir()
+    (path / "single_loading.json").write_text(json.dumps({
+        "complete": True, "dt_s": 2e-5, "ramp_time_s": ramp, "settlement_peak_mm": w, "stress_ratio_peak": n,
+        "settlement_recovered_mm": recovered if recovered is not None else 0.9 * w, "max_inertial_number": 1e-5,
+        "plate_contacts_peak": 21, "encasement_load_share_peak": 0.07}))
+    return str(path)
+
+
+def test_the_resolution_table_compares_the_column_with_the_control(tmp_path):
+    from analysis.resolution import resolution_table
+    runs = [("coarse", _single(tmp_path / "a1", 0.12, 1.2), _single(tmp_path / "d1", 0.09, 1.8)),
+            ("fine", _single(tmp_path / "a2", 0.10, 1.0), _single(tmp_path / "d2", 0.08, 2.5))]
+    t = resolution_table(runs).set_index("resolution")
+    assert t.loc["coarse", "column_against_control_pct"] == pytest.approx(-25.0)
+    assert t.loc["fine", "n_column_over_control"] == pytest.approx(2.5)
+    # two loading rates are not one comparison
+    with pytest.raises(ValueError, match="ramp"):
+        resolution_table([("mixed", _single(tmp_path / "a3", 0.1, 1.0), _single(tmp_path / "d3", 0.1, 1.0, ramp=0.54))])

@@ -596,3 +596,24 @@ def test_the_grain_encasement_moves_and_resizes_no_disc(smoke_packing, nominal_c
     packed = packed_radii_mm(smoke_packing)
     assert len(discs) == len(packed)
     assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed)) < 1e-5
+
+def test_a_zero_load_hold_continues_the_builds_drift_check(built_D, nominal_config, tmp_path):
+    """creep_test.py --zero-load: no force on the plate, its weight alone, for windows of the build's
+    drift check; the built D stays within the build's drift limit in every window, and the table of
+    analysis.zero_load_drift reads it (a loaded hold would settle by tenths of a millimetre)."""
+    out = str(tmp_path / "hold")
+    res = yade(script("creep_test"), "--config", nominal_config, "--scale", "smoke", "--case", "D",
+               "--from-built", built_D, "--steps-per-cycle", "1000", "--zero-load", "--hold-steps", "3000",
+               "--out", out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    info = json.load(open(os.path.join(out, "creep.json")))
+    assert info["held_force_N"] == 0.0
+    import pandas as pd
+    rows = pd.read_csv(os.path.join(out, "creep.csv"))
+    assert (rows["plate_force_N"].abs() < 1e-9).all()
+    from analysis.zero_load_drift import drift_table
+    row = drift_table({"D": out}, 1000).iloc[0]
+    assert row["windows"] == 3
+    from gesc.config import load_config
+    limit = load_config(nominal_config, "smoke")["dem"]["zero_load_drift_limit_mm"]
+    assert abs(row["first_window_mm"]) < limit and abs(row["largest_later_window_mm"]) < limit, row

@@ -43,7 +43,10 @@ def test_the_comparison_reads_n_and_the_settlement_ratio():
     assert row["dem_settlement_ratio"] == pytest.approx(0.8) and row["n_error_pct"] == pytest.approx(100 * (2.0 / n - 1))
     assert youngs_from_constrained(oedometric_modulus(10.0, 0.3), 0.3) == pytest.approx(10.0)
     # the moduli in place: the oedometric M of each filled cell comes back as M in the row
-    row = comparison(cell, control, column, "D", in_place=(9.0, 16.0)).iloc[-1]
+    table = comparison(cell, control, column, "D", in_place={"in place": (9.0, 16.0), "unloading": (12.0, 30.0)})
+    row = table.iloc[-2]
     assert row["moduli"] == "in place"
     assert row["M_s_MPa"] == pytest.approx(9.0) and row["M_a_MPa"] == pytest.approx(16.0)
     assert math.isfinite(row["M_s_MPa"])
+    # a stiffer column in the same cell: Balaam & Booker's n rises with M_a / M_s
+    assert table.iloc[-1]["moduli"] == "unloading" and table.iloc[-1]["bb_n"] > row["bb_n"]

@@ -63,6 +63,8 @@ def parser(job, description):
     if job == "creep_test":
         ap.add_argument("--hold-steps", type=int, required=True,
                         help="the peak load, reached over half a cycle's steps, is held this many steps")
+        ap.add_argument("--zero-load", action="store_true",
+                        help="no force: the plate's weight alone is held (the build's zero-load drift, continued)")
     if job == "single_loading":
         ramp = ap.add_mutually_exclusive_group(required=True)
         ramp.add_argument("--ramp-steps", type=int, default=None,
@@ -204,7 +206,8 @@ def run(job, argv, description):
         if result is not None:
             write_json(os.path.join(out, STEPS_FILE), result)
     elif job == "creep_test":
-        write_creep(out, creep_test(cfg, scene, steps // 2, args.hold_steps), scene, steps // 2, cfg)
+        write_creep(out, creep_test(cfg, scene, steps // 2, args.hold_steps, zero_load=args.zero_load), scene,
+                    steps // 2, cfg, zero_load=args.zero_load)
     elif job == "build_state":
         import state_dump
         state_dump.write_state(out, scene, cfg)

@@ -21,17 +21,19 @@ from scene import encasement_bodies
 CREEP_RECORD_EVERY = 500     # steps between the rows of creep.csv
 
 
-def creep_test(cfg, scene, ramp_steps, hold_steps, every=None):
+def creep_test(cfg, scene, ramp_steps, hold_steps, every=None, zero_load=False):
     """Settlement under the peak plate load held constant: does the built ground stop settling?
 
     The force rises over ``ramp_steps`` as the first quarter of the load cycle's sine, then stays at
     ``load.peak_load_N`` for ``hold_steps``. A ground in equilibrium under the load stops
     settling; one that creeps keeps going, and then no number of steps per cycle is quasi-static.
+    ``zero_load``: no force at all, the plate's weight alone: the build's zero-load drift window
+    continued, at the loading's damping, to see whether the drift dies out or goes on.
     Returns one row per ``every`` steps of the hold, the discs' positions before the load, at
     the peak and after the hold (:func:`disc_positions`), and the settlement at the peak (mm).
     """
     every = every or CREEP_RECORD_EVERY
-    F, t0 = cfg["load"]["peak_load_N"], O.time
+    F, t0 = (0.0 if zero_load else cfg["load"]["peak_load_N"]), O.time
     times, mags = sine_table(t0, ramp_steps * O.dt, F, 0.5)       # the rise of a cycle's hump ...
     install_plate_force(scene, times + [t0 + (ramp_steps + hold_steps + every) * O.dt], mags + [F], wrap=False)
     positions = [disc_positions(scene)]
@@ -187,7 +189,7 @@ def write_creep_field(out, scene, positions):
     os.replace(path + ".tmp", path)
 
 
-def write_creep(out, test, scene, ramp_steps, cfg):
+def write_creep(out, test, scene, ramp_steps, cfg, zero_load=False):
     rows, positions, rise = test
     write_creep_field(out, scene, positions)
     path = os.path.join(out, "creep.csv")
@@ -198,6 +200,7 @@ def write_creep(out, test, scene, ramp_steps, cfg):
     os.replace(path + ".tmp", path)
     write_json(os.path.join(out, "creep.json"), {"case": scene.case, "ramp_steps": ramp_steps, "dt_s": O.dt,
                                                  "local_damping": O.engines[-1].damping,
+                                                 "held_force_N": 0.0 if zero_load else cfg["load"]["peak_load_N"],
                                                  "hold_steps": rows[-1]["hold_steps"],
                                                  "settlement_rise_mm": rise,
                                                  "settlement_hold_mm": rows[-1]["settlement_mm"] - rise,

@@ -1,0 +1,87 @@
+"""The zero-load drift of built models, continued: does a build stay at rest under the plate's weight?
+
+    python -m analysis.zero_load_drift DIR_A DIR_B ... [--control A] [--window 1000] [--out FILE]
+
+Each DIR is a ``creep_test.py --zero-load`` run on a saved build (``creep.csv``, ``creep.json``):
+the plate's weight alone, at the loading's damping and frozen time step, for many of the build's
+drift windows. The build itself checks one window, right after the plate is placed, at the
+build's damping; this continues it. The table gives, per case, the drift over the first window,
+the largest over any later window, the whole hold's, each as a ratio to the control's, and the
+drift against a scale that matters, the control's first peak settlement (``--peak-mm``).
+Settlement positive downward, mm.
+"""
+import argparse
+import json
+import os
+
+import numpy as np
+import pandas as pd
+
+
+def window_drifts(hold_steps, settlement_mm, window):
+    """The plate's drift (mm, downward positive) over consecutive windows of ``window`` steps.
+
+    ``hold_steps``, ``settlement_mm``: the rows of a zero-load hold, the settlement from the saved
+    build's state (zero at the first window's start). Rows must fall
+    on the windows' ends (creep.csv every CREEP_RECORD_EVERY steps, a divisor of ``window``).
+    """
+    s = np.asarray(hold_steps, dtype=int)
+    w = np.asarray(settlement_mm, dtype=float)
+    ends = {int(k): float(v) for k, v in zip(s, w)}
+    marks = [0] + [k for k in range(window, int(s.max()) + 1, window)]
+    missing = [k for k in marks[1:] if k not in ends]
+    if missing:
+        raise ValueError("zero-load hold: no row at %d steps (window %d); rows every %s steps"
+                         % (missing[0], window, sorted(set(np.diff(s)))))
+    level = [0.0] + [ends[k] for k in marks[1:]]
+    return np.diff(level)
+
+
+def drift_row(name, run_dir, window):
+    with open(os.path.join(run_dir, "creep.json")) as fh:
+        info = json.load(fh)
+    if info.get("held_force_N", None) != 0.0:
+        raise ValueError("%s: not a zero-load hold (creep_test.py --zero-load); held force %r"
+                         % (run_dir, info.get("held_force_N")))
+    rows = pd.read_csv(os.path.join(run_dir, "creep.csv"))
+    # settlement from the build's state: the first window also holds the ramp's steps (zero force)
+    d = window_drifts(rows["hold_steps"], rows["settlement_mm"].to_numpy(), window)
+    return {"case": name, "dt_s": info["dt_s"], "windows": len(d), "first_window_mm": d[0],
+            "largest_later_window_mm": float(d[1:][np.argmax(np.abs(d[1:]))]) if len(d) > 1 else float("nan"),
+            "whole_hold_mm": float(d.sum()), "unbalanced_force_end": float(rows["unbalanced_force"].iloc[-1])}
+
+
+def drift_table(runs, window, control="A", peak_mm=None):
+    """DataFrame of :func:`drift_row` for {case: dir}, with each drift over the control's."""
+    table = pd.DataFrame([drift_row(name, d, window) for name, d in runs.items()])
+    if control in set(table["case"]):
+        ref = table.set_index("case").loc[control]
+        for col in ("first_window_mm", "whole_hold_mm"):
+            table[col.replace("_mm", "_over_control")] = table[col] / ref[col] if ref[col] != 0 else float("nan")
+    if peak_mm:
+        table["whole_hold_over_peak"] = table["whole_hold_mm"] / peak_mm
+    return table
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.zero_load_drift", description=__doc__.split("\n")[0])
+    ap.add_argument("runs", nargs="+", help="creep_test.py --zero-load output directories (named by their case)")
+    ap.add_argument("--window", type=int, default=1000, help="steps per drift window (the build's: 1000)")
+    ap.add_argument("--control", default="A")
+    ap.add_argument("--peak-mm", type=float, default=None, help="a settlement to compare the drift with (mm)")
+    ap.add_argument("--out", default=None, help="write the table as CSV here too")
+    a = ap.parse_args(argv)
+    if a.window <= 0:
+        ap.error("--window %d: must be > 0 steps" % a.window)
+    runs = {}
+    for d in a.runs:
+        with open(os.path.join(d, "creep.json")) as fh:
+            runs[json.load(fh)["case"]] = d
+    table = drift_table(runs, a.window, a.control, a.peak_mm)
+    print(table.to_markdown(index=False, floatfmt=".3g"))
+    if a.out:
+        table.to_csv(a.out, index=False)
+
+
+if __name__ == "__main__":
+    main()
