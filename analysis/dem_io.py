@@ -16,14 +16,33 @@ class IncompleteRun(RuntimeError):
 
 def read_run(run_dir):
     """run.json of a finished run (raises :class:`IncompleteRun` otherwise)."""
-    path = os.path.join(run_dir, "run.json")
+    return _read_complete_json(run_dir, "run.json", "run")
+
+
+def _read_complete_json(run_dir, name, what):
+    path = os.path.join(run_dir, name)
     if not os.path.exists(path):
-        raise IncompleteRun("%s has no run.json: the run did not finish" % run_dir)
+        raise IncompleteRun("%s has no %s: the %s did not finish" % (run_dir, name, what))
     with open(path) as fh:
-        run = json.load(fh)
-    if not run.get("complete"):
-        raise IncompleteRun("%s: run.json does not say complete" % run_dir)
-    return run
+        info = json.load(fh)
+    if not info.get("complete"):
+        raise IncompleteRun("%s: %s does not say complete" % (run_dir, name))
+    return info
+
+
+def read_single_loading(path):
+    """single_loading.json of a finished single loading (single_loading.py), given its directory or
+    the file itself; raises :class:`IncompleteRun` otherwise."""
+    if os.path.isdir(path):
+        return _read_complete_json(path, "single_loading.json", "single loading")
+    return _read_complete_json(os.path.dirname(path) or ".", os.path.basename(path), "single loading")
+
+
+def read_creep(run_dir):
+    """(creep.json, creep.csv as a DataFrame) of a finished creep test or zero-load hold
+    (creep_test.py; raises :class:`IncompleteRun` otherwise)."""
+    info = _read_complete_json(run_dir, "creep.json", "creep test")
+    return info, pd.read_csv(os.path.join(run_dir, "creep.csv"))
 
 
 def steps_per_cycle_source(run):

@@ -10,19 +10,10 @@ settlement recovered on unloading, the plate's contacts at the peak and the ramp
 inertial number. Settlements in mm.
 """
 import argparse
-import json
-import os
 
 import pandas as pd
 
-
-def read_single(run_dir):
-    path = os.path.join(run_dir, "single_loading.json")
-    with open(path) as fh:
-        info = json.load(fh)
-    if not info.get("complete"):
-        raise ValueError("%s: the single loading is not complete" % path)
-    return info
+from analysis.dem_io import read_single_loading
 
 
 def resolution_row(label, control, column):
@@ -47,7 +38,7 @@ def resolution_row(label, control, column):
 
 def resolution_table(runs):
     """DataFrame of :func:`resolution_row` for [(label, control_dir, column_dir)]."""
-    return pd.DataFrame([resolution_row(label, read_single(a), read_single(b)) for label, a, b in runs])
+    return pd.DataFrame([resolution_row(label, read_single_loading(a), read_single_loading(b)) for label, a, b in runs])
 
 
 def main(argv=None):

@@ -12,12 +12,12 @@ the plate. Balaam & Booker's cell has no cushion, no layer below the column and 
 the comparison is a first-order check, not an identity.
 """
 import argparse
-import json
 import math
 
 import pandas as pd
 
 from analysis import elastic_twin as et
+from analysis.dem_io import read_single_loading
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
 from gesc.units import MPA
@@ -93,36 +93,35 @@ def main(argv=None):
     ap.add_argument("--out", default=None, help="write the table as CSV here too")
     a = ap.parse_args(argv)
     cfg = load_config(a.config)
-    with open(a.control) as fh:
-        control = json.load(fh)
-    with open(a.column) as fh:
-        column = json.load(fh)
-    in_place = None
-    if a.aggregate_cell and a.surface_mm:
-        with open(a.aggregate_cell) as fh:
-            filled = json.load(fh)
-        in_place = {"in place, loading (peak)": tuple(
-                        in_place_constrained_modulus_MPa(cfg, cell["settlement_peak_mm"], a.surface_mm)
-                        for cell in (control, filled)),
-                    "in place, unloading (recovered)": tuple(
-                        in_place_constrained_modulus_MPa(cfg, cell["settlement_recovered_mm"], a.surface_mm)
-                        for cell in (control, filled))}
+    control, column = read_single_loading(a.control), read_single_loading(a.column)
+    # the cells as oedometers: the secant modulus of the loading (the peak) and the elastic one of
+    # the unloading (the recovered part), of the control's cell and of the aggregate-filled one
+    in_place, moduli = None, {}
+    if a.surface_mm:
+        cells = {"sand": control}
+        if a.aggregate_cell:
+            cells["aggregate"] = filled = read_single_loading(a.aggregate_cell)
+        for name, cell in cells.items():
+            moduli[name] = {key: in_place_constrained_modulus_MPa(cfg, cell["settlement_%s_mm" % key], a.surface_mm)
+                            for key in ("peak", "recovered")}
+        if "aggregate" in moduli:
+            in_place = {label: (moduli["sand"][key], moduli["aggregate"][key])
+                        for label, key in (("in place, loading (peak)", "peak"),
+                                           ("in place, unloading (recovered)", "recovered"))}
     table = comparison(cfg, control, column, a.case, a.materials, in_place)
     print(table.to_markdown(index=False, floatfmt=".3f"))
     print("DEM: A %.4f mm, %s %.4f mm at the peak; n %.2f; recovered %.4f and %.4f mm"
           % (control["settlement_peak_mm"], a.case, column["settlement_peak_mm"], column["stress_ratio_peak"],
              control["settlement_recovered_mm"], column["settlement_recovered_mm"]))
-    if a.surface_mm:
-        M = in_place_constrained_modulus_MPa(cfg, control["settlement_peak_mm"], a.surface_mm)
-        M_rec = in_place_constrained_modulus_MPa(cfg, control["settlement_recovered_mm"], a.surface_mm)
+    if moduli:
         print("the control's cell as an oedometer: M_s in place %.2f MPa from the peak, %.2f MPa from the"
-              " recovered part" % (M, M_rec))
-        if in_place:
-            (Ms, Ma), (Ms_r, Ma_r) = in_place.values()
-            print("the cell filled with the aggregate: M_a in place %.2f MPa from the peak, %.2f MPa from the"
-                  " recovered part (%.0f %% of its peak recovered); M_a / M_s = %.2f and %.2f"
-                  % (Ma, Ma_r, 100.0 * filled["settlement_recovered_mm"] / filled["settlement_peak_mm"],
-                     Ma / Ms, Ma_r / Ms_r))
+              " recovered part" % (moduli["sand"]["peak"], moduli["sand"]["recovered"]))
+    if in_place:
+        Ms, Ma = moduli["sand"], moduli["aggregate"]
+        print("the cell filled with the aggregate: M_a in place %.2f MPa from the peak, %.2f MPa from the"
+              " recovered part (%.0f %% of its peak recovered); M_a / M_s = %.2f and %.2f"
+              % (Ma["peak"], Ma["recovered"], 100.0 * filled["settlement_recovered_mm"] / filled["settlement_peak_mm"],
+                 Ma["peak"] / Ms["peak"], Ma["recovered"] / Ms["recovered"]))
     if a.out:
         table.to_csv(a.out, index=False)
     if not math.isfinite(column["stress_ratio_peak"]):

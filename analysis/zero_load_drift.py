@@ -11,11 +11,11 @@ drift against a scale that matters, the control's first peak settlement (``--pea
 Settlement positive downward, mm.
 """
 import argparse
-import json
-import os
 
 import numpy as np
 import pandas as pd
+
+from analysis.dem_io import read_creep
 
 
 def window_drifts(hold_steps, settlement_mm, window):
@@ -37,23 +37,22 @@ def window_drifts(hold_steps, settlement_mm, window):
     return np.diff(level)
 
 
-def drift_row(name, run_dir, window):
-    with open(os.path.join(run_dir, "creep.json")) as fh:
-        info = json.load(fh)
+def drift_row(run_dir, window):
+    """One row of the table from a ``creep_test.py --zero-load`` directory (its case from creep.json)."""
+    info, rows = read_creep(run_dir)
     if info.get("held_force_N", None) != 0.0:
         raise ValueError("%s: not a zero-load hold (creep_test.py --zero-load); held force %r"
                          % (run_dir, info.get("held_force_N")))
-    rows = pd.read_csv(os.path.join(run_dir, "creep.csv"))
     # settlement from the build's state: the first window also holds the ramp's steps (zero force)
     d = window_drifts(rows["hold_steps"], rows["settlement_mm"].to_numpy(), window)
-    return {"case": name, "dt_s": info["dt_s"], "windows": len(d), "first_window_mm": d[0],
+    return {"case": info["case"], "dt_s": info["dt_s"], "windows": len(d), "first_window_mm": d[0],
             "largest_later_window_mm": float(d[1:][np.argmax(np.abs(d[1:]))]) if len(d) > 1 else float("nan"),
             "whole_hold_mm": float(d.sum()), "unbalanced_force_end": float(rows["unbalanced_force"].iloc[-1])}
 
 
-def drift_table(runs, window, control="A", peak_mm=None):
-    """DataFrame of :func:`drift_row` for {case: dir}, with each drift over the control's."""
-    table = pd.DataFrame([drift_row(name, d, window) for name, d in runs.items()])
+def drift_table(run_dirs, window, control="A", peak_mm=None):
+    """DataFrame of :func:`drift_row` for the holds in ``run_dirs``, with each drift over the control's."""
+    table = pd.DataFrame([drift_row(d, window) for d in run_dirs])
     if control in set(table["case"]):
         ref = table.set_index("case").loc[control]
         for col in ("first_window_mm", "whole_hold_mm"):
@@ -65,7 +64,7 @@ def drift_table(runs, window, control="A", peak_mm=None):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m analysis.zero_load_drift", description=__doc__.split("\n")[0])
-    ap.add_argument("runs", nargs="+", help="creep_test.py --zero-load output directories (named by their case)")
+    ap.add_argument("runs", nargs="+", help="creep_test.py --zero-load output directories (each names its case in creep.json)")
     ap.add_argument("--window", type=int, default=1000, help="steps per drift window (the build's: 1000)")
     ap.add_argument("--control", default="A")
     ap.add_argument("--peak-mm", type=float, default=None, help="a settlement to compare the drift with (mm)")
@@ -73,11 +72,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if a.window <= 0:
         ap.error("--window %d: must be > 0 steps" % a.window)
-    runs = {}
-    for d in a.runs:
-        with open(os.path.join(d, "creep.json")) as fh:
-            runs[json.load(fh)["case"]] = d
-    table = drift_table(runs, a.window, a.control, a.peak_mm)
+    table = drift_table(a.runs, a.window, a.control, a.peak_mm)
     print(table.to_markdown(index=False, floatfmt=".3g"))
     if a.out:
         table.to_csv(a.out, index=False)

@@ -458,3 +458,9 @@ def test_the_resolution_table_compares_the_column_with_the_control(tmp_path):
     # two loading rates are not one comparison
     with pytest.raises(ValueError, match="ramp"):
         resolution_table([("mixed", _single(tmp_path / "a3", 0.1, 1.0), _single(tmp_path / "d3", 0.1, 1.0, ramp=0.54))])
+    # a single loading that did not finish is not read as one that did
+    from analysis.dem_io import IncompleteRun
+    unfinished = _single(tmp_path / "d4", 0.1, 1.0)
+    (tmp_path / "d4" / "single_loading.json").write_text('{"complete": false}')
+    with pytest.raises(IncompleteRun, match="does not say complete"):
+        resolution_table([("unfinished", runs[0][1], unfinished)])

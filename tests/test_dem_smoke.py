@@ -612,7 +612,7 @@ def test_a_zero_load_hold_continues_the_builds_drift_check(built_D, nominal_conf
     rows = pd.read_csv(os.path.join(out, "creep.csv"))
     assert (rows["plate_force_N"].abs() < 1e-9).all()
     from analysis.zero_load_drift import drift_table
-    row = drift_table({"D": out}, 1000).iloc[0]
+    row = drift_table([out], 1000).iloc[0]
     assert row["windows"] == 3
     from gesc.config import load_config
     limit = load_config(nominal_config, "smoke")["dem"]["zero_load_drift_limit_mm"]
