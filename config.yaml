@@ -49,11 +49,12 @@ materials:
     density_kg_m3: 2650.0    # grain density (not printed in the paper; quartz)
     contact_normal_stiffness_N_per_m: 1.0e+7   # micro kn, N/m (used with calibration.micro_parameters: config)
     contact_stiffness_ratio: 0.5              # micro ks/kn
-    contact_friction_deg: 26.6                # micro friction angle (tan = 0.5)
+    friction_angle_deg: 30.0 # phi_s: not printed; a loose sand's (E_s = 10 MPa), below phi_a (docs/methods.md)
+    contact_friction_deg: 14.6                # micro friction angle (the calibration's)
     rolling_friction: 0.1                     # eta: rolling moment capped at eta min(R1, R2) Fn (docs/methods.md)
     rolling_stiffness_factor: 0.5             # alpha: rolling stiffness kr = alpha ks R1 R2
-    # warm start of the biaxial search (the quick scale's calibrated values of 2026-12-15)
-    calibration_start: {kn_N_per_m: 1.58e+7, ks_ratio: 0.42, friction_deg: 26.6}
+    # warm start of the biaxial search (the quick scale's calibrated values of 2026-12-22)
+    calibration_start: {kn_N_per_m: 1.8784e+7, ks_ratio: 0.5208, friction_deg: 14.58}
   aggregate:
     youngs_modulus_MPa: 30.0 # E_a
     poisson_ratio: 0.25      # mu_a

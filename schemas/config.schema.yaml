@@ -89,7 +89,7 @@ $defs:
     properties:
       youngs_modulus_MPa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: "E, macro Young's modulus: a target of the biaxial calibration and the theory's E, MPa"}
       poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: "nu, macro Poisson's ratio: a calibration target and the theory's nu"}
-      friction_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "phi, macro friction angle, degrees: the aggregate's calibration target and phi_a of Eq 2 (the paper gives none for the sand)"}
+      friction_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "phi, macro friction angle, degrees: a target of the biaxial calibration where given (the aggregate's phi_a of Eq 2; the paper prints none for the sand, docs/methods.md gives the reason for its value)"}
       density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 30000, description: "grain density, kg/m³"}
       contact_normal_stiffness_N_per_m: {type: number, exclusiveMinimum: 0, description: "kn, contact normal stiffness of two discs of the gradation's mean radius, N/m (used with calibration.micro_parameters: config)"}
       contact_stiffness_ratio: {type: number, exclusiveMinimum: 0, maximum: 10, description: "ks/kn, contact shear over normal stiffness"}

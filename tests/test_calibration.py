@@ -145,7 +145,9 @@ def test_calibrated_values_reach_the_config(tmp_path):
     macro = gcal.with_measured_macro(cfg, str(tmp_path))
     assert macro["materials"]["sand"]["youngs_modulus_MPa"] == 9.5
     assert macro["materials"]["aggregate"]["friction_angle_deg"] == 30.0
-    assert "friction_angle_deg" not in macro["materials"]["sand"]
+    assert macro["materials"]["sand"]["friction_angle_deg"] == 30.0
+    del cfg["materials"]["sand"]["friction_angle_deg"]  # a material without a phi target gets none
+    assert "friction_angle_deg" not in gcal.with_measured_macro(cfg, str(tmp_path))["materials"]["sand"]
 
 
 def test_calibration_start_is_the_warm_start_or_the_contact_values():
@@ -175,7 +177,9 @@ def test_smoke_biaxial_writes_the_calibration_and_its_records(smoke_biaxial):
     assert cal["material"] == "sand"
     for key in ("micro", "macro", "targets", "iterations", "relative_errors", "method"):
         assert key in cal
-    assert set(cal["targets"]) == {"youngs_modulus_MPa", "poisson_ratio"}
+    # the sand's targets: E, nu and phi (config.yaml materials.sand)
+    assert set(cal["targets"]) == {"youngs_modulus_MPa", "poisson_ratio", "friction_angle_deg"}
+    assert cal["targets"]["friction_angle_deg"] == load_config(None, "smoke")["materials"]["sand"]["friction_angle_deg"]
     # the search starts where the config says (materials.sand.calibration_start)
     start = gcal.calibration_start(load_config(None, "smoke"), "sand")
     assert cal["iterations"][0]["micro"] == pytest.approx(start)
