@@ -22,8 +22,8 @@ The model (SI inside; mm, N, kPa, deg only in the arguments and the output table
 - the mobilised friction angle phi_mob = asin((sigma_1 - sigma_3)/(sigma_1 + sigma_3)) of the
   in-plane principal stresses, 90 deg where sigma_3 < 0 (a cohesionless ground carries no
   tension), against the Mohr-Coulomb friction angle without cohesion: phi_s of the sand, phi_a of
-  the aggregate (the quick biaxial calibration: 36.6 and 35.4 deg, docs/validation.md "Material
-  calibration"; 30 deg as a weaker sand);
+  the aggregate (the quick biaxial calibration, docs/validation.md "Material calibration": the
+  sand's target 30 deg, 36.6 deg before the sand had one; the aggregate 35.4 deg);
 - the yield zone: the elements with phi_mob > phi, read as an area, per material, in the whole
   box and as a fraction of two reference regions: the "zone" below the plate down to depth D
   (the plate width) and between the plate's edges widened by D/2 on each side (|x - x_c| <= D,
