@@ -44,9 +44,9 @@ def test_every_output_exists_and_parses(smoke_study):
     assert header(os.path.join(r, "table2.csv")) == TABLE2
     t2 = rows(os.path.join(r, "table2.csv"))
     assert not float(t2[0]["encasement_load_share"]) > 0                    # A: no encasement
-    # signed, compression positive: the membrane in vertical tension (pulled down by the settling
-    # aggregate, as at the smoke scale's sand of phi 30) carries a negative share; either way it
-    # carries less than the column as a whole
+    # signed, compression positive: negative where the encasement's forces in the band pull (its
+    # springs in tension or shear on near-horizontal contacts; the smoke scale's D-F with the sand
+    # of phi 30); either way less than the column's force as a whole
     assert all(abs(float(x["encasement_load_share"])) < 1.0 for x in t2[1:]), t2
     trends = rows(os.path.join(r, "trends.csv"))
     assert list(trends[0].keys()) == ["trend", "holds", "evidence"] and len(trends) == 6
