@@ -132,23 +132,27 @@ $(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/steps_per_cy
 
 # the unit cell: one column in a cell of the spacing's width between smooth walls (gesc/unit_cell.py),
 # A and the widest case single-loaded, against Balaam & Booker's plane cell (docs/validation.md).
-# Micro-parameters: the scale's material calibration (made by the workflow if missing).
+# Micro-parameters: the scale's material calibration (made by the workflow if missing), or those in
+# CELL_MATERIALS (the finer resolutions use the quick calibration's: docs/validation.md).
+# CELL_GEOMETRY=balaam_booker: their own cell, no cushion and the column on the base.
 CELL_SCALE := $(or $(SCALE),quick)
-CELL := results/$(CELL_SCALE)/unit_cell
+CELL_GEOMETRY ?= study
+CELL_MATERIALS ?= results/$(CELL_SCALE)/materials
+CELL := results/$(CELL_SCALE)/unit_cell$(if $(filter balaam_booker,$(CELL_GEOMETRY)),_balaam_booker)
 CELL_CASE ?= D
 # the cell's plate is a third of the study's: at 1.08 s its I is under the calibration's 1e-4
 CELL_RAMP_S ?= 1.08
 .PHONY: unit-cell
 unit-cell: venv
-	[ -f results/$(CELL_SCALE)/materials/sand.json -a -f results/$(CELL_SCALE)/materials/aggregate.json ] || \
+	[ -f $(CELL_MATERIALS)/sand.json -a -f $(CELL_MATERIALS)/aggregate.json ] || \
 	  $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) --config scale=$(CELL_SCALE) \
 	  results/$(CELL_SCALE)/materials/sand.json results/$(CELL_SCALE)/materials/aggregate.json
 	mkdir -p $(CELL)
-	$(VPY) -m gesc.unit_cell --scale $(CELL_SCALE) --out $(CELL)/config.yaml
-	yade -n -x -j1 yade_scripts/packing.py --config $(CELL)/config.yaml --seed 1 --materials results/$(CELL_SCALE)/materials \
+	$(VPY) -m gesc.unit_cell --scale $(CELL_SCALE) --geometry $(CELL_GEOMETRY) --out $(CELL)/config.yaml
+	yade -n -x -j1 yade_scripts/packing.py --config $(CELL)/config.yaml --seed 1 --materials $(CELL_MATERIALS) \
 	  --out $(CELL)/packing.txt > $(CELL)/packing.log 2>&1
 	set -e; for c in A $(CELL_CASE); do \
-	  common="--config $(CELL)/config.yaml --case $$c --seed 1 --materials results/$(CELL_SCALE)/materials"; \
+	  common="--config $(CELL)/config.yaml --case $$c --seed 1 --materials $(CELL_MATERIALS)"; \
 	  yade -n -x -j1 yade_scripts/build_case.py $$common --packing $(CELL)/packing.txt --out $(CELL)/build_$$c \
 	    > $(CELL)/build_$$c.log 2>&1; \
 	  yade -n -x -j1 yade_scripts/build_state.py $$common --from-built $(CELL)/build_$$c/built.yade.gz \
@@ -158,7 +162,7 @@ unit-cell: venv
 	done
 	# the cell filled with the aggregate (its micro-parameters given to the sand's deposit): M_a in place
 	mkdir -p $(CELL)/aggregate_as_sand
-	$(VPY) -c 'import json; d = json.load(open("results/$(CELL_SCALE)/materials/aggregate.json")); d["material"] = "sand"; \
+	$(VPY) -c 'import json; d = json.load(open("$(CELL_MATERIALS)/aggregate.json")); d["material"] = "sand"; \
 	  json.dump(d, open("$(CELL)/aggregate_as_sand/sand.json", "w"), indent=1)'
 	common="--config $(CELL)/config.yaml --case A --seed 1 --materials $(CELL)/aggregate_as_sand"; \
 	  yade -n -x -j1 yade_scripts/build_case.py $$common --packing $(CELL)/packing.txt --out $(CELL)/build_filled \
@@ -168,7 +172,7 @@ unit-cell: venv
 	$(VPY) -m analysis.unit_cell --config $(CELL)/config.yaml --case $(CELL_CASE) \
 	  --aggregate-cell $(CELL)/single_filled/single_loading.json \
 	  --control $(CELL)/single_A/single_loading.json --column $(CELL)/single_$(CELL_CASE)/single_loading.json \
-	  --materials results/$(CELL_SCALE)/materials \
+	  --materials $(CELL_MATERIALS) \
 	  --surface-mm $$($(VPY) -c 'import json; print(json.load(open("$(CELL)/state_A/state.json"))["surface_mm"])') \
 	  --out $(CELL)/unit_cell.csv
 

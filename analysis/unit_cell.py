@@ -8,10 +8,14 @@ settlement over the control's; :func:`theory.design_methods.balaam_booker_plane_
 for a column strip of width 2r in a cell of width s, a = 2r/s, at one vertical strain. The
 control's cell is an oedometer of the ground (smooth walls, a plate over the whole cell): its
 settlement gives the ground's constrained modulus in place, M_s = q H_eq / w, H_eq the depth below
-the plate. Balaam & Booker's cell has no cushion, no layer below the column and no self-weight:
-the comparison is a first-order check, not an identity.
+the plate. Balaam & Booker's cell has no cushion, no layer below the column and no self-weight;
+the cell's elastic twin (:mod:`analysis.elastic_twin` on the cell's config, each set of moduli)
+is the elastic answer for the cell's own geometry (the cushion between plate and heads, the sand
+below the toe), and the DEM's n of the load alone (the head stresses' increments from rest to
+the peak, ``stress_ratio_increment_peak``) is the reading both references give.
 """
 import argparse
+import copy
 import math
 
 import pandas as pd
@@ -20,7 +24,7 @@ from analysis import elastic_twin as et
 from analysis.dem_io import read_single_loading
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
-from gesc.units import MPA
+from gesc.units import MM, MPA
 from theory.design_methods import balaam_booker_plane_cell
 
 
@@ -37,7 +41,21 @@ def youngs_from_constrained(M, nu):
     return M * (1 + nu) * (1 - 2 * nu) / (1 - nu)
 
 
-def comparison(cfg, control, column, case, materials=None, in_place=None):
+def cell_twin(cfg, case, sand, aggregate, element_size_mm=et.DEFAULT_ELEMENT_SIZE_MM):
+    """(settlement ratio, n) of the cell's elastic twin: the cell's config (its cushion, column
+    length and footprints) with the plane-strain continuum's (E MPa, nu) ``sand`` and ``aggregate``;
+    n read as the DEM reads it (the band below the heads, the footprint r + 2 r_g)."""
+    twin = copy.deepcopy(cfg)
+    for key, (E, nu) in (("sand", sand), ("aggregate", aggregate)):
+        twin["materials"][key]["youngs_modulus_MPa"], twin["materials"][key]["poisson_ratio"] = E, nu
+    h = element_size_mm * MM
+    control = et.case_result(twin, "A", h, moduli="plane_strain")
+    column = et.case_result(twin, case, h, moduli="plane_strain")
+    return column["w_mm"] / control["w_mm"], column["n"]
+
+
+def comparison(cfg, control, column, case, materials=None, in_place=None,
+               element_size_mm=et.DEFAULT_ELEMENT_SIZE_MM):
     """Rows of the comparison (one per source of the moduli) as a DataFrame.
 
     ``control``, ``column``: the two single_loading.json dicts; ``case``: the column case's name;
@@ -50,6 +68,9 @@ def comparison(cfg, control, column, case, materials=None, in_place=None):
     The config's and the calibration's E and nu are a biaxial test's in-plane (2D) values; they
     enter Balaam & Booker's plane-strain cell as the elastic twin's continuum does
     (analysis.elastic_twin.continuum_moduli: their plane-strain equivalents, columns ``*_ps``).
+    Each row also has the cell's elastic twin with the same moduli (``twin_*``,
+    :func:`cell_twin`), and the DEM's n of the load alone (``dem_n_load``; ``control_n_load`` the
+    control's reading in the same footprints) against both references.
     """
     c = cfg["cases"][case]
     a = 2 * c["column_radius_mm"] / cfg["model"]["width_mm"]
@@ -64,15 +85,20 @@ def comparison(cfg, control, column, case, materials=None, in_place=None):
     nus = [nu for _, nu in continua[-1][1]]
     for name, moduli in (in_place or {}).items():
         continua.append((name, [(youngs_from_constrained(M, nu), nu) for M, nu in zip(moduli, nus)]))
+    n_load = column.get("stress_ratio_increment_peak", float("nan"))
     rows = []
     for name, ((Es, nus), (Ea, nua)) in continua:
         ratio, n = balaam_booker_plane_cell(Ea, nua, Es, nus, a)
+        twin_ratio, twin_n = cell_twin(cfg, case, (Es, nus), (Ea, nua), element_size_mm)
         rows.append({
             "moduli": name, "E_s_ps_MPa": Es, "nu_s_ps": nus, "E_a_ps_MPa": Ea, "nu_a_ps": nua, "a": a,
             "M_s_MPa": et.oedometric_modulus(Es, nus), "M_a_MPa": et.oedometric_modulus(Ea, nua),
             "bb_settlement_ratio": ratio, "bb_n": n,
             "dem_settlement_ratio": column["settlement_peak_mm"] / control["settlement_peak_mm"],
             "dem_n": column["stress_ratio_peak"], "n_error_pct": 100.0 * (column["stress_ratio_peak"] / n - 1.0),
+            "twin_settlement_ratio": twin_ratio, "twin_n": twin_n,
+            "dem_n_load": n_load, "control_n_load": control.get("stress_ratio_increment_peak", float("nan")),
+            "n_load_vs_bb_pct": 100.0 * (n_load / n - 1.0), "n_load_vs_twin_pct": 100.0 * (n_load / twin_n - 1.0),
         })
     return pd.DataFrame(rows)
 
@@ -113,6 +139,11 @@ def main(argv=None):
     print("DEM: A %.4f mm, %s %.4f mm at the peak; n %.2f; recovered %.4f and %.4f mm"
           % (control["settlement_peak_mm"], a.case, column["settlement_peak_mm"], column["stress_ratio_peak"],
              control["settlement_recovered_mm"], column["settlement_recovered_mm"]))
+    print("n of the load alone (head stresses from rest to the peak): %s %.2f; the control's reading in its"
+          " footprints %.2f%s" % (a.case, column.get("stress_ratio_increment_peak", float("nan")),
+                                  control.get("stress_ratio_increment_peak", float("nan")),
+                                  "; the aggregate-filled cell's %.2f" % filled.get("stress_ratio_increment_peak", float("nan"))
+                                  if a.aggregate_cell and a.surface_mm else ""))
     if moduli:
         print("the control's cell as an oedometer: M_s in place %.2f MPa from the peak, %.2f MPa from the"
               " recovered part" % (moduli["sand"]["peak"], moduli["sand"]["recovered"]))

@@ -461,7 +461,9 @@ def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, n
                "--ramp-steps", str(ramp), "--out", str(tmp_path))
     assert res.returncode == 0, res.stderr[-3000:]
     rows = read_csv(os.path.join(str(tmp_path), "single_loading.csv"))
-    assert [r["phase"] for r in rows] == ["loading"] * 10 + ["unloading"] * 10 + ["rest"]
+    assert [r["phase"] for r in rows] == ["start"] + ["loading"] * 10 + ["unloading"] * 10 + ["rest"]
+    start, rows = rows[0], rows[1:]
+    assert float(start["plate_force_N"]) == 0.0 and float(start["settlement_peak_mm"]) == pytest.approx(0.0, abs=1e-9)
     forces = [float(r["plate_force_N"]) for r in rows]
     # the force engine sets the force of a step from the time at its start: a record after n steps
     # of the ramp reads the force of step n - 1
@@ -477,6 +479,13 @@ def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, n
     # (a ramp of 200 steps is a blow, not a slow loading: the plate may leave the ground for a moment)
     assert all(int(r["plate_contacts"]) >= 0 for r in rows) and max(int(r["plate_contacts"]) for r in rows) >= 1
     assert summary["plate_contacts_peak"] == int(rows[9]["plate_contacts"])
+    # n of the load alone: the head stresses' increments from the start row to the peak
+    peak = rows[9]
+    d_soil = float(peak["soil_stress_kPa"]) - float(start["soil_stress_kPa"])
+    if d_soil > 0:
+        assert summary["stress_ratio_increment_peak"] == pytest.approx(
+            (float(peak["pile_stress_kPa"]) - float(start["pile_stress_kPa"])) / d_soil, rel=1e-9)
+    assert summary["pile_stress_start_kPa"] == pytest.approx(float(start["pile_stress_kPa"]), rel=1e-12)
 
 
 def test_a_material_swap_column_removes_no_sand(smoke_packing, nominal_config, tmp_path):

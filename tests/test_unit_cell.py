@@ -42,6 +42,8 @@ def test_the_comparison_reads_n_and_the_settlement_ratio():
     assert row["a"] == pytest.approx(a) and row["bb_n"] == pytest.approx(n) and row["bb_settlement_ratio"] == pytest.approx(ratio)
     assert row["dem_settlement_ratio"] == pytest.approx(0.8) and row["n_error_pct"] == pytest.approx(100 * (2.0 / n - 1))
     assert youngs_from_constrained(oedometric_modulus(10.0, 0.3), 0.3) == pytest.approx(10.0)
+    # without the load's increments recorded (an older single loading) the load's n is NaN, not a number
+    assert math.isnan(row["dem_n_load"]) and math.isnan(row["n_load_vs_twin_pct"])
     # the moduli in place: the oedometric M of each filled cell comes back as M in the row
     table = comparison(cell, control, column, "D", in_place={"in place": (9.0, 16.0), "unloading": (12.0, 30.0)})
     row = table.iloc[-2]
@@ -50,3 +52,47 @@ def test_the_comparison_reads_n_and_the_settlement_ratio():
     assert math.isfinite(row["M_s_MPa"])
     # a stiffer column in the same cell: Balaam & Booker's n rises with M_a / M_s
     assert table.iloc[-1]["moduli"] == "unloading" and table.iloc[-1]["bb_n"] > row["bb_n"]
+
+
+def test_the_cell_twin_is_balaam_and_booker_for_their_cell():
+    """Without a cushion and with the column on the base, the elastic twin of the cell is Balaam &
+    Booker's cell: the same settlement ratio and, read in the bare column, the same n; the cell's
+    own cushion lowers the twin's n. The comparison's load-alone n is read against both."""
+    from analysis.unit_cell import cell_twin, comparison
+    from theory.design_methods import balaam_booker_plane_cell
+    raw = unit_cell_config(load_config(scale="quick"))
+    cell = validate_config(raw)
+    sand, aggregate = (9.0, 0.23), (27.0, 0.2)
+    a = 25.0 / cell["model"]["width_mm"]
+    bb_ratio, bb_n = balaam_booker_plane_cell(aggregate[0], aggregate[1], sand[0], sand[1], a)
+    bare = validate_config(dict(raw, model=dict(raw["model"], cushion_thickness_mm=0.0, underlying_layer_thickness_mm=0.0),
+                                cases={"A": raw["cases"]["A"], "D": dict(raw["cases"]["D"], column_length_mm=raw["model"]["height_mm"])},
+                                packing=dict(raw["packing"], encasement_radius_mm=1e-6)))
+    ratio, n = cell_twin(bare, "D", sand, aggregate)
+    assert ratio == pytest.approx(bb_ratio, rel=0.01) and n == pytest.approx(bb_n, rel=0.02)
+    ratio_c, n_c = cell_twin(cell, "D", sand, aggregate)
+    assert n_c < 0.85 * bb_n and ratio_c > bb_ratio
+    control = {"settlement_peak_mm": 0.10, "stress_ratio_peak": 1.0, "stress_ratio_increment_peak": 1.1}
+    column = {"settlement_peak_mm": 0.08, "stress_ratio_peak": 1.4, "stress_ratio_increment_peak": 1.6}
+    row = comparison(cell, control, column, "D").iloc[0]
+    assert row["dem_n_load"] == 1.6 and row["control_n_load"] == 1.1
+    assert row["n_load_vs_twin_pct"] == pytest.approx(100 * (1.6 / row["twin_n"] - 1))
+    assert row["n_load_vs_bb_pct"] == pytest.approx(100 * (1.6 / row["bb_n"] - 1))
+
+
+@pytest.mark.parametrize("scale", ["smoke", "quick", "paper"])
+def test_balaam_and_bookers_cell_has_no_cushion_and_columns_on_the_base(scale):
+    eff = load_config(scale=scale)
+    study, bb = (validate_config(unit_cell_config(eff, g)) for g in ("study", "balaam_booker"))
+    assert bb["model"]["cushion_thickness_mm"] == 0.0 and bb["model"]["underlying_layer_thickness_mm"] == 0.0
+    for name, case in bb["cases"].items():
+        if case["column_radius_mm"] is None:
+            assert case["column_length_mm"] is None
+        else:
+            assert case["column_length_mm"] == bb["model"]["height_mm"]
+            assert case["column_radius_mm"] == study["cases"][name]["column_radius_mm"]
+    # the rest of the cell is the study's cut
+    for section in ("plate", "load", "packing", "materials", "dem"):
+        assert bb[section] == study[section]
+    with pytest.raises(ValueError, match="geometry"):
+        unit_cell_config(eff, "axisymmetric")

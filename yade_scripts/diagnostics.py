@@ -90,7 +90,12 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
     rmin, rmax = dem2d.gradation(cfg, "sand")
     d, rho = rmin + rmax, cfg["materials"]["sand"]["density_kg_m3"]
     every = max(1, ramp_steps // SINGLE_LOADING_RECORDS)
-    rows, w_prev, t_start = [], settlement_mm(scene), time.time()
+    # the head stresses at rest before the ramp: the load's increments of them are what an
+    # elastic reference without self-weight (Balaam & Booker's cell, the elastic twin) gives
+    rows = [dict(peak_record(scene, geometry), phase="start", load_fraction=0.0, steps=O.iter - scene.load_start_iter,
+                 model_time_s=0.0, plate_speed_mm_per_s=0.0, inertial_number=float("nan"),
+                 unbalanced_force=utils.unbalancedForce(), plate_contacts=plate_contacts(scene))]
+    w_prev, t_start = settlement_mm(scene), time.time()
     plan = [("loading", k) for k in range(1, SINGLE_LOADING_RECORDS + 1)] + \
         [("unloading", k) for k in range(1, SINGLE_LOADING_RECORDS + 1)]
     for phase, k in plan:
@@ -109,7 +114,7 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
         if at_peak and phase == "loading" and k == SINGLE_LOADING_RECORDS:
             at_peak()
         wall = time.time() - t_start
-        done = len(rows) / (len(plan) + 1)
+        done = (len(rows) - 1) / (len(plan) + 1)
         dem2d.log("single loading: %s %.1f of the peak, settlement %.4f mm, n %.2f, elapsed %.0f s, ETA %.0f s"
                   % (phase, row["load_fraction"], w, row["stress_ratio"], wall, wall * (1 - done) / done))
     O.run(max(1, rest_steps), True)
@@ -118,6 +123,16 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
                          max(1, rest_steps) * O.dt), inertial_number=float("nan"),
                      unbalanced_force=utils.unbalancedForce(), plate_contacts=plate_contacts(scene)))
     return rows
+
+
+def load_stress_ratio(peak, start):
+    """n of the load alone: the column's head-stress increment over the soil's, from rest (before the
+    ramp) to the peak, (sigma_c - sigma_c0) / (sigma_s - sigma_s0). The record's n includes the
+    self-weight of the cushion and ground above the band; an elastic reference without self-weight
+    (Balaam & Booker's cell, the elastic twin) gives this one. NaN if the soil's increment is not
+    positive."""
+    ds = peak["soil_stress_kPa"] - start["soil_stress_kPa"]
+    return (peak["pile_stress_kPa"] - start["pile_stress_kPa"]) / ds if ds > 0 else float("nan")
 
 
 def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
@@ -131,6 +146,7 @@ def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
         w.writeheader()
         w.writerows(rows)
     os.replace(path + ".tmp", path)
+    start = rows[0] if rows[0]["phase"] == "start" else None
     peak = [r for r in rows if r["phase"] == "loading"][-1]
     tenth = [r for r in rows if r["phase"] == "loading"][0]
     unloaded = [r for r in rows if r["phase"] == "unloading"][-1]
@@ -149,6 +165,9 @@ def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
         "settlement_recovered_mm": max(r["settlement_peak_mm"] for r in rows) - rest["settlement_peak_mm"],
         "plate_contacts_peak": peak["plate_contacts"],
         "stress_ratio_peak": peak["stress_ratio"], "encasement_load_share_peak": peak["encasement_load_share"],
+        "pile_stress_start_kPa": start["pile_stress_kPa"] if start else float("nan"),
+        "soil_stress_start_kPa": start["soil_stress_kPa"] if start else float("nan"),
+        "stress_ratio_increment_peak": load_stress_ratio(peak, start) if start else float("nan"),
         "max_inertial_number": max(inertial) if inertial else float("nan"),
         "zero_load_drift_mm": scene.zero_load_drift_mm, "build_wall_s": scene.build_wall_s})
 
