@@ -17,6 +17,7 @@ the peak, ``stress_ratio_increment_peak``) is the reading both references give.
 import argparse
 import copy
 import math
+import os
 
 import pandas as pd
 
@@ -52,6 +53,21 @@ def cell_twin(cfg, case, sand, aggregate, element_size_mm=et.DEFAULT_ELEMENT_SIZ
     control = et.case_result(twin, "A", h, moduli="plane_strain")
     column = et.case_result(twin, case, h, moduli="plane_strain")
     return column["w_mm"] / control["w_mm"], column["n"]
+
+
+def load_stress_ratio_by_tenth(single_loading_csv):
+    """n of the load alone at every tenth of the ramp up, from a single loading's rows (its
+    ``start`` row at rest, then the ``loading`` rows): a DataFrame of load_fraction, n_load
+    ((sigma_c - sigma_c0) / (sigma_s - sigma_s0)) and plate_contacts. An elastic cell's n does not
+    depend on the load; a granular one's shows where its column softens."""
+    rows = pd.read_csv(single_loading_csv)
+    if rows.iloc[0]["phase"] != "start":
+        raise ValueError("%s has no row at rest before the ramp (a single loading written before"
+                         " 2026-12-22): rerun it" % single_loading_csv)
+    start, up = rows.iloc[0], rows[rows["phase"] == "loading"]
+    n = (up["pile_stress_kPa"] - start["pile_stress_kPa"]) / (up["soil_stress_kPa"] - start["soil_stress_kPa"])
+    return pd.DataFrame({"load_fraction": up["load_fraction"].to_numpy(), "n_load": n.to_numpy(),
+                         "plate_contacts": up["plate_contacts"].to_numpy()})
 
 
 def comparison(cfg, control, column, case, materials=None, in_place=None,
@@ -144,6 +160,15 @@ def main(argv=None):
                                   control.get("stress_ratio_increment_peak", float("nan")),
                                   "; the aggregate-filled cell's %.2f" % filled.get("stress_ratio_increment_peak", float("nan"))
                                   if a.aggregate_cell and a.surface_mm else ""))
+    tenths = {}
+    for name, path in (("column", a.column), ("control", a.control)):
+        csv = os.path.join(path if os.path.isdir(path) else os.path.dirname(path) or ".", "single_loading.csv")
+        if os.path.exists(csv):
+            tenths[name] = load_stress_ratio_by_tenth(csv)
+    if tenths:
+        print("n of the load alone at every tenth of the ramp (plate contacts):")
+        for name, t in tenths.items():
+            print("  %-7s %s" % (name, "  ".join("%.1f: %.2f (%d)" % r for r in t.itertuples(index=False))))
     if moduli:
         print("the control's cell as an oedometer: M_s in place %.2f MPa from the peak, %.2f MPa from the"
               " recovered part" % (moduli["sand"]["peak"], moduli["sand"]["recovered"]))

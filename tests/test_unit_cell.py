@@ -96,3 +96,18 @@ def test_balaam_and_bookers_cell_has_no_cushion_and_columns_on_the_base(scale):
         assert bb[section] == study[section]
     with pytest.raises(ValueError, match="geometry"):
         unit_cell_config(eff, "axisymmetric")
+
+
+def test_n_of_the_load_at_every_tenth_is_read_from_the_rest_row(tmp_path):
+    from analysis.unit_cell import load_stress_ratio_by_tenth
+    path = tmp_path / "single_loading.csv"
+    rows = ["phase,load_fraction,pile_stress_kPa,soil_stress_kPa,plate_contacts", "start,0.0,1.0,0.5,4"]
+    rows += ["loading,%.1f,%g,%g,%d" % (k / 10, 1.0 + 3.0 * k, 0.5 + 1.0 * k, 5 + k) for k in range(1, 11)]
+    rows += ["unloading,0.9,9.0,9.0,9", "rest,0.0,1.2,0.6,4"]
+    path.write_text("\n".join(rows) + "\n")
+    t = load_stress_ratio_by_tenth(str(path))
+    assert list(t["load_fraction"]) == pytest.approx([k / 10 for k in range(1, 11)])
+    assert list(t["n_load"]) == pytest.approx([3.0] * 10) and list(t["plate_contacts"]) == list(range(6, 16))
+    path.write_text("\n".join(rows[:1] + rows[2:]) + "\n")     # no row at rest: an older loading
+    with pytest.raises(ValueError, match="rerun"):
+        load_stress_ratio_by_tenth(str(path))

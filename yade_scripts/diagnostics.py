@@ -75,8 +75,8 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
     """One slow loading of the built ground: the plate force up to the peak and back, no cycles.
 
     The force rises linearly from zero to ``load.peak_load_N`` in ``ramp_steps``, falls back to zero
-    in as many, and stays at zero for ``rest_steps``. A row at every tenth of the load on the way
-    up and on the way down (and one after the rest): settlement, the head stresses and their
+    in as many, and stays at zero for ``rest_steps``. A row at rest before the ramp (``start``), at
+    every tenth of the load on the way up and on the way down, and one after the rest: settlement, the head stresses and their
     ratio n, the encasement's share of the columns' force, and the inertial number of the ramp
     (:func:`plate_inertial_number`, the plate speed over the last tenth). ``at_peak``: a function called
     once, at the peak load (the state dump). Returns the rows.

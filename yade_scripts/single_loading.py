@@ -5,8 +5,9 @@
 
 The force rises linearly to ``load.peak_load_N`` in N steps, falls back to zero in as many and
 stays at zero for M (default N/5). ``single_loading.csv``: settlement, head stresses, n, the
-encasement's share and the inertial number at every tenth of the load; ``single_loading.json``:
-the summary (peak, recovered on unloading, at a tenth of the load); ``at_peak/``: the state of
+encasement's share and the inertial number at rest before the ramp and at every tenth of the
+load; ``single_loading.json``: the summary (peak, recovered on unloading, at a tenth of the load,
+n of the load alone); ``at_peak/``: the state of
 the model at the peak (as build_state.py writes it).
 """
 import os
