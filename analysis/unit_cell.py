@@ -164,7 +164,10 @@ def main(argv=None):
     for name, path in (("column", a.column), ("control", a.control)):
         csv = os.path.join(path if os.path.isdir(path) else os.path.dirname(path) or ".", "single_loading.csv")
         if os.path.exists(csv):
-            tenths[name] = load_stress_ratio_by_tenth(csv)
+            try:
+                tenths[name] = load_stress_ratio_by_tenth(csv)
+            except ValueError as e:
+                print("(no n of the load by tenth for the %s: %s)" % (name, e))
     if tenths:
         print("n of the load alone at every tenth of the ramp (plate contacts):")
         for name, t in tenths.items():
