@@ -145,8 +145,9 @@ CELL_RAMP_S ?= 1.08
 .PHONY: unit-cell
 unit-cell: venv
 	[ -f $(CELL_MATERIALS)/sand.json -a -f $(CELL_MATERIALS)/aggregate.json ] || \
-	  $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) --config scale=$(CELL_SCALE) \
-	  results/$(CELL_SCALE)/materials/sand.json results/$(CELL_SCALE)/materials/aggregate.json
+	  $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) \
+	  results/$(CELL_SCALE)/materials/sand.json results/$(CELL_SCALE)/materials/aggregate.json \
+	  --config scale=$(CELL_SCALE)
 	mkdir -p $(CELL)
 	$(VPY) -m gesc.unit_cell --scale $(CELL_SCALE) --geometry $(CELL_GEOMETRY) --out $(CELL)/config.yaml
 	yade -n -x -j1 yade_scripts/packing.py --config $(CELL)/config.yaml --seed 1 --materials $(CELL_MATERIALS) \
