@@ -70,6 +70,23 @@ def load_stress_ratio_by_tenth(single_loading_csv):
                          "plate_contacts": up["plate_contacts"].to_numpy()})
 
 
+def unload_stress_ratio_by_tenth(single_loading_csv):
+    """n of the unloading at every tenth of the ramp down, from a single loading's rows: the head
+    stresses' decrements from the peak (the last ``loading`` row),
+    (sigma_c,peak - sigma_c) / (sigma_s,peak - sigma_s), with the load fraction still on the plate.
+    What the cell gives back is its elastic part: an elastic column's n is the same on the way
+    down as on the way up, a column whose head yielded on the way up carries the first of the
+    unloading as an elastic one does. A DataFrame of load_fraction, n_unload and plate_contacts."""
+    rows = pd.read_csv(single_loading_csv)
+    up, down = rows[rows["phase"] == "loading"], rows[rows["phase"] == "unloading"]
+    if up.empty or down.empty:
+        raise ValueError("%s has no loading and unloading rows" % single_loading_csv)
+    peak = up.iloc[-1]
+    n = (peak["pile_stress_kPa"] - down["pile_stress_kPa"]) / (peak["soil_stress_kPa"] - down["soil_stress_kPa"])
+    return pd.DataFrame({"load_fraction": down["load_fraction"].to_numpy(), "n_unload": n.to_numpy(),
+                         "plate_contacts": down["plate_contacts"].to_numpy()})
+
+
 def comparison(cfg, control, column, case, materials=None, in_place=None,
                element_size_mm=et.DEFAULT_ELEMENT_SIZE_MM):
     """Rows of the comparison (one per source of the moduli) as a DataFrame.
@@ -160,18 +177,22 @@ def main(argv=None):
                                   control.get("stress_ratio_increment_peak", float("nan")),
                                   "; the aggregate-filled cell's %.2f" % filled.get("stress_ratio_increment_peak", float("nan"))
                                   if a.aggregate_cell and a.surface_mm else ""))
-    tenths = {}
+    tenths, downs = {}, {}
     for name, path in (("column", a.column), ("control", a.control)):
         csv = os.path.join(path if os.path.isdir(path) else os.path.dirname(path) or ".", "single_loading.csv")
         if os.path.exists(csv):
+            downs[name] = unload_stress_ratio_by_tenth(csv)
             try:
                 tenths[name] = load_stress_ratio_by_tenth(csv)
             except ValueError as e:
                 print("(no n of the load by tenth for the %s: %s)" % (name, e))
-    if tenths:
-        print("n of the load alone at every tenth of the ramp (plate contacts):")
-        for name, t in tenths.items():
-            print("  %-7s %s" % (name, "  ".join("%.1f: %.2f (%d)" % r for r in t.itertuples(index=False))))
+    for title, table_by_name in (("n of the load alone at every tenth of the ramp (plate contacts):", tenths),
+                                 ("n of the unloading (from the peak) at every tenth of the load left on the plate"
+                                  " (plate contacts):", downs)):
+        if table_by_name:
+            print(title)
+            for name, t in table_by_name.items():
+                print("  %-7s %s" % (name, "  ".join("%.1f: %.2f (%d)" % r for r in t.itertuples(index=False))))
     if moduli:
         print("the control's cell as an oedometer: M_s in place %.2f MPa from the peak, %.2f MPa from the"
               " recovered part" % (moduli["sand"]["peak"], moduli["sand"]["recovered"]))

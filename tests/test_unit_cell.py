@@ -108,6 +108,9 @@ def test_n_of_the_load_at_every_tenth_is_read_from_the_rest_row(tmp_path):
     t = load_stress_ratio_by_tenth(str(path))
     assert list(t["load_fraction"]) == pytest.approx([k / 10 for k in range(1, 11)])
     assert list(t["n_load"]) == pytest.approx([3.0] * 10) and list(t["plate_contacts"]) == list(range(6, 16))
+    from analysis.unit_cell import unload_stress_ratio_by_tenth
+    down = unload_stress_ratio_by_tenth(str(path))      # the peak (31, 10.5) to (9, 9): 22 / 1.5
+    assert list(down["load_fraction"]) == [0.9] and down["n_unload"].iloc[0] == pytest.approx(22.0 / 1.5)
     path.write_text("\n".join(rows[:1] + rows[2:]) + "\n")     # no row at rest: an older loading
     with pytest.raises(ValueError, match="rerun"):
         load_stress_ratio_by_tenth(str(path))
