@@ -33,3 +33,17 @@ def encasement_load_share(history, fraction=PLATEAU_FRACTION):
     """
     tail, _ = _plateau(history["encasement_load_share"], fraction)
     return float(np.mean(tail)) if tail.size else float("nan")
+
+
+def unloading_stress_ratio(history):
+    """n of each cycle's unloading: (sigma_c,peak - sigma_c,unloaded) / (sigma_s,peak - sigma_s,unloaded).
+
+    The head stresses' decrements from the load peak to the end of the cycle (zero load), per
+    cycle (a numpy array). What a cycle gives back is its elastic part: in the unit cell this n
+    is free of the plate's seating (the plain sand reads 0.98-1.00 there, its peak reading 0.97-1.22
+    by the load), so its course over the cycles is the column's, not the plate's contacts'.
+    """
+    dc = history["pile_stress_kPa"].to_numpy(float) - history["pile_stress_unloaded_kPa"].to_numpy(float)
+    ds = history["soil_stress_kPa"].to_numpy(float) - history["soil_stress_unloaded_kPa"].to_numpy(float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(ds > 0, dc / ds, np.nan)

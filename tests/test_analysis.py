@@ -63,6 +63,14 @@ def history(n=50, w1=0.5, b=0.3, ratio=lambda k: 5 - 4 * np.exp(-k / 5.0)):
                          "stress_ratio": ratio(k)})
 
 
+def test_unloading_stress_ratio_is_the_decrements_from_the_peak():
+    import pandas as pd
+    h = pd.DataFrame({"pile_stress_kPa": [7.0, 8.0, 5.0], "soil_stress_kPa": [4.0, 4.5, 3.0],
+                      "pile_stress_unloaded_kPa": [1.0, 2.0, 5.0], "soil_stress_unloaded_kPa": [1.0, 1.5, 3.0]})
+    n = stress_ratio.unloading_stress_ratio(h)
+    assert n[0] == pytest.approx(2.0) and n[1] == pytest.approx(2.0) and np.isnan(n[2])
+
+
 def test_limit_stress_ratio_is_the_plateau():
     n, sd, used = stress_ratio.limit_stress_ratio(history())
     assert used == 10

@@ -15,7 +15,8 @@ def script(job):
                                                 "build_state": "build_state.py"}[job])
 # the documented column lists, written out here so that a change to gesc.dem_files fails this test
 HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force_N", "pile_stress_kPa",
-           "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s"]
+           "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s",
+           "pile_stress_unloaded_kPa", "soil_stress_unloaded_kPa"]
 ENCASEMENT = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
 
 
@@ -78,6 +79,10 @@ def test_physics_sanity(full_run):
     peaks = [float(r["settlement_peak_mm"]) for r in hist]
     assert peaks[0] > 0 and peaks[-1] > peaks[0], "the plate did not move down under load: %s" % peaks
     assert abs(float(hist[0]["plate_force_N"]) - 1500.0) < 5.0, "the peak force is not the configured 1500 N"
+    # at the end of each cycle (zero load, the plate's weight on) the heads carry less than at the peak
+    for r in hist:
+        for head in ("pile", "soil"):
+            assert 0 < float(r[head + "_stress_unloaded_kPa"]) < float(r[head + "_stress_kPa"]), (head, r)
     assert run_["broken_bonds"] == 0 and 0 < run_["max_bond_tension_N"] < run_["bond_strength_N"]
     # each column's chain is open at the head: one bond fewer than discs (a chain build), or two
     # strings j to j + 2 along the membrane's path (encased_membrane); and only those are bonded

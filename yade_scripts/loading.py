@@ -173,10 +173,11 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             peak = peak_record(scene, geometry)
             O.run(steps - half, True)
         broken, _ = rec.bond_state(scene.pairs)
+        unloaded = unloaded_record(geometry, scene)
         scene.cycle = k
         elapsed = wall_before + time.time() - t_wall
         history.append([dict(peak, cycle=k, settlement_residual_mm=settlement_mm(scene), broken_bonds=broken,
-                             elapsed_s=elapsed)])
+                             elapsed_s=elapsed, **unloaded)])
         rate = (O.iter - it0) / max(1e-9, time.time() - t_wall)
         per_cycle = (O.iter - it0) / (k - first + 1) if staged(cfg) else steps   # staged: the mean so far
         eta = (n_cycles - k) * per_cycle / max(rate, 1e-9)
@@ -226,6 +227,15 @@ def peak_record(scene, geometry):
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,
             "stress_ratio": sc / ss if ss and ss > 0 else float("nan"), "encasement_load_share": share}
+
+
+def unloaded_record(geometry, scene):
+    """The history.csv entries read at the end of a cycle, the plate at zero load: the head stresses
+    (kPa) that, with the peak's, give the n of the cycle's unloading (the part it gives back)."""
+    y_h, band, xs, half_width, D, t, chain, springs = geometry
+    sc, ss, _ = (rec.head_stresses(y_h, band, xs, half_width, scene.plate_x, D, t, chain, springs) if xs
+                 else (float("nan"),) * 3)
+    return {"pile_stress_unloaded_kPa": sc / KPA, "soil_stress_unloaded_kPa": ss / KPA}
 
 
 def _vtk(out, k):
