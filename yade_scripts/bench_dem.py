@@ -42,14 +42,15 @@ import dem2d  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
 from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: E402
 from checkpoints import load_scene, load_tmp  # noqa: E402
-from loading import install_load, peak_record, run_cycles, stress_geometry  # noqa: E402
+from loading import install_load, peak_record, run_cycles, stress_geometry, unloaded_record  # noqa: E402
 from scene import build  # noqa: E402
 from steps_search import count_at, steps_at_model_time, steps_per_cycle  # noqa: E402
 
 
 
 def recorder_seconds(cfg, scene, repeats=3):
-    """CPU seconds of one cycle's recording (stresses at the peak, bonds, CSV rows), median of ``repeats``."""
+    """CPU seconds of one cycle's recording (stresses at the peak and at the cycle's end, bonds, CSV rows),
+    median of ``repeats``."""
     import recorders as rec
     geometry = stress_geometry(cfg, scene)
     log = rec.CsvLog(os.path.join(tempfile.mkdtemp(prefix="bench_rec_"), "history.csv"), rec.HISTORY_COLUMNS)
@@ -58,7 +59,8 @@ def recorder_seconds(cfg, scene, repeats=3):
         c0 = time.process_time()
         peak = peak_record(scene, geometry)
         broken, _ = rec.bond_state(scene.pairs)
-        log.append([dict(peak, cycle=1, settlement_residual_mm=0.0, broken_bonds=broken, elapsed_s=0.0)])
+        unloaded = unloaded_record(geometry, scene)
+        log.append([dict(peak, cycle=1, settlement_residual_mm=0.0, broken_bonds=broken, elapsed_s=0.0, **unloaded)])
         times.append(time.process_time() - c0)
     return statistics.median(times)
 
