@@ -4,7 +4,7 @@ import os
 
 import pandas as pd
 
-from gesc.dem_files import ENCASEMENT_COLUMNS, HISTORY_COLUMNS
+from gesc.dem_files import ENCASEMENT_COLUMNS, HISTORY_COLUMNS, HISTORY_COLUMNS_ADDED
 
 
 STAGE_COLUMNS_READ = ["cycle", "level", "plate_force_N", "settlement_mm", "level_steps", "at_rest"]
@@ -59,11 +59,15 @@ def run_format_version(run):
 
 
 def _history_csv(run_dir):
-    """history.csv with every documented column (raises :class:`IncompleteRun` otherwise)."""
+    """history.csv with every documented column (raises :class:`IncompleteRun` otherwise; the columns
+    added since, absent from an earlier run's file, are read as NaN)."""
     df = pd.read_csv(os.path.join(run_dir, "history.csv"))
-    missing = [c for c in HISTORY_COLUMNS if c not in df.columns]
+    missing = [c for c in HISTORY_COLUMNS if c not in df.columns and c not in HISTORY_COLUMNS_ADDED]
     if missing:
         raise IncompleteRun("%s/history.csv lacks columns %s" % (run_dir, missing))
+    for c in HISTORY_COLUMNS_ADDED:
+        if c not in df.columns:
+            df[c] = float("nan")
     return df
 
 

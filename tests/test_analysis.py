@@ -189,6 +189,20 @@ def test_a_run_still_going_is_read_only_on_request(tmp_path):
         read_history_so_far(str(tmp_path))
 
 
+def test_an_earlier_history_reads_the_added_columns_as_nan_and_a_missing_one_is_refused(tmp_path):
+    from analysis.dem_io import IncompleteRun, read_history_so_far
+    from gesc.dem_files import HISTORY_COLUMNS, HISTORY_COLUMNS_ADDED
+    earlier = [c for c in HISTORY_COLUMNS if c not in HISTORY_COLUMNS_ADDED]
+    rows = pd.DataFrame({c: [1.0, 2.0] for c in earlier})
+    rows["cycle"] = [1, 2]
+    rows.to_csv(tmp_path / "history.csv", index=False)
+    h = read_history_so_far(str(tmp_path))
+    assert all(h[c].isna().all() for c in HISTORY_COLUMNS_ADDED)
+    rows.drop(columns=["soil_stress_kPa"]).to_csv(tmp_path / "history.csv", index=False)
+    with pytest.raises(IncompleteRun, match="soil_stress_kPa"):
+        read_history_so_far(str(tmp_path))
+
+
 def _paper_cases():
     """cases.csv as the paper's own DEM numbers would fill it (A: more than every column case)."""
     from theory.paper_data import TABLE2, TABLE3

@@ -25,6 +25,13 @@ class CsvLog:
         if not os.path.exists(path):
             with open(path, "w", newline="") as fh:
                 csv.writer(fh).writerow(columns)
+        else:
+            with open(path, newline="") as fh:
+                header = next(csv.reader(fh), None)
+            if header != list(columns):
+                raise RuntimeError("%s has the columns %s, not %s: it was written by an earlier version;"
+                                   " run this job afresh (a new --out) instead of resuming it"
+                                   % (path, header, list(columns)))
 
     def append(self, rows):
         with open(self.path, "a", newline="") as fh:
