@@ -1,6 +1,8 @@
 """Stress concentration ratio n = sigma_column / sigma_soil at the column head, per cycle (Table 2)."""
 import numpy as np
 
+from gesc.stress_ratio import increment_stress_ratio
+
 PLATEAU_FRACTION = 0.2
 
 
@@ -36,14 +38,9 @@ def encasement_load_share(history, fraction=PLATEAU_FRACTION):
 
 
 def unloading_stress_ratio(history):
-    """n of each cycle's unloading: (sigma_c,peak - sigma_c,unloaded) / (sigma_s,peak - sigma_s,unloaded).
-
-    The head stresses' decrements from the load peak to the end of the cycle (zero load), per
-    cycle (a numpy array). What a cycle gives back is its elastic part: in the unit cell this n
-    is free of the plate's seating (the plain sand reads 0.98-1.00 there, its peak reading 0.97-1.22
-    by the load), so its course over the cycles is the column's, not the plate's contacts'.
-    """
-    dc = history["pile_stress_kPa"].to_numpy(float) - history["pile_stress_unloaded_kPa"].to_numpy(float)
-    ds = history["soil_stress_kPa"].to_numpy(float) - history["soil_stress_unloaded_kPa"].to_numpy(float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(ds > 0, dc / ds, np.nan)
+    """n of each cycle's unloading, (sigma_c,peak - sigma_c,unloaded) / (sigma_s,peak - sigma_s,unloaded):
+    the head stresses' decrements from the load peak to the end of the cycle (zero load), per cycle
+    (a numpy array). What a cycle gives back is its elastic part, which the plate's seating does not
+    enter (docs/validation.md, n over the cycles)."""
+    return increment_stress_ratio(history["pile_stress_kPa"], history["soil_stress_kPa"],
+                                  history["pile_stress_unloaded_kPa"], history["soil_stress_unloaded_kPa"])

@@ -25,6 +25,7 @@ from analysis import elastic_twin as et
 from analysis.dem_io import read_single_loading
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
+from gesc.stress_ratio import increment_stress_ratio
 from gesc.units import MM, MPA
 from theory.design_methods import balaam_booker_plane_cell
 
@@ -55,35 +56,33 @@ def cell_twin(cfg, case, sand, aggregate, element_size_mm=et.DEFAULT_ELEMENT_SIZ
     return column["w_mm"] / control["w_mm"], column["n"]
 
 
-def load_stress_ratio_by_tenth(single_loading_csv):
-    """n of the load alone at every tenth of the ramp up, from a single loading's rows (its
-    ``start`` row at rest, then the ``loading`` rows): a DataFrame of load_fraction, n_load
-    ((sigma_c - sigma_c0) / (sigma_s - sigma_s0)) and plate_contacts. An elastic cell's n does not
-    depend on the load; a granular one's shows where its column softens."""
-    rows = pd.read_csv(single_loading_csv)
+def load_stress_ratio_by_tenth(rows):
+    """n of the load alone at every tenth of the ramp up, from a single loading's rows
+    (``single_loading.csv`` as a DataFrame: its ``start`` row at rest, then the ``loading`` rows),
+    from rest: a DataFrame of load_fraction, n_load and plate_contacts. An elastic cell's n does
+    not depend on the load; a granular one's shows where its column softens."""
     if rows.iloc[0]["phase"] != "start":
-        raise ValueError("%s has no row at rest before the ramp (a single loading written before"
-                         " 2026-12-22): rerun it" % single_loading_csv)
+        raise ValueError("the single loading has no row at rest before the ramp (written before"
+                         " 2026-12-22): rerun it")
     start, up = rows.iloc[0], rows[rows["phase"] == "loading"]
-    n = (up["pile_stress_kPa"] - start["pile_stress_kPa"]) / (up["soil_stress_kPa"] - start["soil_stress_kPa"])
-    return pd.DataFrame({"load_fraction": up["load_fraction"].to_numpy(), "n_load": n.to_numpy(),
+    n = increment_stress_ratio(up["pile_stress_kPa"], up["soil_stress_kPa"],
+                               start["pile_stress_kPa"], start["soil_stress_kPa"])
+    return pd.DataFrame({"load_fraction": up["load_fraction"].to_numpy(), "n_load": n,
                          "plate_contacts": up["plate_contacts"].to_numpy()})
 
 
-def unload_stress_ratio_by_tenth(single_loading_csv):
-    """n of the unloading at every tenth of the ramp down, from a single loading's rows: the head
-    stresses' decrements from the peak (the last ``loading`` row),
-    (sigma_c,peak - sigma_c) / (sigma_s,peak - sigma_s), with the load fraction still on the plate.
-    What the cell gives back is its elastic part: an elastic column's n is the same on the way
-    down as on the way up, a column whose head yielded on the way up carries the first of the
-    unloading as an elastic one does. A DataFrame of load_fraction, n_unload and plate_contacts."""
-    rows = pd.read_csv(single_loading_csv)
+def unload_stress_ratio_by_tenth(rows):
+    """n of the unloading at every tenth of the ramp down, from a single loading's rows (a
+    DataFrame): the head stresses' decrements from the peak (the last ``loading`` row), with the
+    load fraction still on the plate. What the cell gives back is its elastic part, which the
+    plate's seating does not enter. A DataFrame of load_fraction, n_unload and plate_contacts."""
     up, down = rows[rows["phase"] == "loading"], rows[rows["phase"] == "unloading"]
     if up.empty or down.empty:
-        raise ValueError("%s has no loading and unloading rows" % single_loading_csv)
+        raise ValueError("the single loading has no loading and unloading rows")
     peak = up.iloc[-1]
-    n = (peak["pile_stress_kPa"] - down["pile_stress_kPa"]) / (peak["soil_stress_kPa"] - down["soil_stress_kPa"])
-    return pd.DataFrame({"load_fraction": down["load_fraction"].to_numpy(), "n_unload": n.to_numpy(),
+    n = increment_stress_ratio(peak["pile_stress_kPa"], peak["soil_stress_kPa"],
+                               down["pile_stress_kPa"], down["soil_stress_kPa"])
+    return pd.DataFrame({"load_fraction": down["load_fraction"].to_numpy(), "n_unload": n,
                          "plate_contacts": down["plate_contacts"].to_numpy()})
 
 
@@ -181,9 +180,10 @@ def main(argv=None):
     for name, path in (("column", a.column), ("control", a.control)):
         csv = os.path.join(path if os.path.isdir(path) else os.path.dirname(path) or ".", "single_loading.csv")
         if os.path.exists(csv):
-            downs[name] = unload_stress_ratio_by_tenth(csv)
+            rows = pd.read_csv(csv)
+            downs[name] = unload_stress_ratio_by_tenth(rows)
             try:
-                tenths[name] = load_stress_ratio_by_tenth(csv)
+                tenths[name] = load_stress_ratio_by_tenth(rows)
             except ValueError as e:
                 print("(no n of the load by tenth for the %s: %s)" % (name, e))
     for title, table_by_name in (("n of the load alone at every tenth of the ramp (plate contacts):", tenths),

@@ -1,10 +1,18 @@
 """The unit cell's config (gesc.unit_cell) and its comparison with Balaam & Booker (analysis.unit_cell)."""
 import math
 
+import pandas as pd
 import pytest
 
 from gesc.config import load_config, validate_config
 from gesc.unit_cell import unit_cell_config
+
+
+def test_the_increment_stress_ratio_of_scalars_and_of_a_soil_change_that_is_not_positive():
+    from gesc.stress_ratio import increment_stress_ratio
+    assert increment_stress_ratio(7.0, 4.0, 1.0, 1.0) == pytest.approx(2.0)
+    assert isinstance(increment_stress_ratio(7.0, 4.0, 1.0, 1.0), float)
+    assert math.isnan(increment_stress_ratio(7.0, 1.0, 1.0, 1.0)) and math.isnan(increment_stress_ratio(7.0, 0.5, 1.0, 1.0))
 
 
 @pytest.mark.parametrize("scale", ["smoke", "quick", "paper"])
@@ -105,12 +113,12 @@ def test_n_of_the_load_at_every_tenth_is_read_from_the_rest_row(tmp_path):
     rows += ["loading,%.1f,%g,%g,%d" % (k / 10, 1.0 + 3.0 * k, 0.5 + 1.0 * k, 5 + k) for k in range(1, 11)]
     rows += ["unloading,0.9,9.0,9.0,9", "rest,0.0,1.2,0.6,4"]
     path.write_text("\n".join(rows) + "\n")
-    t = load_stress_ratio_by_tenth(str(path))
+    t = load_stress_ratio_by_tenth(pd.read_csv(path))
     assert list(t["load_fraction"]) == pytest.approx([k / 10 for k in range(1, 11)])
     assert list(t["n_load"]) == pytest.approx([3.0] * 10) and list(t["plate_contacts"]) == list(range(6, 16))
     from analysis.unit_cell import unload_stress_ratio_by_tenth
-    down = unload_stress_ratio_by_tenth(str(path))      # the peak (31, 10.5) to (9, 9): 22 / 1.5
+    down = unload_stress_ratio_by_tenth(pd.read_csv(path))      # the peak (31, 10.5) to (9, 9): 22 / 1.5
     assert list(down["load_fraction"]) == [0.9] and down["n_unload"].iloc[0] == pytest.approx(22.0 / 1.5)
     path.write_text("\n".join(rows[:1] + rows[2:]) + "\n")     # no row at rest: an older loading
     with pytest.raises(ValueError, match="rerun"):
-        load_stress_ratio_by_tenth(str(path))
+        load_stress_ratio_by_tenth(pd.read_csv(path))

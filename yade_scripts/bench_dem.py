@@ -59,7 +59,7 @@ def recorder_seconds(cfg, scene, repeats=3):
         c0 = time.process_time()
         peak = peak_record(scene, geometry)
         broken, _ = rec.bond_state(scene.pairs)
-        unloaded = unloaded_record(geometry, scene)
+        unloaded = unloaded_record(scene, geometry)
         log.append([dict(peak, cycle=1, settlement_residual_mm=0.0, broken_bonds=broken, elapsed_s=0.0, **unloaded)])
         times.append(time.process_time() - c0)
     return statistics.median(times)

@@ -11,6 +11,7 @@ from yade import utils
 
 import dem2d
 from gesc.biaxial import inertial_number
+from gesc.stress_ratio import increment_stress_ratio
 from gesc.units import MM
 from checkpoints import write_json
 from loading import applied_force, install_plate_force, peak_record, settlement_mm, sine_table, stress_geometry
@@ -125,16 +126,6 @@ def single_loading(cfg, scene, ramp_steps, rest_steps, at_peak=None):
     return rows
 
 
-def load_stress_ratio(peak, start):
-    """n of the load alone: the column's head-stress increment over the soil's, from rest (before the
-    ramp) to the peak, (sigma_c - sigma_c0) / (sigma_s - sigma_s0). The record's n includes the
-    self-weight of the cushion and ground above the band; an elastic reference without self-weight
-    (Balaam & Booker's cell, the elastic twin) gives this one. NaN if the soil's increment is not
-    positive."""
-    ds = peak["soil_stress_kPa"] - start["soil_stress_kPa"]
-    return (peak["pile_stress_kPa"] - start["pile_stress_kPa"]) / ds if ds > 0 else float("nan")
-
-
 def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
     """single_loading.csv (one row per tenth of the load) and single_loading.json (the summary)."""
     path = os.path.join(out, "single_loading.csv")
@@ -167,7 +158,10 @@ def write_single_loading(out, rows, scene, cfg, ramp_steps, rest_steps):
         "stress_ratio_peak": peak["stress_ratio"], "encasement_load_share_peak": peak["encasement_load_share"],
         "pile_stress_start_kPa": start["pile_stress_kPa"] if start else float("nan"),
         "soil_stress_start_kPa": start["soil_stress_kPa"] if start else float("nan"),
-        "stress_ratio_increment_peak": load_stress_ratio(peak, start) if start else float("nan"),
+        # n of the load alone, from rest to the peak (the record's n includes the self-weight)
+        "stress_ratio_increment_peak": increment_stress_ratio(peak["pile_stress_kPa"], peak["soil_stress_kPa"],
+                                                              start["pile_stress_kPa"], start["soil_stress_kPa"])
+        if start else float("nan"),
         "max_inertial_number": max(inertial) if inertial else float("nan"),
         "zero_load_drift_mm": scene.zero_load_drift_mm, "build_wall_s": scene.build_wall_s})
 

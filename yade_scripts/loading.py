@@ -173,7 +173,7 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             peak = peak_record(scene, geometry)
             O.run(steps - half, True)
         broken, _ = rec.bond_state(scene.pairs)
-        unloaded = unloaded_record(geometry, scene)
+        unloaded = unloaded_record(scene, geometry)
         scene.cycle = k
         elapsed = wall_before + time.time() - t_wall
         history.append([dict(peak, cycle=k, settlement_residual_mm=settlement_mm(scene), broken_bonds=broken,
@@ -219,22 +219,25 @@ def stress_geometry(cfg, scene):
             membrane_pairs(scene))
 
 
+def _head_stresses(scene, geometry):
+    """(column stress, soil stress, encasement share) at the column heads now, Pa; NaN without columns."""
+    y_h, band, xs, half_width, D, t, chain, springs = geometry
+    return (rec.head_stresses(y_h, band, xs, half_width, scene.plate_x, D, t, chain, springs) if xs
+            else (float("nan"),) * 3)
+
+
 def peak_record(scene, geometry):
     """The history.csv entries read at the load peak (settlement, force, stresses, their ratio)."""
-    y_h, band, xs, half_width, D, t, chain, springs = geometry
-    sc, ss, share = (rec.head_stresses(y_h, band, xs, half_width, scene.plate_x, D, t, chain, springs) if xs
-                     else (float("nan"),) * 3)
+    sc, ss, share = _head_stresses(scene, geometry)
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,
             "stress_ratio": sc / ss if ss and ss > 0 else float("nan"), "encasement_load_share": share}
 
 
-def unloaded_record(geometry, scene):
+def unloaded_record(scene, geometry):
     """The history.csv entries read at the end of a cycle, the plate at zero load: the head stresses
     (kPa) that, with the peak's, give the n of the cycle's unloading (the part it gives back)."""
-    y_h, band, xs, half_width, D, t, chain, springs = geometry
-    sc, ss, _ = (rec.head_stresses(y_h, band, xs, half_width, scene.plate_x, D, t, chain, springs) if xs
-                 else (float("nan"),) * 3)
+    sc, ss, _ = _head_stresses(scene, geometry)
     return {"pile_stress_unloaded_kPa": sc / KPA, "soil_stress_unloaded_kPa": ss / KPA}
 
 
