@@ -2,6 +2,7 @@
 
     python -m analysis.ground_state RUN_DIR [RUN_DIR ...] [--out TABLE.csv]
     python -m analysis.ground_state RUN_DIR [RUN_DIR ...] --profile BAND_MM BIN_MM
+    python -m analysis.ground_state RUN_DIR [RUN_DIR ...] --depth-profile LAYER_MM DEPTH_MM
 
 
 RUN_DIR holds ``state_discs.csv``, ``state_contacts.csv`` and ``state.json``, written from a built
@@ -195,6 +196,55 @@ def head_band_profile(contacts, info, band_mm, bin_mm):
     return pd.DataFrame(rows)
 
 
+def depth_profile(discs, contacts, info, layer_mm, depth_mm):
+    """The ground under the plate layer by layer from its surface down: one row per horizontal layer
+    ``layer_mm`` thick, across the plate's width, to ``depth_mm`` below the plate's underside, with the
+    columns in the study's depth range taken out (the control keeps its sand). Per layer, as in
+    :func:`region_table`: the in-place area fraction, the mechanical coordination of the discs whose
+    centre lies in it, the rattler fraction, sigma_v, sigma_h, K and the overburden's sigma_v.
+
+    It separates what a free surface does to the layer at the top (discs with neighbours on one side)
+    from what the low stress near the surface does over several grains."""
+    h = ps.GRID_FRACTION * info["sand_radius_mm"][0]
+    grid, xc, yc = ps.solid_raster(discs["x_mm"], discs["y_mm"], discs["r_mm"], 0.0, 0.0, info["width_mm"],
+                                   info["height_mm"], h)
+    count, rattler = force_contacts(discs, contacts)
+    half = 0.5 * info["plate_width_mm"]
+    x0, x1 = info["plate_x_mm"] - half, info["plate_x_mm"] + half
+    surface = info.get("surface_mm", info["height_mm"])
+    top_of_columns = info["height_mm"] - info["cushion_thickness_mm"]
+    if info["column_radius_mm"] is not None:
+        edge = info["column_radius_mm"] + 2 * info["encasement_radius_mm"]
+        column_boxes = [(xc_ - edge, xc_ + edge) for xc_ in info["column_x_mm"]]
+    else:
+        column_boxes = []
+    rho = info["density_kg_m3"]["sand"]
+    g = info["gravity_m_per_s2"]
+    d = sum(info["sand_radius_mm"])
+    rows = []
+    for k in range(int(math.ceil(depth_mm / layer_mm - 1e-9))):
+        y1 = surface - k * layer_mm
+        y0 = y1 - layer_mm
+        if y1 <= top_of_columns and column_boxes:       # beside the columns: the sand between them
+            xs = [x0] + [v for box in column_boxes for v in box] + [x1]
+            boxes = [(a, b, y0, y1) for a, b in zip(xs[::2], xs[1::2]) if b > a]
+        else:
+            boxes = [(x0, x1, y0, y1)]
+        area = sum((b - a) * (t - u) for a, b, u, t in boxes)
+        own = in_rectangles(discs["x_mm"], discs["y_mm"], boxes)
+        sxx, syy = love_weber_stress(contacts, boxes, area, info["out_of_plane_thickness_mm"])
+        phi = ps.covered_fraction(grid, xc, yc, boxes)
+        rows.append({
+            "case": info["case"], "depth_top_mm": surface - y1, "depth_bottom_mm": surface - y0,
+            "depth_grains": (surface - 0.5 * (y0 + y1)) / d, "discs": int(own.sum()), "area_fraction": phi,
+            "rattler_fraction": float(rattler[own].mean()) if own.any() else float("nan"),
+            "coordination": ps.coordination(count, rattler, own),
+            "sigma_v_kPa": syy, "sigma_h_kPa": sxx, "K": sxx / syy if syy > 0 else float("nan"),
+            "sigma_v_overburden_kPa": rho * phi * g * (info["height_mm"] - 0.5 * (y0 + y1)) * 1e-3 / 1e3,
+        })
+    return pd.DataFrame(rows)
+
+
 def reference_column(infos):
     """(r, l) in mm of the widest, then longest, column among the dumps: the control's windows."""
     cols = [(i["column_radius_mm"], i["column_length_mm"]) for i in infos if i["column_radius_mm"] is not None]
@@ -209,6 +259,8 @@ def main(argv=None):
     ap.add_argument("--out", help="write the table as CSV here too")
     ap.add_argument("--profile", type=float, nargs=2, metavar=("BAND_MM", "BIN_MM"),
                     help="instead: sigma_v across the model in the band below the column heads, per bin")
+    ap.add_argument("--depth-profile", type=float, nargs=2, metavar=("LAYER_MM", "DEPTH_MM"),
+                    help="instead: the ground under the plate layer by layer, from its surface to DEPTH_MM")
     args = ap.parse_args(argv)
     try:
         states = [read_state(d) for d in args.runs]
@@ -222,6 +274,18 @@ def main(argv=None):
         if args.out:
             table.to_csv(args.out, index=False, float_format="%.6g")
         print(wide.to_string(float_format=lambda v: "%.2f" % v))
+        return 0
+    if args.depth_profile:
+        layer, depth = args.depth_profile
+        if not (layer > 0 and depth >= layer):
+            sys.stderr.write("--depth-profile LAYER_MM DEPTH_MM: LAYER_MM > 0 and DEPTH_MM >= LAYER_MM, got %g %g\n"
+                             % (layer, depth))
+            return 2
+        table = pd.concat([depth_profile(d, c, i, layer, depth).assign(run=r)
+                           for (d, c, i), r in zip(states, args.runs)], ignore_index=True)
+        if args.out:
+            table.to_csv(args.out, index=False, float_format="%.6g")
+        print(table.to_markdown(index=False, floatfmt=".3f") if _has_tabulate() else table.to_string(index=False))
         return 0
     ref = tuple(args.reference) if args.reference else reference_column([s[2] for s in states])
     tables = []

@@ -124,3 +124,26 @@ def test_the_area_fraction_in_place_of_known_discs():
         math.pi / 32, rel=5e-3)
     # the coordination of the discs that are not rattlers
     assert ps.coordination(np.array([4, 1, 3]), np.array([False, True, False])) == pytest.approx(3.5)
+
+
+def test_the_depth_profile_sees_the_top_layer_and_leaves_the_column_out(tmp_path):
+    discs, contacts, info = lattice_state(tmp_path)
+    layer = 2 * R                                    # one row of the lattice per layer
+    table = gs.depth_profile(discs, contacts, info, layer, 40.0)
+    assert len(table) == 10
+    # the top row has no neighbour above: three contacts; every row below it four
+    assert table["coordination"].iloc[0] == pytest.approx(3.0)
+    assert np.allclose(table["coordination"].iloc[1:], 4.0)
+    # across the plate's 120 mm: 30 discs a row in the cushion, 30 - 6 beside the column below its head
+    heads = info["height_mm"] - info["cushion_thickness_mm"]
+    beside = table["depth_top_mm"] >= info["height_mm"] - heads
+    assert set(table.loc[~beside, "discs"]) == {30}
+    assert set(table.loc[beside, "discs"]) == {24}
+    expected_v = F / (2 * R * 1e-3 * 1.0) / 1e3
+    assert np.allclose(table["sigma_v_kPa"].iloc[1:], expected_v, rtol=0.05)
+
+
+def test_a_depth_profile_with_no_layer_is_refused(tmp_path, capsys):
+    lattice_state(tmp_path)
+    assert gs.main([str(tmp_path), "--depth-profile", "0", "40"]) == 2
+    assert "LAYER_MM > 0" in capsys.readouterr().err
