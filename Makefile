@@ -19,7 +19,8 @@ SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
 CONFIGFILES ?=
 SCALE_ARG += $(if $(CONFIGFILES),--configfile config.yaml $(CONFIGFILES),)
 
-.PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation unit-cell
+.PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation unit-cell \
+  paper-resolution
 
 system-deps:
 	@missing=""; \
@@ -176,6 +177,56 @@ unit-cell: venv
 	  --materials $(CELL_MATERIALS) \
 	  --surface-mm $$($(VPY) -c 'import json; print(json.load(open("$(CELL)/state_A/state.json"))["surface_mm"])') \
 	  --out $(CELL)/unit_cell.csv
+
+# The paper's resolution for ten cycles (docs/validation.md, Resolution): the paper's 22,286 sand
+# discs under the quick calibration's micro-parameters (so that the resolution alone changes), one
+# deposit of RES_SEED, every case of RES_CASES built from it and cycled at RES_CYCLE_S of model time
+# per cycle, each build's state dumped; then the cases' cycles beside the control's
+# (analysis.cycles_table) and the ground by region (analysis.ground_state). A finished step is
+# skipped and a stopped loading resumes from its checkpoint; `make -j2 paper-resolution` runs two
+# cases side by side. On the 2-core machine: 45-70 min for the packing, 5-11 min a build, 35-38 min
+# a case's ten cycles (docs/performance.md).
+RES_SEED ?= 1
+RES_CASES ?= A B C D E F
+RES_CYCLE_S ?= 0.0675
+RES_MATERIALS ?= results/quick/materials
+# another scale's sand and count (RES_SCALE=smoke: a check of the target in minutes)
+RES_SCALE ?= paper
+RES := results/$(RES_SCALE)_resolution/seed$(RES_SEED)
+RES_COMMON = --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) --packing $(RES)/packing.txt
+.PHONY: paper-resolution
+paper-resolution: $(RES)/cycles_table.csv $(RES)/ground_state.csv
+# every step's output is written whole at its end (a temporary file renamed): keep them all
+.PRECIOUS: $(RES)/packing.txt $(RES)/build_%/built.json $(RES)/state_%/state.json $(RES)/cycles_%/run.json
+
+$(RES)/packing.txt: | venv
+	[ -f $(RES_MATERIALS)/sand.json -a -f $(RES_MATERIALS)/aggregate.json ] || \
+	  $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) \
+	  results/quick/materials/sand.json results/quick/materials/aggregate.json --config scale=quick
+	mkdir -p $(RES)
+	yade -n -x -j1 yade_scripts/packing.py --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) \
+	  --out $@ > $(RES)/packing.log 2>&1
+
+$(RES)/build_%/built.json: $(RES)/packing.txt
+	yade -n -x -j1 yade_scripts/build_case.py $(RES_COMMON) --case $* --out $(RES)/build_$* \
+	  > $(RES)/build_$*.log 2>&1
+
+$(RES)/state_%/state.json: $(RES)/build_%/built.json
+	yade -n -x -j1 yade_scripts/build_state.py $(RES_COMMON) --case $* --from-built $(RES)/build_$*/built.yade.gz \
+	  --out $(RES)/state_$* > $(RES)/state_$*.log 2>&1
+
+$(RES)/cycles_%/run.json: $(RES)/build_%/built.json
+	yade -n -x -j1 yade_scripts/load_case.py $(RES_COMMON) --case $* --from-built $(RES)/build_$*/built.yade.gz \
+	  --set dem.steps_per_cycle_source=model_time --set dem.cycle_model_time_s=$(RES_CYCLE_S) \
+	  --set dem.checkpoint_every_cycles=2 --cycles 10 --out $(RES)/cycles_$* --resume > $(RES)/cycles_$*.log 2>&1
+
+$(RES)/cycles_table.csv: $(foreach c,$(RES_CASES),$(RES)/cycles_$(c)/run.json)
+	@[ -n "$(filter A,$(RES_CASES))" ] || { echo "paper-resolution: RES_CASES must hold the control, A"; exit 2; }
+	$(VPY) -m analysis.cycles_table --control $(RES)/cycles_A \
+	  $(foreach c,$(filter-out A,$(RES_CASES)),--run $(c) $(RES)/cycles_$(c)) --out $@
+
+$(RES)/ground_state.csv: $(foreach c,$(RES_CASES),$(RES)/state_$(c)/state.json)
+	$(VPY) -m analysis.ground_state $(foreach c,$(RES_CASES),$(RES)/state_$(c)) --out $@
 
 # the SLURM profile run for real: a one-node SLURM from Debian's packages, started and stopped
 # here, runs the smoke study through profiles/slurm; its tables must equal a local run's
