@@ -20,7 +20,7 @@ of the smallest radius, clipped to the region: not the nominal value of the pack
 mechanical coordination (rattlers excluded: discs with fewer than two force-carrying contacts,
 removed until none is left, as is usual for frictional discs in 2D); the Love-Weber stresses
 sigma_v, sigma_h (compression positive, over the contacts whose contact point lies in the region)
-and K = sigma_h / sigma_v; and sigma_v of the overburden, rho_s phi g (H - y), for a check.
+and K = sigma_h / sigma_v; and sigma_v of the overburden, rho_s phi g (surface - y), for a check.
 """
 import argparse
 import json
@@ -152,32 +152,44 @@ def love_weber_stress(contacts, rects, area_mm2, thickness_mm):
     return sxx / 1e3, syy / 1e3
 
 
+class _Ground:
+    """What every table reads of one state: the solid raster, the contacts per disc with rattlers
+    removed, and the surface (the plate's underside; older dumps: the box top)."""
+
+    def __init__(self, discs, contacts, info):
+        self.discs, self.contacts, self.info = discs, contacts, info
+        h = ps.GRID_FRACTION * info["sand_radius_mm"][0]
+        self.grid, self.xc, self.yc = ps.solid_raster(discs["x_mm"], discs["y_mm"], discs["r_mm"], 0.0, 0.0,
+                                                      info["width_mm"], info["height_mm"], h)
+        self.count, self.rattler = force_contacts(discs, contacts)
+        self.surface = info.get("surface_mm", info["height_mm"])
+
+    def row(self, boxes):
+        """The state of the ground in the rectangles ``boxes``: area fraction in place, rattlers,
+        mechanical coordination, Love-Weber sigma_v, sigma_h, K and the overburden's sigma_v,
+        rho_s phi g (surface - y) at the boxes' mean height."""
+        info = self.info
+        area = sum((x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes)
+        own = in_rectangles(self.discs["x_mm"], self.discs["y_mm"], boxes)
+        sxx, syy = love_weber_stress(self.contacts, boxes, area, info["out_of_plane_thickness_mm"])
+        phi = ps.covered_fraction(self.grid, self.xc, self.yc, boxes)
+        y_mid = sum(0.5 * (y0 + y1) * (x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes) / area if area else 0.0
+        rho, g = info["density_kg_m3"]["sand"], info["gravity_m_per_s2"]
+        return {
+            "area_mm2": area, "discs": int(own.sum()), "area_fraction": phi,
+            "rattler_fraction": float(self.rattler[own].mean()) if own.any() else float("nan"),
+            "coordination": ps.coordination(self.count, self.rattler, own),
+            "sigma_v_kPa": syy, "sigma_h_kPa": sxx, "K": sxx / syy if syy > 0 else float("nan"),
+            "sigma_v_overburden_kPa": rho * phi * g * (self.surface - y_mid) * 1e-3 / 1e3,
+        }
+
+
 def region_table(discs, contacts, info, reference=None):
     """One row per region (:data:`REGIONS`): see the module docstring."""
-    h = ps.GRID_FRACTION * info["sand_radius_mm"][0]
-    grid, xc, yc = ps.solid_raster(discs["x_mm"], discs["y_mm"], discs["r_mm"], 0.0, 0.0, info["width_mm"],
-                                   info["height_mm"], h)
-    count, rattler = force_contacts(discs, contacts)
+    ground = _Ground(discs, contacts, info)
     rects = region_rectangles(info, reference)
-    rho = info["density_kg_m3"]["sand"]
-    g = info["gravity_m_per_s2"]
-    rows = []
-    for name in REGIONS:
-        boxes = rects[name]
-        area = sum((x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes)
-        phi = ps.covered_fraction(grid, xc, yc, boxes)
-        own = in_rectangles(discs["x_mm"], discs["y_mm"], boxes)
-        sxx, syy = love_weber_stress(contacts, boxes, area, info["out_of_plane_thickness_mm"])
-        y_mid = sum(0.5 * (y0 + y1) * (x1 - x0) * (y1 - y0) for x0, x1, y0, y1 in boxes) / area if area else 0.0
-        rows.append({
-            "case": info["case"], "region": name, "area_mm2": area, "discs": int(own.sum()),
-            "area_fraction": phi,
-            "rattler_fraction": float(rattler[own].mean()) if own.any() else float("nan"),
-            "coordination": ps.coordination(count, rattler, own),
-            "sigma_v_kPa": syy, "sigma_h_kPa": sxx, "K": sxx / syy if syy > 0 else float("nan"),
-            "sigma_v_overburden_kPa": rho * phi * g * (info["height_mm"] - y_mid) * 1e-3 / 1e3,
-        })
-    return pd.DataFrame(rows)
+    return pd.DataFrame([dict({"case": info["case"], "region": name}, **ground.row(rects[name]))
+                         for name in REGIONS])
 
 
 def head_band_profile(contacts, info, band_mm, bin_mm):
@@ -198,50 +210,39 @@ def head_band_profile(contacts, info, band_mm, bin_mm):
 
 def depth_profile(discs, contacts, info, layer_mm, depth_mm):
     """The ground under the plate layer by layer from its surface down: one row per horizontal layer
-    ``layer_mm`` thick, across the plate's width, to ``depth_mm`` below the plate's underside, with the
-    columns in the study's depth range taken out (the control keeps its sand). Per layer, as in
-    :func:`region_table`: the in-place area fraction, the mechanical coordination of the discs whose
-    centre lies in it, the rattler fraction, sigma_v, sigma_h, K and the overburden's sigma_v.
+    ``layer_mm`` thick (the last one cut at ``depth_mm`` and at the base), across the plate's width,
+    with the columns (to their outer edge) taken out over their own depth range; the control keeps
+    all its sand. Per layer, as in :func:`region_table`: the in-place area fraction, the mechanical
+    coordination of the discs whose centre lies in it, the rattler fraction, sigma_v, sigma_h, K and
+    the overburden's sigma_v.
 
     It separates what a free surface does to the layer at the top (discs with neighbours on one side)
     from what the low stress near the surface does over several grains."""
-    h = ps.GRID_FRACTION * info["sand_radius_mm"][0]
-    grid, xc, yc = ps.solid_raster(discs["x_mm"], discs["y_mm"], discs["r_mm"], 0.0, 0.0, info["width_mm"],
-                                   info["height_mm"], h)
-    count, rattler = force_contacts(discs, contacts)
+    ground = _Ground(discs, contacts, info)
     half = 0.5 * info["plate_width_mm"]
     x0, x1 = info["plate_x_mm"] - half, info["plate_x_mm"] + half
-    surface = info.get("surface_mm", info["height_mm"])
-    top_of_columns = info["height_mm"] - info["cushion_thickness_mm"]
+    surface = ground.surface
     if info["column_radius_mm"] is not None:
-        edge = info["column_radius_mm"] + 2 * info["encasement_radius_mm"]
-        column_boxes = [(xc_ - edge, xc_ + edge) for xc_ in info["column_x_mm"]]
+        xs, _, edge, col_bottom, col_top = column_geometry(info)
     else:
-        column_boxes = []
-    rho = info["density_kg_m3"]["sand"]
-    g = info["gravity_m_per_s2"]
+        xs, edge, col_bottom, col_top = [], 0.0, 0.0, 0.0
     d = sum(info["sand_radius_mm"])
     rows = []
-    for k in range(int(math.ceil(depth_mm / layer_mm - 1e-9))):
-        y1 = surface - k * layer_mm
-        y0 = y1 - layer_mm
-        if y1 <= top_of_columns and column_boxes:       # beside the columns: the sand between them
-            xs = [x0] + [v for box in column_boxes for v in box] + [x1]
-            boxes = [(a, b, y0, y1) for a, b in zip(xs[::2], xs[1::2]) if b > a]
-        else:
-            boxes = [(x0, x1, y0, y1)]
-        area = sum((b - a) * (t - u) for a, b, u, t in boxes)
-        own = in_rectangles(discs["x_mm"], discs["y_mm"], boxes)
-        sxx, syy = love_weber_stress(contacts, boxes, area, info["out_of_plane_thickness_mm"])
-        phi = ps.covered_fraction(grid, xc, yc, boxes)
-        rows.append({
-            "case": info["case"], "depth_top_mm": surface - y1, "depth_bottom_mm": surface - y0,
-            "depth_grains": (surface - 0.5 * (y0 + y1)) / d, "discs": int(own.sum()), "area_fraction": phi,
-            "rattler_fraction": float(rattler[own].mean()) if own.any() else float("nan"),
-            "coordination": ps.coordination(count, rattler, own),
-            "sigma_v_kPa": syy, "sigma_h_kPa": sxx, "K": sxx / syy if syy > 0 else float("nan"),
-            "sigma_v_overburden_kPa": rho * phi * g * (info["height_mm"] - 0.5 * (y0 + y1)) * 1e-3 / 1e3,
-        })
+    top = 0.0
+    while top < min(depth_mm, surface) - 1e-9:
+        bottom = min(top + layer_mm, depth_mm, surface)
+        y1, y0 = surface - top, surface - bottom
+        boxes = []
+        # the layer's parts beside the columns (cut out) and away from their depth (the full width)
+        cuts = sorted({y0, y1} | {y for y in (col_bottom, col_top) if xs and y0 < y < y1})
+        for lo, hi in zip(cuts[:-1], cuts[1:]):
+            if xs and lo >= col_bottom - 1e-9 and hi <= col_top + 1e-9:
+                boxes += _complement(xs, edge, x0, x1, lo, hi)
+            else:
+                boxes.append((x0, x1, lo, hi))
+        rows.append(dict({"case": info["case"], "depth_top_mm": top, "depth_bottom_mm": bottom,
+                          "depth_grains": 0.5 * (top + bottom) / d}, **ground.row(boxes)))
+        top = bottom
     return pd.DataFrame(rows)
 
 

@@ -9,7 +9,7 @@ from analysis import cycles_table as ct
 from gesc.dem_files import HISTORY_COLUMNS
 
 
-def fake_run(path, case, peaks, pile, soil, pile_unloaded, soil_unloaded, share=0.1, model_time=0.0675):
+def fake_run(path, case, peaks, pile, soil, pile_unloaded, soil_unloaded, share=0.1, model_time=0.0675, seed=1):
     """A finished run whose head stresses at each peak and at each cycle's end are given."""
     path.mkdir()
     rows = []
@@ -21,7 +21,8 @@ def fake_run(path, case, peaks, pile, soil, pile_unloaded, soil_unloaded, share=
         rows.append(row)
     pd.DataFrame(rows).to_csv(path / "history.csv", index=False)
     (path / "run.json").write_text(json.dumps({"complete": True, "case": case, "cycles": len(peaks),
-                                               "cycle_model_time_s": model_time}))
+                                               "cycle_model_time_s": model_time, "scale": "paper", "seed": seed,
+                                               "columns": 0 if case == "A" else 3}))
     return str(path)
 
 
@@ -52,3 +53,19 @@ def test_runs_at_other_rates_or_cycle_counts_are_refused(tmp_path, capsys):
     assert "1 cycles, the control 2" in capsys.readouterr().err
     assert ct.main(["--control", a, "--run", "D", short, "--by-cycle", "E"]) == 2
     assert "no --run E" in capsys.readouterr().err
+
+
+def test_runs_of_another_deposit_case_or_loading_are_refused(tmp_path, capsys):
+    a = fake_run(tmp_path / "a", "A", [0.2], [6], [5], [1], [1])
+    other_seed = fake_run(tmp_path / "s2", "D", [0.1], [9], [5], [1], [1], seed=2)
+    d = fake_run(tmp_path / "d", "D", [0.1], [9], [5], [1], [1])
+    staged = fake_run(tmp_path / "staged", "D", [0.1], [9], [5], [1], [1], model_time=None)
+    assert ct.main(["--control", a, "--run", "D", other_seed]) == 2
+    assert "seed 2, the control's 1" in capsys.readouterr().err
+    assert ct.main(["--control", a, "--run", "E", d]) == 2
+    assert "its run.json is of case D" in capsys.readouterr().err
+    assert ct.main(["--control", d, "--run", "D", d]) == 2
+    assert "the control is the pure-sand case" in capsys.readouterr().err
+    assert ct.main(["--control", a, "--run", "D", staged]) == 2
+    assert "no model time per cycle" in capsys.readouterr().err
+    assert ct.main(["--control", a, "--run", "D", d]) == 0

@@ -147,3 +147,20 @@ def test_a_depth_profile_with_no_layer_is_refused(tmp_path, capsys):
     lattice_state(tmp_path)
     assert gs.main([str(tmp_path), "--depth-profile", "0", "40"]) == 2
     assert "LAYER_MM > 0" in capsys.readouterr().err
+
+
+def test_the_depth_profile_cuts_the_columns_over_their_own_depth_only(tmp_path):
+    discs, contacts, info = lattice_state(tmp_path)
+    table = gs.depth_profile(discs, contacts, info, 8.0, 200.0).set_index("depth_top_mm")
+    # the profile stops at the base: 160 mm of ground in layers of 8 mm
+    assert len(table) == 20 and table["depth_bottom_mm"].max() == pytest.approx(info["height_mm"])
+    # heads at 140 mm (20 mm down), the column's bottom at 40 mm (120 mm down), rows of discs at y = 3 + 4j
+    assert table.loc[16.0, "discs"] == 30 + 24          # straddles the heads: a full row above, a cut one below
+    assert table.loc[112.0, "discs"] == 2 * 24          # the column's last 8 mm
+    assert table.loc[120.0, "discs"] == 2 * 30          # below the column: the full width again
+    # the overburden from the surface (here the box top) to the layer's middle
+    top = table.loc[0.0]
+    assert top["sigma_v_overburden_kPa"] == pytest.approx(2000 * top["area_fraction"] * 9.81 * 4e-3 / 1e3)
+    # the control keeps all its sand
+    control = dict(info, case="A", column_radius_mm=None, column_length_mm=None, column_x_mm=[])
+    assert set(gs.depth_profile(discs, contacts, control, 8.0, 200.0)["discs"]) == {60}
