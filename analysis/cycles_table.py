@@ -19,7 +19,7 @@ import pandas as pd
 
 from analysis.case_summary import model_time_per_cycle
 from analysis.dem_io import IncompleteRun, read_history, read_run
-from analysis.settlement import final_settlement, first_peak_settlement
+from analysis.settlement import final_settlement, first_peak_settlement, reduction_vs_control
 from analysis.stress_ratio import unloading_stress_ratio
 
 
@@ -84,7 +84,7 @@ def case_row(case, control, column):
     share = column["encasement_load_share"].to_numpy(dtype=float)
     return {
         "case": case, "cycles": len(column), "w_first_peak_mm": w_first, "w_last_peak_mm": w_last,
-        "against_control_pct": 100.0 * (w_last / final_settlement(control) - 1.0),
+        "against_control_pct": -reduction_vs_control(w_last, final_settlement(control)),
         "n_peak_first": first["n_peak"], "n_peak_last": last["n_peak"],
         "n_unloading_first": first["n_unloading"], "n_unloading_last": last["n_unloading"],
         "over_control_peak_first": first["over_control_peak"], "over_control_peak_last": last["over_control_peak"],

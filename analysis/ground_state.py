@@ -82,6 +82,11 @@ def column_geometry(info, reference=None):
     return xs, r, r + 2 * info["encasement_radius_mm"], top - l, top
 
 
+def mean_sand_diameter(info):
+    """The sand's mean grain diameter d (mm): r_min + r_max, that of a uniform gradation of radii."""
+    return sum(info["sand_radius_mm"])
+
+
 def reference_centres(info):
     """The control's column centres: those of the column cases (state.json's reference_column_x_mm)."""
     if not info.get("reference_column_x_mm"):
@@ -93,7 +98,7 @@ def region_rectangles(info, reference=None):
     """{region: [(x0, x1, y0, y1), ...] in mm} (see the module docstring); ``> 4 d`` is what the
     other rectangles leave of the columns' depth range."""
     xs, r, edge, y0, y1 = column_geometry(info, reference)
-    d = sum(info["sand_radius_mm"])                     # mean diameter of a uniform gradation of radii
+    d = mean_sand_diameter(info)
     rects = {"column": [(xc - r, xc + r, y0, y1) for xc in xs]}
     for name, (a, b) in STRIPS.items():
         rects[name] = [box for xc in xs for box in ((xc - edge - b * d, xc - edge - a * d, y0, y1),
@@ -226,7 +231,7 @@ def depth_profile(discs, contacts, info, layer_mm, depth_mm):
         xs, _, edge, col_bottom, col_top = column_geometry(info)
     else:
         xs, edge, col_bottom, col_top = [], 0.0, 0.0, 0.0
-    d = sum(info["sand_radius_mm"])
+    d = mean_sand_diameter(info)
     rows = []
     top = 0.0
     while top < min(depth_mm, surface) - 1e-9:
