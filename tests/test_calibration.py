@@ -208,3 +208,59 @@ def test_smoke_biaxial_macro_values_are_physical(smoke_biaxial):
     assert macro["youngs_modulus_MPa"] > 0
     assert 0 < macro["poisson_ratio"] < 1.0
     assert 5.0 < macro["friction_angle_deg"] < 45.0
+
+
+# ----------------------------------------------------------------------------- the sample in an oedometer
+def oedometer_record(material, E_MPa, nu, M_load, M_unload, prepare=0.5, start=1.0, increment=5.0):
+    """What yade_scripts/oedometer.py writes, for a sample of known constrained moduli."""
+    return {"material": material, "prepare_kPa": prepare, "start_kPa": start, "increment_kPa": increment,
+            "calibration": {"plane_strain_equivalent": {"youngs_modulus_MPa": E_MPa, "poisson_ratio": nu}},
+            "consolidated": {"area_fraction": 0.83, "coordination": 3.9, "rattler_fraction": 0.05},
+            "constrained_modulus_loading_MPa": M_load, "constrained_modulus_unloading_MPa": M_unload,
+            "lateral_stress_ratio_loading": 0.3}
+
+
+def test_the_oedometer_table_sets_the_measured_modulus_against_the_calibrated_one():
+    from analysis import sample_oedometer as so
+    # E = 10 MPa, nu = 0.25: M = 10 (0.75)/(1.25 x 0.5) = 12 MPa
+    sand = so.row(oedometer_record("sand", 10.0, 0.25, 9.0, 12.0))
+    assert sand["M_calibrated_MPa"] == pytest.approx(12.0)
+    assert sand["loading_over_calibrated"] == pytest.approx(0.75)
+    assert sand["unloading_over_calibrated"] == pytest.approx(1.0)
+    # nu = 0: M = E
+    agg = so.row(oedometer_record("aggregate", 30.0, 0.0, 27.0, 36.0))
+    assert agg["M_calibrated_MPa"] == pytest.approx(30.0)
+    ratios = so.stiffness_ratios([sand, agg, so.row(oedometer_record("sand", 10.0, 0.25, 5.0, 6.0, start=2.0))])
+    assert ratios == [pytest.approx((0.5, 1.0, 3.0, 3.0, 2.5))]      # only the pair of one preparation and start
+
+
+def test_the_sample_in_an_oedometer_is_loaded_without_lateral_strain_and_measured(smoke_biaxial, tmp_path):
+    out = tmp_path / "oed.json"
+    proc = subprocess.run(["yade", "-n", "-x", "-j1", os.path.join(REPO, "yade_scripts", "oedometer.py"),
+                           "--material", "sand", "--scale", "smoke", "--materials", str(smoke_biaxial.parent),
+                           "--prepare-kPa", "2.5", "--start-kPa", "5", "--increment-kPa", "5", "--levels", "2",
+                           "--out", str(out)], cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    test = json.loads(out.read_text())
+    levels = test["levels_table"]
+    assert [round(r["goal_kPa"], 6) for r in levels] == [5.0, 7.5, 10.0, 7.5, 5.0]
+    for r in levels:      # every level held at its goal
+        assert r["axial_stress_kPa"] == pytest.approx(r["goal_kPa"], rel=0.011)
+    strains = [r["axial_strain"] for r in levels]
+    assert strains[1] > 0 and strains[2] > strains[1] and strains[3] < strains[2]
+    # the lateral stress rises with the axial one (the lateral platens do not give way), less than it
+    assert 0 < test["lateral_stress_ratio_loading"] < 1
+    assert test["constrained_modulus_loading_MPa"] > 0
+    assert test["constrained_modulus_unloading_MPa"] >= 0.9 * test["constrained_modulus_loading_MPa"]
+    cal = json.loads(smoke_biaxial.read_text())
+    assert test["micro"] == cal["micro"]
+
+
+def test_the_oedometer_refuses_a_sample_prepared_above_its_start(smoke_biaxial, tmp_path):
+    proc = subprocess.run(["yade", "-n", "-x", "-j1", os.path.join(REPO, "yade_scripts", "oedometer.py"),
+                           "--material", "sand", "--scale", "smoke", "--materials", str(smoke_biaxial.parent),
+                           "--prepare-kPa", "3", "--start-kPa", "2", "--out", str(tmp_path / "o.json")],
+                          cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 0
+    assert "--prepare-kPa" in proc.stderr and "[0.1, --start-kPa" in proc.stderr
+    assert not (tmp_path / "o.json").exists()

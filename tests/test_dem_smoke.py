@@ -2,6 +2,7 @@
 import csv
 import json
 import os
+import re
 
 import pytest
 
@@ -631,3 +632,23 @@ def test_a_zero_load_hold_continues_the_builds_drift_check(built_D, nominal_conf
     from gesc.config import load_config
     limit = load_config(nominal_config, "smoke")["dem"]["zero_load_drift_limit_mm"]
     assert abs(row["first_window_mm"]) < limit and abs(row["largest_later_window_mm"]) < limit, row
+
+
+def test_the_plate_is_placed_on_the_highest_disc_under_it_of_any_kind(smoke_packing, nominal_config, tmp_path):
+    """A column that reaches the surface (no cushion, as in Balaam & Booker's cell) and spans nearly
+    the whole plate has aggregate discs at the surface: the plate must rest on them, not be set at the
+    top of the few sand discs beside them and kick the ground (2026-12-22: max speed 1.9 m/s)."""
+    import yaml
+    raw = yaml.safe_load(open(nominal_config))
+    raw["cases"]["D"].update(column_radius_mm=140.0, column_length_mm=float(raw["model"]["height_mm"]))
+    config = str(tmp_path / "config.yaml")
+    yaml.safe_dump(raw, open(config, "w"), sort_keys=False)
+    sets = ["model.cushion_thickness_mm=0", "columns.count_under_plate=1", "columns.build=material_swap",
+            "dem.settle_steps=200", "dem.zero_load_drift_max_windows=1"]
+    res = yade(script("build"), "--config", config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               *sum((["--set", s] for s in sets), []), "--out", str(tmp_path / "b"))
+    assert res.returncode == 0, res.stderr[-3000:]
+    placed = [line for line in res.stderr.splitlines() if "plate placed" in line]
+    assert len(placed) == 1, res.stderr[-3000:]
+    speed = float(re.search(r"max speed ([0-9.eE+-]+) m/s", placed[0]).group(1))
+    assert speed < 0.05, placed[0]

@@ -201,10 +201,12 @@ def build(cfg, case_name, packing_file, seed):
         settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     _stage("settled", t_start)
 
-    # the rigid plate on the surface, free only vertically
+    # the rigid plate on the surface, free only vertically: on the highest disc under it, of any kind
+    # (a column that reaches the surface, as in Balaam & Booker's cell, has its aggregate and chain there)
     xm = W / 2
-    top = max(O.bodies[i].state.pos[1] + O.bodies[i].shape.radius for i in sand
-              if abs(O.bodies[i].state.pos[0] - xm) < D / 2)
+    ground = sand + list(aggregate) + [i for _, _, ids in chains for i in ids]
+    top = max(O.bodies[i].state.pos[1] + O.bodies[i].shape.radius for i in ground
+              if O.bodies[i] is not None and abs(O.bodies[i].state.pos[0] - xm) < D / 2)
     plate = O.bodies.append(utils.box(center=(xm, top + tp / 2, 0), extents=(D / 2, tp / 2, half_z), fixed=False,
                                       material=mat["plate"], wire=True))
     pb = O.bodies[plate]
