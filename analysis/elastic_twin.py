@@ -126,7 +126,9 @@ class TwinModel:
     """The elastic twin of one case, SI (m, Pa).
 
     column_radius is None for the control (no column); footprint_centres and
-    footprint_half_width are where n is read (see :func:`stress_footprints`).
+    footprint_half_width are where n is read (see :func:`stress_footprints`); surface_layers,
+    ((depth, factor), ...) in m, from the surface down: the ground above each depth (and below
+    the one before) has the sand's modulus times its factor (:func:`surface_layer_moduli`).
     """
     width: float
     height: float
@@ -143,6 +145,7 @@ class TwinModel:
     footprint_centres: tuple = ()
     footprint_half_width: float = None
     stress_band: float = None
+    surface_layers: tuple = ()
 
     @property
     def plate_centre(self):
@@ -226,11 +229,12 @@ def continuum_moduli(material, moduli="biaxial"):
     return E * MPA, nu
 
 
-def twin_model(cfg, case_name, footprint="dem", moduli="biaxial"):
+def twin_model(cfg, case_name, footprint="dem", moduli="biaxial", surface_layers=()):
     """The :class:`TwinModel` of case ``case_name`` of an effective config (gesc.config.load_config).
 
     footprint: where n is read, "dem" or "column" (:func:`stress_footprints`); moduli: how the
-    config's E and nu become the continuum's (:func:`continuum_moduli`).
+    config's E and nu become the continuum's (:func:`continuum_moduli`); surface_layers:
+    ((depth_mm, factor), ...), softer layers under the surface (:class:`TwinModel`).
     """
     m, pl = cfg["model"], cfg["plate"]
     (Es, nus), (Ea, nua) = (continuum_moduli(cfg["materials"][k], moduli) for k in ("sand", "aggregate"))
@@ -245,7 +249,8 @@ def twin_model(cfg, case_name, footprint="dem", moduli="biaxial"):
         column_radius=mm_to_m(case["column_radius_mm"]) if has_column else None,
         column_length=mm_to_m(case["column_length_mm"]) if has_column else None,
         footprint_centres=centres, footprint_half_width=half,
-        stress_band=mm_to_m(cfg["dem"]["stress_band_mm"]))
+        stress_band=mm_to_m(cfg["dem"]["stress_band_mm"]),
+        surface_layers=tuple((mm_to_m(d), float(f)) for d, f in sorted(surface_layers)))
 
 
 # ----------------------------------------------------------------------------- mesh
@@ -277,6 +282,7 @@ def mesh_breaks(model):
         xs += [xc - model.footprint_half_width, xc + model.footprint_half_width]
     if model.stress_band:
         ys.append(model.column_head - model.stress_band)
+    ys += [model.height - depth for depth, _ in model.surface_layers]
     return xs, ys
 
 
@@ -302,6 +308,26 @@ def column_elements(mesh, model):
     for xc in model.column_centres:
         inside |= in_depth & (np.abs(x - xc) < model.column_radius)
     return inside
+
+
+def surface_layer_factors(model, y):
+    """The factor on the sand's modulus of the elements at heights y (m): 1 below every surface layer.
+
+    A layer of ``model.surface_layers`` spans from the depth of the one above it (the surface for
+    the first) to its own depth; its elements, sand or aggregate, take E_s times its factor and
+    nu_s. What it stands for: the grains under the plate are softer in place than the body of the
+    ground (analysis/strain_profile.py measures it), a layer the continuum otherwise lacks.
+    """
+    depth = model.height - np.asarray(y, dtype=float)
+    factor = np.ones(depth.shape)
+    top = 0.0
+    for bottom, f in model.surface_layers:
+        if not (bottom > top and f > 0):
+            raise ValueError("surface layer to %r m with factor %r: depths must increase from the surface and"
+                             " factors be positive" % (bottom, f))
+        factor[(depth > top) & (depth < bottom)] = f
+        top = bottom
+    return factor
 
 
 # ----------------------------------------------------------------------------- the solve
@@ -382,8 +408,13 @@ def solve_unit_field(model, element_size):
     lam_s, mu_s = lame_parameters_plane_strain(model.sand_modulus, model.sand_poisson)
     lam_a, mu_a = lame_parameters_plane_strain(model.aggregate_modulus, model.aggregate_poisson)
     nqp = basis.X.shape[1]
-    lam = np.repeat(np.where(column, lam_a, lam_s)[:, None], nqp, axis=1)
-    mu = np.repeat(np.where(column, mu_a, mu_s)[:, None], nqp, axis=1)
+    lam_e, mu_e = np.where(column, lam_a, lam_s), np.where(column, mu_a, mu_s)
+    factor = surface_layer_factors(model, element_centroids(mesh)[1])
+    layered = factor != 1.0
+    lam_e = np.where(layered, factor * lam_s, lam_e)
+    mu_e = np.where(layered, factor * mu_s, mu_e)
+    lam = np.repeat(lam_e[:, None], nqp, axis=1)
+    mu = np.repeat(mu_e[:, None], nqp, axis=1)
     K = asm(_elasticity, basis, lam=lam, mu=mu)
 
     x, y = mesh.p
@@ -429,13 +460,13 @@ def solve_unit_settlement(model, element_size):
 
 
 # ----------------------------------------------------------------------------- cases and study
-def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial"):
+def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial", surface_layers=()):
     """One case at element size h (m): {case, column_radius_mm, column_length_mm, w_mm, n, seconds, elements}.
 
     footprint: where n is read (:func:`stress_footprints`); w does not depend on it but for the
     mesh lines the footprint adds.
     """
-    model = twin_model(cfg, case_name, footprint, moduli)
+    model = twin_model(cfg, case_name, footprint, moduli, surface_layers)
     sol = solve_unit_settlement(model, element_size)
     w = plate_settlement(cfg["load"]["peak_load_N"], model.thickness, sol.force_per_unit_settlement)
     n = (stress_concentration_ratio(sol.sigma_column, sol.sigma_soil) if model.footprint_centres
@@ -446,9 +477,9 @@ def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial")
             "seconds": sol.seconds, "elements": sol.elements}
 
 
-def study(cfg, element_size, footprint="dem", moduli="biaxial"):
+def study(cfg, element_size, footprint="dem", moduli="biaxial", surface_layers=()):
     """Every case of ``cfg``, with w_over_control = w / w of the control (NaN without a control)."""
-    rows = [case_result(cfg, name, element_size, footprint, moduli) for name in cfg["cases"]]
+    rows = [case_result(cfg, name, element_size, footprint, moduli, surface_layers) for name in cfg["cases"]]
     controls = [r["w_mm"] for r in rows if r["column_radius_mm"] is None]
     for r in rows:
         r["w_over_control"] = r["w_mm"] / controls[0] if controls else float("nan")
@@ -478,9 +509,17 @@ def main(argv=None):
     ap.add_argument("--moduli", choices=MODULI, default="biaxial",
                     help="the config's E, nu: a biaxial test's in-plane values, converted to the plane-strain"
                          " continuum's (default), or the continuum's own")
+    ap.add_argument("--surface-layer", type=float, nargs=2, action="append", default=[],
+                    metavar=("DEPTH_MM", "FACTOR"),
+                    help="a layer under the surface, down to DEPTH_MM, at FACTOR times the sand's modulus"
+                         " (repeatable; the layers stack from the surface down)")
     a = ap.parse_args(argv)
     cfg = load_config(a.config, scale=a.scale)
-    rows = study(cfg, a.h_mm * MM, a.footprint, a.moduli)
+    for depth, factor in a.surface_layer:
+        if not (0 < depth < cfg["model"]["height_mm"] and factor > 0):
+            ap.error("--surface-layer %g %g: the depth must be in (0, %g) mm and the factor > 0"
+                     % (depth, factor, cfg["model"]["height_mm"]))
+    rows = study(cfg, a.h_mm * MM, a.footprint, a.moduli, a.surface_layer)
     for r in rows:
         sys.stdout.write("%-4s w = %.4f mm  n = %.3f  w/w_A = %.3f  (%d elements, %.1f s)\n"
                          % (r["case"], r["w_mm"], r["n"], r["w_over_control"], r["elements"], r["seconds"]))

@@ -62,6 +62,26 @@ def test_uniform_pressure_on_the_whole_top_is_oedometric_compression(poisson):
         poisson, expected, w)
 
 
+def test_soft_surface_layers_add_their_own_oedometric_compression_in_series():
+    # the oedometer with the top 10 mm at a tenth of the modulus and the next 20 mm at a half: the
+    # stress is q in every layer, so each compresses as its own oedometer: w = q sum(h_i / M_i)
+    box = replace(uniform_box(poisson=0.3), surface_layers=((0.010, 0.1), (0.030, 0.5)))
+    sol = et.solve_unit_settlement(box, 10.0 * MM)
+    force = 1500.0
+    q = force / (box.width * box.thickness)
+    w = et.plate_settlement(force, box.thickness, sol.force_per_unit_settlement)
+    E, nu = box.sand_modulus, 0.3
+    expected = (et.oedometric_settlement(q, 0.010, 0.1 * E, nu) + et.oedometric_settlement(q, 0.020, 0.5 * E, nu)
+                + et.oedometric_settlement(q, box.height - 0.030, E, nu))
+    assert w == pytest.approx(expected, rel=1e-8)
+    # a layer at a factor of 1 is no layer; depths must increase from the surface
+    same = replace(uniform_box(poisson=0.3), surface_layers=((0.010, 1.0),))
+    plain = et.solve_unit_settlement(uniform_box(poisson=0.3), 10.0 * MM).force_per_unit_settlement
+    assert et.solve_unit_settlement(same, 10.0 * MM).force_per_unit_settlement == pytest.approx(plain, rel=1e-9)
+    with pytest.raises(ValueError, match="depths must increase"):
+        et.solve_unit_settlement(replace(uniform_box(), surface_layers=((0.03, 0.5), (0.01, 0.1))), 10.0 * MM)
+
+
 def test_full_height_columns_without_poisson_effect_carry_the_modulus_ratio():
     # columns from base to top under a full-width plate, nu = 0 in both materials: no lateral
     # stress, each material in uniaxial compression eps = w/H, sigma = E eps exactly: n = E_a/E_s
