@@ -50,7 +50,7 @@ from gesc.config import load_config
 from gesc.units import MM, MPA, m_to_mm, mm_to_m
 
 DEFAULT_ELEMENT_SIZE_MM = 2.5
-CSV_COLUMNS = ("case", "column_radius_mm", "column_length_mm", "w_mm", "n", "w_over_control")
+CSV_COLUMNS = ("case", "column_radius_mm", "column_length_mm", "w_mm", "n", "w_over_control", "surface_layers")
 
 
 # ----------------------------------------------------------------------------- material laws
@@ -128,7 +128,7 @@ class TwinModel:
     column_radius is None for the control (no column); footprint_centres and
     footprint_half_width are where n is read (see :func:`stress_footprints`); surface_layers,
     ((depth, factor), ...) in m, from the surface down: the ground above each depth (and below
-    the one before) has the sand's modulus times its factor (:func:`surface_layer_moduli`).
+    the one before) has the sand's modulus times its factor (:func:`surface_layer_factors`).
     """
     width: float
     height: float
@@ -250,7 +250,7 @@ def twin_model(cfg, case_name, footprint="dem", moduli="biaxial", surface_layers
         column_length=mm_to_m(case["column_length_mm"]) if has_column else None,
         footprint_centres=centres, footprint_half_width=half,
         stress_band=mm_to_m(cfg["dem"]["stress_band_mm"]),
-        surface_layers=tuple((mm_to_m(d), float(f)) for d, f in sorted(surface_layers)))
+        surface_layers=check_surface_layers([(mm_to_m(d), f) for d, f in surface_layers], mm_to_m(m["height_mm"])))
 
 
 # ----------------------------------------------------------------------------- mesh
@@ -310,8 +310,19 @@ def column_elements(mesh, model):
     return inside
 
 
+def check_surface_layers(layers, height):
+    """((depth m, factor), ...) sorted, or a ValueError: depths in (0, height) m, distinct; factors > 0."""
+    layers = tuple(sorted((float(d), float(f)) for d, f in layers))
+    depths = [d for d, _ in layers]
+    bad = [(d, f) for d, f in layers if not (0 < d < height and f > 0)]
+    if bad or len(set(depths)) != len(depths):
+        raise ValueError("surface layers %s (depth m, factor): each depth must lie in (0, %g) m and be given"
+                         " once, each factor be > 0" % (list(layers), height))
+    return layers
+
+
 def surface_layer_factors(model, y):
-    """The factor on the sand's modulus of the elements at heights y (m): 1 below every surface layer.
+    """The factor on the sand's modulus of the elements at heights y (m); NaN outside every surface layer.
 
     A layer of ``model.surface_layers`` spans from the depth of the one above it (the surface for
     the first) to its own depth; its elements, sand or aggregate, take E_s times its factor and
@@ -319,12 +330,9 @@ def surface_layer_factors(model, y):
     ground (analysis/strain_profile.py measures it), a layer the continuum otherwise lacks.
     """
     depth = model.height - np.asarray(y, dtype=float)
-    factor = np.ones(depth.shape)
+    factor = np.full(depth.shape, np.nan)
     top = 0.0
-    for bottom, f in model.surface_layers:
-        if not (bottom > top and f > 0):
-            raise ValueError("surface layer to %r m with factor %r: depths must increase from the surface and"
-                             " factors be positive" % (bottom, f))
+    for bottom, f in check_surface_layers(model.surface_layers, model.height):
         factor[(depth > top) & (depth < bottom)] = f
         top = bottom
     return factor
@@ -410,7 +418,7 @@ def solve_unit_field(model, element_size):
     nqp = basis.X.shape[1]
     lam_e, mu_e = np.where(column, lam_a, lam_s), np.where(column, mu_a, mu_s)
     factor = surface_layer_factors(model, element_centroids(mesh)[1])
-    layered = factor != 1.0
+    layered = ~np.isnan(factor)
     lam_e = np.where(layered, factor * lam_s, lam_e)
     mu_e = np.where(layered, factor * mu_s, mu_e)
     lam = np.repeat(lam_e[:, None], nqp, axis=1)
@@ -464,7 +472,7 @@ def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial",
     """One case at element size h (m): {case, column_radius_mm, column_length_mm, w_mm, n, seconds, elements}.
 
     footprint: where n is read (:func:`stress_footprints`); w does not depend on it but for the
-    mesh lines the footprint adds.
+    mesh lines the footprint adds. surface_layers: ((depth_mm, factor), ...) (:func:`twin_model`).
     """
     model = twin_model(cfg, case_name, footprint, moduli, surface_layers)
     sol = solve_unit_settlement(model, element_size)
@@ -474,6 +482,7 @@ def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial",
     case = cfg["cases"][case_name]
     return {"case": case_name, "column_radius_mm": case["column_radius_mm"],
             "column_length_mm": case["column_length_mm"], "w_mm": m_to_mm(w), "n": n,
+            "surface_layers": " ".join("%g:%g" % (m_to_mm(d), f) for d, f in model.surface_layers),
             "seconds": sol.seconds, "elements": sol.elements}
 
 
@@ -515,10 +524,11 @@ def main(argv=None):
                          " (repeatable; the layers stack from the surface down)")
     a = ap.parse_args(argv)
     cfg = load_config(a.config, scale=a.scale)
-    for depth, factor in a.surface_layer:
-        if not (0 < depth < cfg["model"]["height_mm"] and factor > 0):
-            ap.error("--surface-layer %g %g: the depth must be in (0, %g) mm and the factor > 0"
-                     % (depth, factor, cfg["model"]["height_mm"]))
+    depths = [d for d, _ in a.surface_layer]
+    if any(not (0 < d < cfg["model"]["height_mm"] and f > 0) for d, f in a.surface_layer) or \
+            len(set(depths)) != len(depths):
+        ap.error("--surface-layer %s: each DEPTH_MM must lie in (0, %g) mm and be given once, each FACTOR > 0"
+                 % (a.surface_layer, cfg["model"]["height_mm"]))
     rows = study(cfg, a.h_mm * MM, a.footprint, a.moduli, a.surface_layer)
     for r in rows:
         sys.stdout.write("%-4s w = %.4f mm  n = %.3f  w/w_A = %.3f  (%d elements, %.1f s)\n"

@@ -157,7 +157,7 @@ def love_weber_stress(contacts, rects, area_mm2, thickness_mm):
     return sxx / 1e3, syy / 1e3
 
 
-class _Ground:
+class Ground:
     """What every table reads of one state: the solid raster, the contacts per disc with rattlers
     removed, and the surface (the plate's underside; older dumps: the box top)."""
 
@@ -191,7 +191,7 @@ class _Ground:
 
 def region_table(discs, contacts, info, reference=None):
     """One row per region (:data:`REGIONS`): see the module docstring."""
-    ground = _Ground(discs, contacts, info)
+    ground = Ground(discs, contacts, info)
     rects = region_rectangles(info, reference)
     return pd.DataFrame([dict({"case": info["case"], "region": name}, **ground.row(rects[name]))
                          for name in REGIONS])
@@ -213,6 +213,12 @@ def head_band_profile(contacts, info, band_mm, bin_mm):
     return pd.DataFrame(rows)
 
 
+def plate_span(info):
+    """(x0, x1), mm: the plate's extent across the box."""
+    half = 0.5 * info["plate_width_mm"]
+    return info["plate_x_mm"] - half, info["plate_x_mm"] + half
+
+
 def depth_profile(discs, contacts, info, layer_mm, depth_mm):
     """The ground under the plate layer by layer from its surface down: one row per horizontal layer
     ``layer_mm`` thick (the last one cut at ``depth_mm`` and at the base), across the plate's width,
@@ -223,9 +229,8 @@ def depth_profile(discs, contacts, info, layer_mm, depth_mm):
 
     It separates what a free surface does to the layer at the top (discs with neighbours on one side)
     from what the low stress near the surface does over several grains."""
-    ground = _Ground(discs, contacts, info)
-    half = 0.5 * info["plate_width_mm"]
-    x0, x1 = info["plate_x_mm"] - half, info["plate_x_mm"] + half
+    ground = Ground(discs, contacts, info)
+    x0, x1 = plate_span(info)
     surface = ground.surface
     if info["column_radius_mm"] is not None:
         xs, _, edge, col_bottom, col_top = column_geometry(info)

@@ -7,8 +7,9 @@ and start stresses, the consolidated state (area fraction, coordination, rattler
 constrained modulus on loading (secant) and on unloading, and the constrained modulus the
 continuum gives from the calibration's biaxial E and nu (their plane-strain equivalents:
 :func:`analysis.elastic_twin.oedometric_modulus`), with the ratio of measured to calibrated.
-Where a sand and an aggregate test share the preparation and the start stress, the table ends
-with the ratio of the aggregate's modulus to the sand's, measured and calibrated.
+Where a sand and an aggregate test share the preparation, start stress and increment, the table
+ends with the ratio of the aggregate's modulus to the sand's, measured and calibrated; two tests
+of one material there (another gradation, another config) are refused.
 """
 import argparse
 import csv
@@ -46,7 +47,11 @@ def stiffness_ratios(rows):
     for every pair of tests of the two materials with the same preparation and start stress."""
     by_key = {}
     for r in rows:
-        by_key.setdefault((r["prepare_kPa"], r["start_kPa"], r["increment_kPa"]), {})[r["material"]] = r
+        key = (r["prepare_kPa"], r["start_kPa"], r["increment_kPa"])
+        if r["material"] in by_key.setdefault(key, {}):
+            raise ValueError("two %s tests prepared at %g kPa, started at %g kPa, loaded by %g kPa: pair them"
+                             " one at a time" % ((r["material"],) + key))
+        by_key[key][r["material"]] = r
     out = []
     for (prep, start, _), pair in sorted(by_key.items()):
         if "sand" in pair and "aggregate" in pair:
@@ -73,7 +78,11 @@ def main(argv=None):
             r["material"], r["prepare_kPa"], r["start_kPa"], r["increment_kPa"], r["area_fraction"],
             r["coordination"], 100 * r["rattler_fraction"], r["M_loading_MPa"], r["M_unloading_MPa"],
             r["M_calibrated_MPa"], r["loading_over_calibrated"], r["unloading_over_calibrated"], r["K_loading"]))
-    for prep, start, lo, un, cal in stiffness_ratios(rows):
+    try:
+        ratios = stiffness_ratios(rows)
+    except ValueError as e:
+        p.error(str(e))
+    for prep, start, lo, un, cal in ratios:
         print("aggregate over sand (prepared %.2g, from %.2g kPa): loading %.2f, unloading %.2f, calibrated %.2f"
               % (prep, start, lo, un, cal))
     if a.out:

@@ -232,6 +232,8 @@ def test_the_oedometer_table_sets_the_measured_modulus_against_the_calibrated_on
     assert agg["M_calibrated_MPa"] == pytest.approx(30.0)
     ratios = so.stiffness_ratios([sand, agg, so.row(oedometer_record("sand", 10.0, 0.25, 5.0, 6.0, start=2.0))])
     assert ratios == [pytest.approx((0.5, 1.0, 3.0, 3.0, 2.5))]      # only the pair of one preparation and start
+    with pytest.raises(ValueError, match="two aggregate tests"):
+        so.stiffness_ratios([sand, agg, so.row(oedometer_record("aggregate", 30.0, 0.0, 20.0, 25.0))])
 
 
 def test_the_sample_in_an_oedometer_is_loaded_without_lateral_strain_and_measured(smoke_biaxial, tmp_path):
@@ -246,6 +248,8 @@ def test_the_sample_in_an_oedometer_is_loaded_without_lateral_strain_and_measure
     assert [round(r["goal_kPa"], 6) for r in levels] == [5.0, 7.5, 10.0, 7.5, 5.0]
     for r in levels:      # every level held at its goal
         assert r["axial_stress_kPa"] == pytest.approx(r["goal_kPa"], rel=0.011)
+    assert max(abs(r["width_mm"] - levels[0]["width_mm"]) for r in levels) < 1e-9     # no lateral strain
+    assert all(r["tangent_modulus_MPa"] > 0 for r in levels[1:3])
     strains = [r["axial_strain"] for r in levels]
     assert strains[1] > 0 and strains[2] > strains[1] and strains[3] < strains[2]
     # the lateral stress rises with the axial one (the lateral platens do not give way), less than it

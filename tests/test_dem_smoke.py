@@ -637,7 +637,7 @@ def test_a_zero_load_hold_continues_the_builds_drift_check(built_D, nominal_conf
 def test_the_plate_is_placed_on_the_highest_disc_under_it_of_any_kind(smoke_packing, nominal_config, tmp_path):
     """A column that reaches the surface (no cushion, as in Balaam & Booker's cell) and spans nearly
     the whole plate has aggregate discs at the surface: the plate must rest on them, not be set at the
-    top of the few sand discs beside them and kick the ground (2026-12-22: max speed 1.9 m/s)."""
+    top of the few sand discs beside them and kick the ground (set there, it kicks this build to 14.7 m/s)."""
     import yaml
     raw = yaml.safe_load(open(nominal_config))
     raw["cases"]["D"].update(column_radius_mm=140.0, column_length_mm=float(raw["model"]["height_mm"]))

@@ -63,23 +63,40 @@ def test_uniform_pressure_on_the_whole_top_is_oedometric_compression(poisson):
 
 
 def test_soft_surface_layers_add_their_own_oedometric_compression_in_series():
-    # the oedometer with the top 10 mm at a tenth of the modulus and the next 20 mm at a half: the
-    # stress is q in every layer, so each compresses as its own oedometer: w = q sum(h_i / M_i)
-    box = replace(uniform_box(poisson=0.3), surface_layers=((0.010, 0.1), (0.030, 0.5)))
+    # the oedometer with the top 7 mm at a tenth of the modulus and the next 16 mm at a half (depths
+    # off the 10 mm grid: the layers' own mesh lines are needed): the stress is q in every layer, so
+    # each compresses as its own oedometer, w = q sum(h_i / M_i)
+    box = replace(uniform_box(poisson=0.3), surface_layers=((0.007, 0.1), (0.023, 0.5)))
     sol = et.solve_unit_settlement(box, 10.0 * MM)
     force = 1500.0
     q = force / (box.width * box.thickness)
     w = et.plate_settlement(force, box.thickness, sol.force_per_unit_settlement)
     E, nu = box.sand_modulus, 0.3
-    expected = (et.oedometric_settlement(q, 0.010, 0.1 * E, nu) + et.oedometric_settlement(q, 0.020, 0.5 * E, nu)
-                + et.oedometric_settlement(q, box.height - 0.030, E, nu))
+    expected = (et.oedometric_settlement(q, 0.007, 0.1 * E, nu) + et.oedometric_settlement(q, 0.016, 0.5 * E, nu)
+                + et.oedometric_settlement(q, box.height - 0.023, E, nu))
     assert w == pytest.approx(expected, rel=1e-8)
-    # a layer at a factor of 1 is no layer; depths must increase from the surface
-    same = replace(uniform_box(poisson=0.3), surface_layers=((0.010, 1.0),))
-    plain = et.solve_unit_settlement(uniform_box(poisson=0.3), 10.0 * MM).force_per_unit_settlement
-    assert et.solve_unit_settlement(same, 10.0 * MM).force_per_unit_settlement == pytest.approx(plain, rel=1e-9)
-    with pytest.raises(ValueError, match="depths must increase"):
-        et.solve_unit_settlement(replace(uniform_box(), surface_layers=((0.03, 0.5), (0.01, 0.1))), 10.0 * MM)
+    for bad in (((0.03, 0.5), (0.03, 0.1)), ((0.5, 0.5),), ((0.01, 0.0),)):
+        with pytest.raises(ValueError, match="surface layers"):
+            et.solve_unit_settlement(replace(uniform_box(), surface_layers=bad), 10.0 * MM)
+
+
+def test_a_surface_layer_softens_a_column_that_reaches_it_too():
+    # full-height columns (no cushion): in a layer at a factor of 1 the aggregate takes the sand's
+    # modulus, as the grains under the plate are as soft under either law
+    E_s, E_a, r, H, W = 10.0 * MPA, 30.0 * MPA, 12.5 * MM, 0.33, 0.6
+    model = et.TwinModel(width=W, height=H, plate_width=W, cushion_thickness=0.0, thickness=1.0,
+                         sand_modulus=E_s, sand_poisson=0.0, aggregate_modulus=E_a, aggregate_poisson=0.0,
+                         column_centres=(0.3,), column_radius=r, column_length=H)
+    plain = et.solve_unit_settlement(model, 10.0 * MM).force_per_unit_settlement
+    layered = et.solve_unit_settlement(replace(model, surface_layers=((0.02, 1.0),)), 10.0 * MM)
+    # nu = 0: without the layer, column and sand in parallel, exactly; with it, softer than that but
+    # stiffer than the strips each on their own (the column's top 20 mm at E_s in series with the rest,
+    # in parallel with the sand: the lower bound, the layer's shear coupling the strips)
+    k_col = 1.0 / (0.02 / E_s + (H - 0.02) / E_a) * 2 * r
+    k_sand = E_s / H * (W - 2 * r)
+    assert plain == pytest.approx((E_a * 2 * r + E_s * (W - 2 * r)) / H, rel=1e-6)
+    k = layered.force_per_unit_settlement
+    assert k_col + k_sand <= k < plain * (1 - 0.005), (k_col + k_sand, k, plain)
 
 
 def test_full_height_columns_without_poisson_effect_carry_the_modulus_ratio():

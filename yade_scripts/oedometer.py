@@ -2,7 +2,7 @@
 
     yade -n -x -j1 yade_scripts/oedometer.py --material aggregate --scale quick
         --materials results/quick/materials --out OUT.json [--config FILE] [--seed 1]
-        [--start-kPa 2] [--increment-kPa 5] [--levels 5]
+        [--prepare-kPa 1] [--start-kPa 2] [--increment-kPa 5] [--levels 5]
 
 The foundation's column and ground are loaded nearly as in an oedometer (the unit cell measures
 them so, analysis.unit_cell); the calibration measures E and nu in biaxial tests, and the
@@ -21,10 +21,11 @@ measures M of the same sample directly, so that the two readings can be set side
    stress is within 1 % of its goal, the unbalanced force ratio is below 0.01 and the last 1,000
    steps moved the platens by at most 1 % of the level's own movement (a staged test: no
    loading rate enters).
-3. Recorded at every level: the axial strain, the axial and lateral stresses. The output JSON
-   gives M on loading (the secant from sigma_0 to the top), M on unloading (the increment over
-   the strain recovered), the tangent M of every level, K = d sigma_lat / d sigma_ax, the
-   consolidated state, and the calibration's plane-strain E and nu for the comparison.
+3. Recorded at every level: the axial strain, the axial and lateral stresses, the sample's width
+   (held: it does not change) and the tangent M from the level before. The output JSON gives M
+   on loading (the secant from sigma_0 to the top), M on unloading (the stress and strain
+   recovered from the top to the end), K = d sigma_lat / d sigma_ax on loading, the consolidated
+   state, the sample's gradation and config, and the calibration's plane-strain E and nu.
 
 Stresses are plane stresses (platen force / (platen length x t)); compression positive.
 """
@@ -133,20 +134,27 @@ def main(argv):
     goals += goals[-2::-1] + [sigma0]
     s_ax, s_lat, _ = s.stresses()
     rows = [{"level": 0, "goal_kPa": sigma0 / KPA, "axial_stress_kPa": s_ax / KPA, "lateral_stress_kPa": s_lat / KPA,
-             "axial_strain": 0.0, "steps": 0}]
+             "axial_strain": 0.0, "width_mm": s.width() / MM, "tangent_modulus_MPa": None, "steps": 0}]
     for k, g in enumerate(goals, start=1):
         steps = hold_axial(s, g)
         s_ax, s_lat, _ = s.stresses()
+        strain = (h0 - s.height()) / h0
+        d_strain = strain - rows[-1]["axial_strain"]
+        tangent = (s_ax / KPA - rows[-1]["axial_stress_kPa"]) * KPA / d_strain / 1e6 if d_strain else None
         rows.append({"level": k, "goal_kPa": g / KPA, "axial_stress_kPa": s_ax / KPA,
-                     "lateral_stress_kPa": s_lat / KPA, "axial_strain": (h0 - s.height()) / h0, "steps": steps})
+                     "lateral_stress_kPa": s_lat / KPA, "axial_strain": strain, "width_mm": s.width() / MM,
+                     "tangent_modulus_MPa": tangent, "steps": steps})
         dem2d.log("oedometer %s: level %d of %d, %.2f kPa, axial strain %.3e, lateral %.2f kPa, %d steps, %.0f s"
                   % (args.material, k, len(goals), s_ax / KPA, rows[-1]["axial_strain"], s_lat / KPA, steps,
                      time.time() - t0))
     top = rows[args.levels]
     end = rows[-1]
     d_sig = (top["axial_stress_kPa"] - rows[0]["axial_stress_kPa"]) * KPA
+    d_sig_back = (top["axial_stress_kPa"] - end["axial_stress_kPa"]) * KPA
     result = {
         "material": args.material, "scale": cfg["scale"], "seed": seed, "micro": micro,
+        "config": os.path.abspath(args.config) if args.config else "config.yaml",
+        "radius_min_mm": s.rmin / MM, "radius_max_mm": s.rmax / MM,
         "calibration": {"file": os.path.join(args.materials, "%s.json" % args.material),
                         "plane_strain_equivalent": cal["macro"]["plane_strain_equivalent"],
                         "youngs_modulus_MPa": cal["macro"]["youngs_modulus_MPa"],
@@ -155,7 +163,7 @@ def main(argv):
         "prepare_kPa": prepare, "start_kPa": args.start_kPa, "increment_kPa": args.increment_kPa, "levels": args.levels,
         "consolidated": state, "dt_s": O.dt, "sample_height_mm": h0 / MM,
         "constrained_modulus_loading_MPa": d_sig / top["axial_strain"] / 1e6,
-        "constrained_modulus_unloading_MPa": d_sig / (top["axial_strain"] - end["axial_strain"]) / 1e6,
+        "constrained_modulus_unloading_MPa": d_sig_back / (top["axial_strain"] - end["axial_strain"]) / 1e6,
         "lateral_stress_ratio_loading": (top["lateral_stress_kPa"] - rows[0]["lateral_stress_kPa"])
         / (top["axial_stress_kPa"] - rows[0]["axial_stress_kPa"]),
         "residual_axial_strain": end["axial_strain"],
