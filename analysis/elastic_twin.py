@@ -46,6 +46,7 @@ from skfem import Basis, BilinearForm, ElementQuad1, ElementVector, Functional, 
 from skfem.helpers import ddot, sym_grad, trace
 
 from gesc.biaxial import plane_strain_equivalent
+from gesc.calibration import with_measured_macro
 from gesc.config import load_config
 from gesc.units import MM, MPA, m_to_mm, mm_to_m
 
@@ -467,6 +468,31 @@ def solve_unit_settlement(model, element_size):
                         time.perf_counter() - t0)
 
 
+def strip_stress_ratios(model, layers_mm, column_x_mm, soil_x_mm, element_size):
+    """[(top_mm, bottom_mm, n)]: the mean sigma_yy over x in ``column_x_mm`` against that over
+    ``soil_x_mm`` (mm), element by element (centroids), in each layer between consecutive depths
+    (mm below the surface) of ``layers_mm``: n layer by layer, as analysis/strain_profile.py reads
+    the DEM's increments in the same strips (the twin has no self-weight)."""
+    field = solve_unit_field(model, element_size)
+    syy = stress_yy.elemental(field.basis, u=field.basis.interpolate(field.u), lam=field.lam, mu=field.mu)
+    area = element_area.elemental(field.basis)
+    xe, ye = (m_to_mm(c) for c in element_centroids(field.mesh))
+    depth = m_to_mm(model.height) - ye
+    depths = sorted(float(z) for z in layers_mm)
+    out = []
+    for top, bottom in zip(depths[:-1], depths[1:]):
+        layer = (depth > top) & (depth < bottom)
+        col = layer & (xe > column_x_mm[0]) & (xe < column_x_mm[1])
+        soil = layer & (xe > soil_x_mm[0]) & (xe < soil_x_mm[1])
+        if not (col.any() and soil.any()):
+            raise ValueError("strip profile %g-%g mm: no element in a strip (column %s, soil %s mm)"
+                             % (top, bottom, column_x_mm, soil_x_mm))
+        sc = syy[col].sum() / area[col].sum()        # .elemental gives each element's integral
+        ss = syy[soil].sum() / area[soil].sum()
+        out.append((top, bottom, float(sc / ss)))
+    return out
+
+
 # ----------------------------------------------------------------------------- cases and study
 def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial", surface_layers=()):
     """One case at element size h (m): {case, column_radius_mm, column_length_mm, w_mm, n, seconds, elements}.
@@ -522,13 +548,31 @@ def main(argv=None):
                     metavar=("DEPTH_MM", "FACTOR"),
                     help="a layer under the surface, down to DEPTH_MM, at FACTOR times the sand's modulus"
                          " (repeatable; the layers stack from the surface down)")
+    ap.add_argument("--materials", default=None,
+                    help="a calibration directory: E and nu as its biaxial tests measured them"
+                         " (gesc.calibration.with_measured_macro), not the config's targets")
+    ap.add_argument("--strip-profile", nargs=5, default=None, metavar=("CASE", "XC0", "XC1", "XS0", "XS1"),
+                    help="print instead CASE's n layer by layer: sigma_yy over x in [XC0, XC1] mm against"
+                         " [XS0, XS1] mm, in the layers between the depths of --layers")
+    ap.add_argument("--layers", type=float, nargs="+", default=None, help="depths below the surface, mm")
     a = ap.parse_args(argv)
     cfg = load_config(a.config, scale=a.scale)
-    depths = [d for d, _ in a.surface_layer]
-    if any(not (0 < d < cfg["model"]["height_mm"] and f > 0) for d, f in a.surface_layer) or \
-            len(set(depths)) != len(depths):
+    if a.materials:
+        cfg = with_measured_macro(cfg, a.materials)
+    try:
+        check_surface_layers([(mm_to_m(d), f) for d, f in a.surface_layer], mm_to_m(cfg["model"]["height_mm"]))
+    except ValueError:
         ap.error("--surface-layer %s: each DEPTH_MM must lie in (0, %g) mm and be given once, each FACTOR > 0"
                  % (a.surface_layer, cfg["model"]["height_mm"]))
+    if a.strip_profile:
+        case, strips = a.strip_profile[0], [float(x) for x in a.strip_profile[1:]]
+        if case not in cfg["cases"] or not a.layers or len(a.layers) < 2:
+            ap.error("--strip-profile needs a case of the config (%s) and --layers with two depths or more"
+                     % ", ".join(cfg["cases"]))
+        model = twin_model(cfg, case, a.footprint, a.moduli, a.surface_layer)
+        for top, bottom, n in strip_stress_ratios(model, a.layers, strips[:2], strips[2:], a.h_mm * MM):
+            sys.stdout.write("%s %g-%g mm: n = %.3f\n" % (case, top, bottom, n))
+        return
     rows = study(cfg, a.h_mm * MM, a.footprint, a.moduli, a.surface_layer)
     for r in rows:
         sys.stdout.write("%-4s w = %.4f mm  n = %.3f  w/w_A = %.3f  (%d elements, %.1f s)\n"

@@ -62,6 +62,20 @@ def test_uniform_pressure_on_the_whole_top_is_oedometric_compression(poisson):
         poisson, expected, w)
 
 
+def test_the_strip_profile_of_full_height_columns_is_the_modulus_ratio():
+    # nu = 0, columns from base to plate: one vertical strain, so sigma_yy is E eps in each strip
+    # and n = E_a / E_s = 3 in every layer, whatever its depth
+    r, H, W = 12.5 * MM, 0.33, 0.6
+    model = et.TwinModel(width=W, height=H, plate_width=W, cushion_thickness=0.0, thickness=1.0,
+                         sand_modulus=10.0 * MPA, sand_poisson=0.0, aggregate_modulus=30.0 * MPA,
+                         aggregate_poisson=0.0, column_centres=(0.3,), column_radius=r, column_length=H)
+    rows = et.strip_stress_ratios(model, [0, 50, 200], (290.0, 310.0), (350.0, 450.0), 5.0 * MM)
+    assert [(t, b) for t, b, _ in rows] == [(0.0, 50.0), (50.0, 200.0)]
+    assert [n for _, _, n in rows] == pytest.approx([3.0, 3.0], rel=1e-6)
+    with pytest.raises(ValueError, match="no element in a strip"):
+        et.strip_stress_ratios(model, [0, 50], (290.0, 290.1), (350.0, 450.0), 5.0 * MM)
+
+
 def test_soft_surface_layers_add_their_own_oedometric_compression_in_series():
     # the oedometer with the top 7 mm at a tenth of the modulus and the next 16 mm at a half (depths
     # off the 10 mm grid: the layers' own mesh lines are needed): the stress is q in every layer, so

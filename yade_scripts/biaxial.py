@@ -58,14 +58,13 @@ from yade import *  # noqa: E402,F401,F403
 
 import dem2d  # noqa: E402
 from gesc import biaxial as bx  # noqa: E402
-from gesc.calibration import calibration_start  # noqa: E402
+from gesc.calibration import GRANULAR as MATERIALS, calibration_start  # noqa: E402
 from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: E402
 from gesc.units import MM  # noqa: E402
 # the PyRunners of the sample call follow_lengths() and record() in this, the main, namespace
 from biaxial_sample import TEST_COLUMNS, build_sample, follow_lengths, record, run_tests  # noqa: E402,F401
 
 
-MATERIALS = ("sand", "aggregate")
 
 
 def parse(argv):

@@ -198,23 +198,38 @@ def follow_lengths():
     BOUNDARY.follow()
 
 
-def consolidate(s, sigma, chunk=2000):
-    """All four platens stress-controlled at ``sigma`` until it holds and the sample is at rest.
+def hold(s, goals, what, chunk=2000, creep_fraction=None):
+    """The platens of ``goals`` ({wall: Pa}) stress-controlled, the others fixed, until every goal
+    holds within STRESS_TOLERANCE, the unbalanced force ratio is below CONSOLIDATION_UNBALANCED and,
+    with ``creep_fraction``, the last ``chunk`` steps changed the sample's height and width by at most
+    that fraction of their change since the start; the steps taken. ``what`` names it in the error.
 
     (Each ``O.run`` call costs about 40 ms of overhead in this YADE: run in chunks of thousands.)
     """
-    BOUNDARY.set({w: sigma for w in s.walls})
+    BOUNDARY.set(goals)
+    start = last = (s.height(), s.width())
     done = 0
     while done < CONSOLIDATION_MAX_STEPS:
         O.run(chunk, True)
         done += chunk
         s_ax, s_lat, _ = s.stresses()
-        if (abs(s_ax - sigma) < STRESS_TOLERANCE * sigma and abs(s_lat - sigma) < STRESS_TOLERANCE * sigma
-                and utils.unbalancedForce() < CONSOLIDATION_UNBALANCED):
-            dem2d.log("biaxial: consolidated to %.2f kPa in %d steps" % (sigma / KPA, done))
+        held = all(abs((s_ax if AXIS[w] == 1 else s_lat) - g) < STRESS_TOLERANCE * g for w, g in goals.items())
+        size = (s.height(), s.width())
+        resting = creep_fraction is None or all(
+            abs(now - before) <= creep_fraction * max(abs(now - first), 1e-12)
+            for now, before, first in zip(size, last, start))
+        last = size
+        if held and resting and utils.unbalancedForce() < CONSOLIDATION_UNBALANCED:
             return done
-    raise SystemExit("biaxial: consolidation to %.1f kPa did not converge in %d steps (axial %.2f, lateral %.2f kPa)"
-                     % (sigma / KPA, done, s_ax / KPA, s_lat / KPA))
+    raise SystemExit("biaxial: %s did not come to rest in %d steps (axial %.3f, lateral %.3f kPa, unbalanced %.3g)"
+                     % (what, done, s_ax / KPA, s_lat / KPA, utils.unbalancedForce()))
+
+
+def consolidate(s, sigma, chunk=2000):
+    """All four platens stress-controlled at ``sigma`` until it holds and the sample is at rest (:func:`hold`)."""
+    done = hold(s, {w: sigma for w in s.walls}, "consolidation to %.1f kPa" % (sigma / KPA), chunk)
+    dem2d.log("biaxial: consolidated to %.2f kPa in %d steps" % (sigma / KPA, done))
+    return done
 
 
 def consolidated_state(s):

@@ -42,18 +42,15 @@ for p in (REPO, os.path.join(REPO, "yade_scripts")):
 
 import yade  # noqa: E402
 from yade import *  # noqa: E402,F401,F403
-from yade import utils  # noqa: E402
 
 import dem2d  # noqa: E402
-from gesc.calibration import read_calibration  # noqa: E402
+from gesc.calibration import GRANULAR as MATERIALS, read_calibration  # noqa: E402
 from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: E402
 from gesc.units import KPA, MM  # noqa: E402
 # the PyRunners of the sample call follow_lengths() and record() in this, the main, namespace
 import biaxial_sample as bs  # noqa: E402
 from biaxial_sample import follow_lengths, record  # noqa: E402,F401
 
-MATERIALS = ("sand", "aggregate")
-LEVEL_MAX_STEPS = 200000
 CHUNK = 1000
 REST_FRACTION = 0.01     # ... and the last CHUNK steps moved the platens by at most 1 % of the level's own
 
@@ -95,21 +92,8 @@ def check_inputs(args):
 
 def hold_axial(s, sigma):
     """Top and bottom platens pushed at ``sigma``, the lateral ones fixed, until at rest; steps taken."""
-    bs.BOUNDARY.set({"top": sigma, "bottom": sigma})
-    done, h_start = 0, s.height()
-    h_last = h_start
-    while done < LEVEL_MAX_STEPS:
-        O.run(CHUNK, True)
-        done += CHUNK
-        s_ax, _, _ = s.stresses()
-        h = s.height()
-        creep = abs(h - h_last) <= REST_FRACTION * max(abs(h - h_start), 1e-12)
-        h_last = h
-        if (creep and abs(s_ax - sigma) < bs.STRESS_TOLERANCE * sigma
-                and utils.unbalancedForce() < bs.CONSOLIDATION_UNBALANCED):
-            return done
-    raise SystemExit("oedometer: level %.2f kPa not at rest in %d steps (axial %.3f kPa, unbalanced %.3g)"
-                     % (sigma / KPA, done, s_ax / KPA, utils.unbalancedForce()))
+    return bs.hold(s, {"top": sigma, "bottom": sigma}, "oedometer level %.2f kPa" % (sigma / KPA), CHUNK,
+                   creep_fraction=REST_FRACTION)
 
 
 def main(argv):
