@@ -243,6 +243,19 @@ def cross_field_errors(config, eff):
         problems.append("config key `packing.encasement_radius_mm` = %g: must not exceed `packing.aggregate_radius_max_mm` = %g"
                         % (p["encasement_radius_mm"], p["aggregate_radius_max_mm"]))
 
+    expansion = col.get("installation_expansion", 0.0)
+    if expansion > 0 and not (col.get("consolidation", "none") == "frictionless"
+                              and col["build"] in ("material_swap", "encased_membrane")):
+        problems.append("config key `columns.installation_expansion` = %g: a column is compacted at installation only"
+                        " when it is consolidated: it needs `columns.consolidation` = frictionless (now %s) and"
+                        " `columns.build` material_swap or encased_membrane (now %s); set it to 0 otherwise"
+                        % (expansion, col.get("consolidation", "none"), col["build"]))
+
+    if col.get("hoop", "none") == "ties" and col["build"] != "encased_membrane":
+        problems.append("config key `columns.hoop` = ties: hoop ties join the edges of a membrane, so they need"
+                        " `columns.build` = encased_membrane (now %s); set `columns.hoop` to none otherwise"
+                        % col["build"])
+
     depth = column_depth_available_mm(eff)
     for name, case in eff["cases"].items():
         r, l = case.get("column_radius_mm"), case.get("column_length_mm")

@@ -159,6 +159,8 @@ $defs:
       count_under_plate: {type: integer, minimum: 1, maximum: 50, description: "number of columns in the row under the plate"}
       spacing_mm: {type: number, exclusiveMinimum: 0, description: "centre-to-centre spacing of the columns, mm (D/3: three unit cells tile the plate)"}
       consolidation: {enum: [none, frictionless], description: "none: a swapped column (material_swap, encased_membrane) keeps the deposit's contacts; frictionless: its discs first settle frictionless under the aggregate's contact law, then get their friction (as the calibration samples are compacted); optional, default none"}
+      hoop: {enum: [none, ties], description: "none: the membrane (encased_membrane) confines the column only by its bending and its tie at the bottom, as a plane sheet does; ties: each left-edge disc of the membrane is tied to the right edge at its height by a spring of stiffness J h t / (2 r^2), the radial pressure J u / r^2 of the sheet's hoop tension over its height h (column.hoop_ties); optional, default none"}
+      installation_expansion: {type: number, minimum: 0, maximum: 0.01, description: "the consolidated swapped column's compaction at installation (material_swap, encased_membrane with consolidation frictionless): its discs grow by this radial strain, frictionless, with the ground free to move, before they get their friction (a cavity expansion that raises the lateral stress around the column); optional, default 0 (none)"}
       build:
         enum: [encased, encased_in_place, encased_grains, encased_membrane, material_swap]
         description: "how a column enters the ground: encased (sand cleared, bonded chain, aggregate grown in);

@@ -126,6 +126,21 @@ def test_a_case_entry_sets_its_own_encasement_and_nothing_else():
     assert own["materials"]["sand"] == d["materials"]["sand"] and own["dem"] == d["dem"]
 
 
+@pytest.mark.parametrize("consolidation, build, expansion, named", [
+    ("frictionless", "material_swap", 0.02, "columns.installation_expansion"),
+    ("none", "encased_membrane", 0.002, "columns.consolidation"),
+    ("frictionless", "encased_grains", 0.002, "columns.build"),
+])
+def test_a_column_is_compacted_at_installation_only_when_consolidated(consolidation, build, expansion, named):
+    cfg = copy.deepcopy(BASE)
+    cfg["columns"].update(consolidation=consolidation, build=build, installation_expansion=expansion)
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg)
+    assert "columns.installation_expansion" in str(err.value) and named in str(err.value), str(err.value)
+    cfg["columns"].update(consolidation="frictionless", build="encased_membrane", installation_expansion=0.002)
+    assert validate_config(cfg)["columns"]["installation_expansion"] == 0.002
+
+
 def _bad_config(dotted, value):
     cfg = copy.deepcopy(BASE)
     cfg["scale"] = "paper"     # the scale whose keys the top level sets (no override hides them)

@@ -494,16 +494,18 @@ def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, n
     assert summary["pile_stress_start_kPa"] == pytest.approx(float(start["pile_stress_kPa"]), rel=1e-12)
 
 
-def test_a_material_swap_column_removes_no_sand(smoke_packing, nominal_config, tmp_path):
+@pytest.mark.parametrize("expansion", [0.0, 0.004])
+def test_a_material_swap_column_removes_no_sand(expansion, smoke_packing, nominal_config, tmp_path):
     """The reference column: the footprint's sand discs become aggregate; none is erased or shrunk by
-    the build of the column, and there is no chain."""
+    the build of the column, and there is no chain. Compacted at installation
+    (`columns.installation_expansion`), the column's discs, and only they, grow by that radial strain."""
+    settings = ["--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
+                "--set", "dem.zero_load_drift_max_windows=1",
+                "--set", "columns.installation_expansion=%g" % expansion]
     res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
-               "--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
-               "--set", "dem.zero_load_drift_max_windows=1", "--out", str(tmp_path / "b"))
+               *settings, "--out", str(tmp_path / "b"))
     assert res.returncode == 0, res.stderr[-3000:]
-    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D",
-               "--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
-               "--set", "dem.zero_load_drift_max_windows=1",
+    res = yade(script("build_state"), "--config", nominal_config, "--scale", "smoke", "--case", "D", *settings,
                "--from-built", str(tmp_path / "b" / "built.yade.gz"), "--out", str(tmp_path))
     assert res.returncode == 0, res.stderr[-3000:]
     from analysis import ground_state
@@ -512,9 +514,14 @@ def test_a_material_swap_column_removes_no_sand(smoke_packing, nominal_config, t
     packed = [p for p in packed if len(p) >= 4]
     assert len(discs) == len(packed), "%d discs in the build, %d in the packing" % (len(discs), len(packed))
     assert set(discs["material"]) == {"sand", "aggregate"}
-    radii = sorted(float(p[3]) * 1000 for p in packed)
-    # every radius kept (state_discs.csv holds them to 1e-6 mm)
-    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), radii)) < 1e-5
+    # every disc keeps its packed radius (state_discs.csv holds them to 1e-6 mm), the column's
+    # grown by (1 + expansion); the build appends the packing's discs first, in its order
+    import numpy as np
+    packed_r = np.array([float(p[3]) * 1000 for p in packed])
+    for material, factor in (("sand", 1.0), ("aggregate", 1.0 + expansion)):
+        sub = discs[discs["material"] == material]
+        r0 = packed_r[sub["id"].to_numpy() - discs["id"].min()]
+        assert np.abs(sub["r_mm"].to_numpy() - factor * r0).max() < 1e-5, material
     aggregate = discs[discs["material"] == "aggregate"]
     assert len(aggregate) > 0 and info["column_build"] == "material_swap"
     weight, inertia = ground_state.disc_mass_errors(discs, info)
@@ -652,3 +659,28 @@ def test_the_plate_is_placed_on_the_highest_disc_under_it_of_any_kind(smoke_pack
     assert len(placed) == 1, res.stderr[-3000:]
     speed = float(re.search(r"max speed ([0-9.eE+-]+) m/s", placed[0]).group(1))
     assert speed < 0.05, placed[0]
+
+
+def test_hoop_ties_pull_the_column_in_as_its_sheet_would(tmp_path):
+    """column.hoop_ties (tests/yade/hoop_tie_check.py): each left-edge disc tied to the right-edge disc
+    nearest in height, at zero force when made; the right edge moved out by u is pulled back by
+    J t H u / (2 r^2) in all (the radial pressure J u / r^2 of the hoop tension over the edge's
+    height H; each tie's share by its inclination), and moved in it is pushed out as much."""
+    out = str(tmp_path / "ties.json")
+    res = yade(os.path.join(REPO, "tests", "yade", "hoop_tie_check.py"), out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    r = json.load(open(out))
+    left, right = r["left"], r["right"]
+    # the middle left disc (y 103 mm) is nearer the lower right one (100.5) than the upper (106)
+    assert [tuple(p) for p in r["pairs"]] == [(left[0], right[0]), (left[1], right[0]), (left[2], right[1])]
+    # each tie stands for the left edge's height halfway to its neighbours (1.5, 3.75, 2.25 mm of
+    # the 7.5); a tie inclined at theta gives the edge's x motion k cos^2(theta)
+    ly, ry, w = (0.10, 0.103, 0.1075), (0.1005, 0.106), 2 * r["radius_m"]
+    heights = (0.0015, 0.00375, 0.00225)
+    assert sum(heights) == pytest.approx(r["left_height_m"])
+    k_total = sum(r["J_N_per_m"] * r["thickness_m"] * h / (2 * r["radius_m"] ** 2) * w ** 2 / (w ** 2 + (y - ry[j]) ** 2)
+                  for h, y, j in zip(heights, ly, (0, 0, 1)))
+    rest, out_row, in_row = r["rows"]
+    assert abs(rest["force_on_right_x_N"]) < 1e-9 * k_total
+    assert out_row["force_on_right_x_N"] == pytest.approx(-k_total * out_row["moved_out_m"], rel=1e-6)
+    assert in_row["force_on_right_x_N"] == pytest.approx(-k_total * in_row["moved_out_m"], rel=1e-6)

@@ -306,6 +306,68 @@ def membrane_springs(loops, cfg):
     return pairs, touching
 
 
+def hoop_tie_stiffness(J, r, h, thickness):
+    """The normal stiffness (N/m) of a tie across a plane column that stands for the hoop tension of
+    its encasement over a height ``h``.
+
+    An encased column of radius r (m) that widens by u feels from its sheet of tensile stiffness J
+    (N/m) the hoop tension T = J u / r and so a radial pressure p = T / r = J u / r^2 (membrane
+    theory, as the analytical models of encased columns take it: Raithel & Kempfert 2000). In
+    the plane both edges move out by u, a tie from edge to edge stretches by 2u, and the pressure
+    on an edge's height h (m) over the out-of-plane ``thickness`` (m) is p h t: so k = J h t / (2 r^2).
+    """
+    return J * h * thickness / (2.0 * r * r)
+
+
+def hoop_ties(chains, r, cfg):
+    """Ties across each column from its left edge to its right (encased_membrane): the encasement's hoop
+    tension, which a plane model has not (:func:`hoop_tie_stiffness`).
+
+    ``chains``: [(column, side, ids)] of the membrane's paths. Every disc of a left edge is tied to
+    the disc of the same column's right edge nearest in height; its tie stands for the height
+    halfway to its neighbours on the left edge (to the column's ends for the first and last) and
+    breaks at T_ult h t / r (the sheet's strength); a pair already joined (a contact, a membrane
+    spring: the foot of a narrow column) gets no tie. A tie is a spring of YADE's cohesive law set at
+    zero force as the column is built, linear in extension and compression (it pushes the edges
+    apart if the column narrows below its built width), no shear, no bending. Returns the pairs. SI.
+    """
+    enc, t = cfg["materials"]["encasement"], cfg["model"]["out_of_plane_thickness_mm"] * MM
+    J = enc["tensile_stiffness_kN_per_m"] * KN_PER_M
+    T_ult = enc["tensile_strength_kN_per_m"] * KN_PER_M
+    pairs = []
+    for k in sorted({c for c, _, _ in chains}):
+        left = sorted((i for c, side, ids in chains if c == k and side == "left" for i in ids),
+                      key=lambda i: O.bodies[i].state.pos[1])
+        right = [i for c, side, ids in chains if c == k and side == "right" for i in ids]
+        ys = [O.bodies[i].state.pos[1] for i in left]
+        for n, a in enumerate(left):
+            lo = ys[0] if n == 0 else 0.5 * (ys[n - 1] + ys[n])
+            hi = ys[-1] if n == len(left) - 1 else 0.5 * (ys[n] + ys[n + 1])
+            h = max(hi - lo, 1e-12)
+            b = min(right, key=lambda j: abs(O.bodies[j].state.pos[1] - ys[n]))
+            if O.interactions.has(a, b) and O.interactions[a, b].isReal:
+                continue           # a contact or a membrane spring already joins them (a narrow column's foot)
+            if O.interactions.has(a, b):
+                O.interactions.erase(a, b)
+            utils.createInteraction(a, b)
+            inter = O.interactions[a, b]
+            ph = inter.phys
+            ph.cohesionBroken = False     # set by hand, as the membrane's springs (membrane_springs)
+            ph.initCohesion = False
+            ph.fragile = True
+            ph.unp = inter.geom.penetrationDepth
+            ph.kn = hoop_tie_stiffness(J, r, h, t)
+            ph.ks = 0.0
+            ph.kr = 0.0
+            ph.maxRollPl = -1.0
+            ph.normalForce = Vector3(0, 0, 0)
+            ph.shearForce = Vector3(0, 0, 0)
+            ph.normalAdhesion = T_ult * h * t / r
+            ph.shearAdhesion = 1e30
+            pairs.append((a, b))
+    return pairs
+
+
 def swap_material(xs, r, y_lo, y_hi, sand_ids, mat_id, density, thickness):
     """The reference column: the sand discs whose centres lie in a footprint take the aggregate's material.
 
@@ -323,6 +385,35 @@ def swap_material(xs, r, y_lo, y_hi, sand_ids, mat_id, density, thickness):
             dem2d.set_disc_mass(b, density, thickness)
             swapped.append(i)
     return swapped
+
+
+INSTALLATION_STAGES = 20           # the installation's expansion is applied in this many equal steps ...
+INSTALLATION_STEPS_PER_STAGE = 100  # ... each followed by this many time steps (the ground follows it)
+
+
+def expand_column(aggregate_ids, radial_strain, density, thickness, mass_scale, gravity):
+    """Compact a swapped column as it is installed: its discs grow by ``radial_strain`` in radius.
+
+    A stone column is rammed or vibrated in, and displaces the ground beside it: the lateral stress
+    around a compacted column is above the deposit's. Here every disc of the column grows by the
+    factor (1 + radial_strain), in ``INSTALLATION_STAGES`` equal steps with the ground free to move
+    (a cavity expansion of the footprint), its mass and inertia reset for the new radius (density,
+    kg/m3; out-of-plane ``thickness``, m) and scaled again by ``mass_scale``, its weight kept
+    (dem2d.scale_inertia, ``gravity`` m/s2). The column's area grows by about 2 radial_strain of its
+    solid; the contact stiffness and rolling cap, set from the radii when a contact is made, keep
+    their values (a change of the same relative size). Returns the number of discs grown.
+    """
+    if radial_strain <= 0.0:
+        return 0
+    step = (1.0 + radial_strain) ** (1.0 / INSTALLATION_STAGES)
+    for _ in range(INSTALLATION_STAGES):
+        for i in aggregate_ids:
+            b = O.bodies[i]
+            b.shape.radius *= step
+            dem2d.set_disc_mass(b, density, thickness)
+            dem2d.scale_inertia(b, mass_scale, gravity)
+        O.run(INSTALLATION_STEPS_PER_STAGE, True)
+    return len(aggregate_ids)
 
 
 def build_chain(xc, r, y_lo, y_hi, rg, mat_id, density, thickness):

@@ -115,6 +115,11 @@ def build(cfg, case_name, packing_file, seed):
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs, touching = col.membrane_springs(loops, cfg)
         membrane_gaps = touching
+        if cfg["columns"].get("hoop", "none") == "ties":
+            ties = col.hoop_ties(chains, radius, cfg)
+            pairs += ties
+            dem2d.log("build: %d hoop ties across the columns (the encasement's hoop tension in the plane)"
+                      % len(ties))
         apply_mass_scaling(cfg, [], aggregate)      # the path's discs are ground discs
         dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
                   " springs (%d pairs left without one: in contact)" % (len(aggregate), len(pairs), touching))
@@ -193,6 +198,12 @@ def build(cfg, case_name, packing_file, seed):
         cfg["columns"]["build"] in ("material_swap", "encased_membrane")
     if consolidate:
         set_aggregate_friction(aggregate, 0.0, agg_mat)
+        # columns.installation_expansion: the column compacted as it is installed (column.expand_column)
+        grown = col.expand_column(aggregate, cfg["columns"].get("installation_expansion", 0.0),
+                                  mats["aggregate"]["density_kg_m3"], t, d["aggregate_mass_scale"],
+                                  m["gravity_m_per_s2"])
+        if grown:
+            _stage("column expanded", t_start)
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     if (aggregate and chains and cfg["columns"]["build"] == "encased") or consolidate:
