@@ -37,6 +37,37 @@ def encasement_load_share(history, fraction=PLATEAU_FRACTION):
     return float(np.mean(tail)) if tail.size else float("nan")
 
 
+def branch_stress_ratios(fine):
+    """n of each recorded cycle's loading and unloading near the peak, from its fine record.
+
+    ``fine``: fine.csv (the cycles of ``dem.fine_record_cycles``, the head stresses at each of its
+    marks). Per cycle, the head stresses' increments over the upper half of the load: from the
+    first mark at or above half the peak force to the peak (the loading's n) and from the peak to
+    the first mark at or below half the peak force after it (the unloading's n), each
+    (delta sigma_c) / (delta sigma_s). The two halves of one cycle see the same ground at the same
+    loads, so their difference is what the loading does and the unloading does not give back
+    (docs/validation.md). Returns a DataFrame: cycle, n_loading, n_unloading, and the force range
+    of each (N). Cycles without head stresses (staged cycles, a study without columns) give NaN.
+    """
+    import pandas as pd
+    rows = []
+    for cycle, c in fine.groupby("cycle", sort=True):
+        c = c.sort_values("step_in_cycle")
+        f = c["plate_force_N"].to_numpy(dtype=float)
+        sc, ss = c["pile_stress_kPa"].to_numpy(dtype=float), c["soil_stress_kPa"].to_numpy(dtype=float)
+        k_peak = int(np.argmax(f))
+        half = 0.5 * f[k_peak]
+        up = [k for k in range(k_peak + 1) if f[k] >= half]
+        down = [k for k in range(k_peak, len(f)) if f[k] <= half]
+        k_lo = up[0] if up else k_peak
+        k_hi = down[0] if down else k_peak
+        rows.append({"cycle": int(cycle),
+                     "n_loading": float(increment_stress_ratio(sc[k_peak], ss[k_peak], sc[k_lo], ss[k_lo])),
+                     "n_unloading": float(increment_stress_ratio(sc[k_peak], ss[k_peak], sc[k_hi], ss[k_hi])),
+                     "loading_from_N": f[k_lo], "unloading_to_N": f[k_hi], "peak_N": f[k_peak]})
+    return pd.DataFrame(rows)
+
+
 def unloading_stress_ratio(history):
     """n of each cycle's unloading, (sigma_c,peak - sigma_c,unloaded) / (sigma_s,peak - sigma_s,unloaded):
     the head stresses' decrements from the load peak to the end of the cycle (zero load), per cycle
@@ -44,3 +75,35 @@ def unloading_stress_ratio(history):
     enter (docs/validation.md, n over the cycles)."""
     return increment_stress_ratio(history["pile_stress_kPa"], history["soil_stress_kPa"],
                                   history["pile_stress_unloaded_kPa"], history["soil_stress_unloaded_kPa"])
+
+
+def main(argv=None):
+    """python -m analysis.stress_ratio RUN [RUN ...] [--out CSV]: the n of each recorded cycle's
+    loading and unloading near the peak (:func:`branch_stress_ratios`), from each run's fine.csv."""
+    import argparse
+    import os
+
+    import pandas as pd
+    p = argparse.ArgumentParser(prog="python -m analysis.stress_ratio", description=main.__doc__.split(":")[1].strip())
+    p.add_argument("runs", nargs="+", help="run directories with a fine.csv (yade_scripts/load_case.py)")
+    p.add_argument("--out", help="write the table as CSV here too")
+    args = p.parse_args(argv)
+    tables = []
+    for run in args.runs:
+        path = os.path.join(run, "fine.csv")
+        if not os.path.exists(path):
+            p.error("%s: no fine.csv (the cycles of dem.fine_record_cycles are recorded there)" % run)
+        fine = pd.read_csv(path)
+        if "pile_stress_kPa" not in fine:
+            p.error("%s: its fine.csv has no head stresses (made before they were recorded): run it again" % run)
+        t = branch_stress_ratios(fine)
+        t.insert(0, "run", run)
+        tables.append(t)
+    table = pd.concat(tables, ignore_index=True)
+    print(table.to_markdown(index=False, floatfmt=".3f"))
+    if args.out:
+        table.to_csv(args.out, index=False)
+
+
+if __name__ == "__main__":
+    main()

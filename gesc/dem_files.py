@@ -5,7 +5,8 @@ HISTORY_COLUMNS = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "pla
                    "pile_stress_unloaded_kPa", "soil_stress_unloaded_kPa"]
 # written since 2026-12-22: a history.csv of an earlier run lacks them and reads them as NaN
 HISTORY_COLUMNS_ADDED = ["pile_stress_unloaded_kPa", "soil_stress_unloaded_kPa"]
-FINE_COLUMNS = ["cycle", "step_in_cycle", "phase", "plate_force_N", "settlement_mm"]
+FINE_COLUMNS = ["cycle", "step_in_cycle", "phase", "plate_force_N", "settlement_mm", "pile_stress_kPa",
+                "soil_stress_kPa"]
 ENCASEMENT_COLUMNS = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
 STAGE_COLUMNS = ["cycle", "level", "phase", "plate_force_N", "settlement_mm", "level_steps", "cycle_steps", "at_rest",
                  "unbalanced_force", "rest_tolerance_mm"]

@@ -486,3 +486,30 @@ def test_the_resolution_table_compares_the_column_with_the_control(tmp_path):
     (tmp_path / "d4" / "single_loading.json").write_text('{"complete": false}')
     with pytest.raises(IncompleteRun, match="does not say complete"):
         resolution_table([("unfinished", runs[0][1], unfinished)])
+
+
+def test_branch_stress_ratios_read_each_half_of_the_load_near_the_peak():
+    """A cycle whose head stresses follow the load with n 1.5 on the way up and 1.9 on the way down
+    (the soil's stress the plate force over 300 N/kPa, the column's from its own path) gives those
+    two back, read over the upper half of the load; a second cycle with other n gives its own."""
+    import math
+
+    import pandas as pd
+    rows = []
+    for cycle, (n_up, n_down) in ((1, (1.5, 1.9)), (2, (1.2, 2.4))):
+        marks = 32
+        for j in range(1, marks + 1):
+            f = 1500.0 * math.sin(math.pi * j / marks)
+            soil = 1.0 + f / 300.0
+            rising = j <= marks // 2
+            # the column's stress: along n_up to the peak, then back along n_down from it
+            peak_pile = 2.0 + n_up * 1500.0 / 300.0
+            pile = 2.0 + n_up * f / 300.0 if rising else peak_pile - n_down * (1500.0 - f) / 300.0
+            rows.append({"cycle": cycle, "step_in_cycle": 100 * j, "phase": j / marks, "plate_force_N": f,
+                         "settlement_mm": 0.0, "pile_stress_kPa": pile, "soil_stress_kPa": soil})
+    t = stress_ratio.branch_stress_ratios(pd.DataFrame(rows))
+    assert list(t["cycle"]) == [1, 2]
+    assert t["n_loading"].tolist() == pytest.approx([1.5, 1.2], rel=1e-9)
+    assert t["n_unloading"].tolist() == pytest.approx([1.9, 2.4], rel=1e-9)
+    assert (t["loading_from_N"] >= 750.0).all() and (t["unloading_to_N"] <= 750.0).all()
+    assert t["loading_from_N"].iloc[0] < 1100.0      # from about half the load, not next to the peak

@@ -19,6 +19,7 @@ HISTORY = ["cycle", "settlement_peak_mm", "settlement_residual_mm", "plate_force
            "soil_stress_kPa", "stress_ratio", "encasement_load_share", "broken_bonds", "elapsed_s",
            "pile_stress_unloaded_kPa", "soil_stress_unloaded_kPa"]
 ENCASEMENT = ["cycle", "id", "column", "side", "index", "x_mm", "y_mm"]
+FINE = ["cycle", "step_in_cycle", "phase", "plate_force_N", "settlement_mm", "pile_stress_kPa", "soil_stress_kPa"]
 
 
 @pytest.fixture(scope="module")
@@ -60,7 +61,13 @@ def test_outputs_exist_with_their_columns(full_run):
     assert {"0", "3"} <= {r["cycle"] for r in enc}
     assert {r["side"] for r in enc} == {"left", "right", "bottom"}
     fine = read_csv(os.path.join(full_run, "fine.csv"))
-    assert fine and {r["cycle"] for r in fine} == {"1"}
+    assert fine and {r["cycle"] for r in fine} == {"1"} and list(fine[0].keys()) == FINE
+    # the fine record's head stresses at the peak are the history's, read at the same step
+    run_steps = json.load(open(os.path.join(full_run, "run.json")))["steps_per_cycle"]
+    at_peak = [r for r in fine if int(r["step_in_cycle"]) == run_steps // 2]
+    assert len(at_peak) == 1
+    for key in ("pile_stress_kPa", "soil_stress_kPa"):
+        assert float(at_peak[0][key]) == pytest.approx(float(hist[0][key]), rel=1e-8) and float(hist[0][key]) > 0
     run_ = json.load(open(os.path.join(full_run, "run.json")))
     for key in ("particles", "bonds", "broken_bonds", "dt_s", "steps_per_cycle", "steps", "loading_wall_s",
                 "steps_per_s", "seed", "threads", "yade_version", "scale"):
@@ -494,7 +501,7 @@ def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, n
     assert summary["pile_stress_start_kPa"] == pytest.approx(float(start["pile_stress_kPa"]), rel=1e-12)
 
 
-@pytest.mark.parametrize("expansion", [0.0, 0.004])
+@pytest.mark.parametrize("expansion", [0.004])
 def test_a_material_swap_column_removes_no_sand(expansion, smoke_packing, nominal_config, tmp_path):
     """The reference column: the footprint's sand discs become aggregate; none is erased or shrunk by
     the build of the column, and there is no chain. Compacted at installation

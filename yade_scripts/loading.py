@@ -154,7 +154,8 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             stage_log.append(rows)
             if k in fine:
                 fine_log.append([{"cycle": k, "step_in_cycle": r["cycle_steps"], "phase": r["phase"],
-                                  "plate_force_N": r["plate_force_N"], "settlement_mm": r["settlement_mm"]}
+                                  "plate_force_N": r["plate_force_N"], "settlement_mm": r["settlement_mm"],
+                                  "pile_stress_kPa": float("nan"), "soil_stress_kPa": float("nan")}
                                  for r in rows])
             scene.levels_not_at_rest = getattr(scene, "levels_not_at_rest", 0) + sum(1 - r["at_rest"] for r in rows)
         elif k in fine:
@@ -163,8 +164,10 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             for mark in marks:
                 O.run(mark - done_steps, True)
                 done_steps = mark
+                sc, ss, _ = _head_stresses(scene, geometry)
                 rows.append({"cycle": k, "step_in_cycle": mark, "phase": mark / steps,
-                             "plate_force_N": applied_force(), "settlement_mm": settlement_mm(scene)})
+                             "plate_force_N": applied_force(), "settlement_mm": settlement_mm(scene),
+                             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA})
                 if mark == half:
                     peak = peak_record(scene, geometry)
             fine_log.append(rows)
