@@ -37,19 +37,27 @@ def encasement_load_share(history, fraction=PLATEAU_FRACTION):
     return float(np.mean(tail)) if tail.size else float("nan")
 
 
-def branch_stress_ratios(fine):
+def branch_stress_ratios(fine, history=None):
     """n of each recorded cycle's loading and unloading near the peak, from its fine record.
 
     ``fine``: fine.csv (the cycles of ``dem.fine_record_cycles``, the head stresses at each of its
     marks). Per cycle, the head stresses' increments over the upper half of the load: from the
-    first mark at or above half the peak force to the peak (the loading's n) and from the peak to
-    the first mark at or below half the peak force after it (the unloading's n), each
-    (delta sigma_c) / (delta sigma_s). The two halves of one cycle see the same ground at the same
-    loads, so their difference is what the loading does and the unloading does not give back
-    (docs/validation.md). Returns a DataFrame: cycle, n_loading, n_unloading, and the force range
-    of each (N). Cycles without head stresses (staged cycles, a study without columns) give NaN.
+    first mark at or above half the peak force to the peak (``n_loading``) and from the peak to
+    the first mark at or below half the peak force after it (``n_unloading``), each
+    (delta sigma_c) / (delta sigma_s). With the run's ``history`` (history.csv, its stresses at
+    the end of each cycle, under zero load) also the lower halves: from the end of the cycle before
+    to the loading's half-load mark (``n_loading_lower``; NaN for the first cycle, whose start is
+    the build's) and from the unloading's half-load mark to the cycle's end
+    (``n_unloading_lower``). The two halves of one cycle see the same ground at the same loads, so
+    their difference is what the loading does and the unloading does not give back
+    (docs/validation.md). Returns a DataFrame: cycle, the n, and the force range of each (N).
+    Cycles without head stresses (staged cycles, a study without columns) give NaN.
     """
     import pandas as pd
+    ends = {}
+    if history is not None:
+        ends = {int(r.cycle): (r.pile_stress_unloaded_kPa, r.soil_stress_unloaded_kPa) for r in history.itertuples()}
+    nan2 = (float("nan"), float("nan"))
     rows = []
     for cycle, c in fine.groupby("cycle", sort=True):
         c = c.sort_values("step_in_cycle")
@@ -61,10 +69,15 @@ def branch_stress_ratios(fine):
         down = [k for k in range(k_peak, len(f)) if f[k] <= half]
         k_lo = up[0] if up else k_peak
         k_hi = down[0] if down else k_peak
-        rows.append({"cycle": int(cycle),
-                     "n_loading": float(increment_stress_ratio(sc[k_peak], ss[k_peak], sc[k_lo], ss[k_lo])),
-                     "n_unloading": float(increment_stress_ratio(sc[k_peak], ss[k_peak], sc[k_hi], ss[k_hi])),
-                     "loading_from_N": f[k_lo], "unloading_to_N": f[k_hi], "peak_N": f[k_peak]})
+        row = {"cycle": int(cycle),
+               "n_loading": float(increment_stress_ratio(sc[k_peak], ss[k_peak], sc[k_lo], ss[k_lo])),
+               "n_unloading": float(increment_stress_ratio(sc[k_peak], ss[k_peak], sc[k_hi], ss[k_hi])),
+               "loading_from_N": f[k_lo], "unloading_to_N": f[k_hi], "peak_N": f[k_peak]}
+        if history is not None:
+            start, end = ends.get(int(cycle) - 1, nan2), ends.get(int(cycle), nan2)
+            row["n_loading_lower"] = float(increment_stress_ratio(sc[k_lo], ss[k_lo], *start))
+            row["n_unloading_lower"] = float(increment_stress_ratio(sc[k_hi], ss[k_hi], *end))
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
@@ -79,12 +92,14 @@ def unloading_stress_ratio(history):
 
 def main(argv=None):
     """python -m analysis.stress_ratio RUN [RUN ...] [--out CSV]: the n of each recorded cycle's
-    loading and unloading near the peak (:func:`branch_stress_ratios`), from each run's fine.csv."""
+    loading and unloading near the peak, and over the lower half of the load
+    (:func:`branch_stress_ratios`), from each run's fine.csv and history.csv."""
     import argparse
     import os
 
     import pandas as pd
-    p = argparse.ArgumentParser(prog="python -m analysis.stress_ratio", description=main.__doc__.split(":")[1].strip())
+    p = argparse.ArgumentParser(prog="python -m analysis.stress_ratio", description="The n of each recorded cycle's loading and unloading near the peak, and over the lower"
+                                " half of the load (with the run's history.csv).")
     p.add_argument("runs", nargs="+", help="run directories with a fine.csv (yade_scripts/load_case.py)")
     p.add_argument("--out", help="write the table as CSV here too")
     args = p.parse_args(argv)
@@ -96,7 +111,8 @@ def main(argv=None):
         fine = pd.read_csv(path)
         if "pile_stress_kPa" not in fine:
             p.error("%s: its fine.csv has no head stresses (made before they were recorded): run it again" % run)
-        t = branch_stress_ratios(fine)
+        hist = os.path.join(run, "history.csv")
+        t = branch_stress_ratios(fine, pd.read_csv(hist) if os.path.exists(hist) else None)
         t.insert(0, "run", run)
         tables.append(t)
     table = pd.concat(tables, ignore_index=True)

@@ -489,27 +489,32 @@ def test_the_resolution_table_compares_the_column_with_the_control(tmp_path):
 
 
 def test_branch_stress_ratios_read_each_half_of_the_load_near_the_peak():
-    """A cycle whose head stresses follow the load with n 1.5 on the way up and 1.9 on the way down
-    (the soil's stress the plate force over 300 N/kPa, the column's from its own path) gives those
-    two back, read over the upper half of the load; a second cycle with other n gives its own."""
+    """Cycles whose head stresses follow the load with one n on the way up and another on the way
+    down (the soil's stress the plate force over 300 N/kPa, the column's from where the cycle
+    before ended) give those back, over the upper half of the load and, with the history's
+    stresses at each cycle's end, over the lower half; the first cycle's lower loading is NaN."""
     import math
 
     import pandas as pd
-    rows = []
-    for cycle, (n_up, n_down) in ((1, (1.5, 1.9)), (2, (1.2, 2.4))):
+    rows, ends, start = [], [], 2.0
+    for cycle, (n_up, n_down) in ((1, (1.5, 1.9)), (2, (1.2, 2.4)), (3, (1.7, 1.7))):
         marks = 32
+        peak_pile = start + n_up * 1500.0 / 300.0
         for j in range(1, marks + 1):
             f = 1500.0 * math.sin(math.pi * j / marks)
-            soil = 1.0 + f / 300.0
-            rising = j <= marks // 2
-            # the column's stress: along n_up to the peak, then back along n_down from it
-            peak_pile = 2.0 + n_up * 1500.0 / 300.0
-            pile = 2.0 + n_up * f / 300.0 if rising else peak_pile - n_down * (1500.0 - f) / 300.0
+            pile = start + n_up * f / 300.0 if j <= marks // 2 else peak_pile - n_down * (1500.0 - f) / 300.0
             rows.append({"cycle": cycle, "step_in_cycle": 100 * j, "phase": j / marks, "plate_force_N": f,
-                         "settlement_mm": 0.0, "pile_stress_kPa": pile, "soil_stress_kPa": soil})
-    t = stress_ratio.branch_stress_ratios(pd.DataFrame(rows))
-    assert list(t["cycle"]) == [1, 2]
-    assert t["n_loading"].tolist() == pytest.approx([1.5, 1.2], rel=1e-9)
-    assert t["n_unloading"].tolist() == pytest.approx([1.9, 2.4], rel=1e-9)
+                         "settlement_mm": 0.0, "pile_stress_kPa": pile, "soil_stress_kPa": 1.0 + f / 300.0})
+        start = peak_pile - n_down * 1500.0 / 300.0
+        ends.append({"cycle": cycle, "pile_stress_unloaded_kPa": start, "soil_stress_unloaded_kPa": 1.0})
+    fine = pd.DataFrame(rows)
+    t = stress_ratio.branch_stress_ratios(fine)
+    assert list(t["cycle"]) == [1, 2, 3] and "n_loading_lower" not in t
+    assert t["n_loading"].tolist() == pytest.approx([1.5, 1.2, 1.7], rel=1e-9)
+    assert t["n_unloading"].tolist() == pytest.approx([1.9, 2.4, 1.7], rel=1e-9)
     assert (t["loading_from_N"] >= 750.0).all() and (t["unloading_to_N"] <= 750.0).all()
     assert t["loading_from_N"].iloc[0] < 1100.0      # from about half the load, not next to the peak
+    t = stress_ratio.branch_stress_ratios(fine, pd.DataFrame(ends))
+    assert np.isnan(t["n_loading_lower"].iloc[0])
+    assert t["n_loading_lower"].iloc[1:].tolist() == pytest.approx([1.2, 1.7], rel=1e-9)
+    assert t["n_unloading_lower"].tolist() == pytest.approx([1.9, 2.4, 1.7], rel=1e-9)

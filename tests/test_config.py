@@ -141,6 +141,16 @@ def test_a_column_is_compacted_at_installation_only_when_consolidated(consolidat
     assert validate_config(cfg)["columns"]["installation_expansion"] == 0.002
 
 
+def test_hoop_ties_need_a_membrane():
+    cfg = copy.deepcopy(BASE)
+    cfg["columns"].update(build="encased_grains", hoop="ties")
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg)
+    assert "columns.hoop" in str(err.value) and "encased_membrane" in str(err.value), str(err.value)
+    cfg["columns"]["build"] = "encased_membrane"
+    assert validate_config(cfg)["columns"]["hoop"] == "ties"
+
+
 def _bad_config(dotted, value):
     cfg = copy.deepcopy(BASE)
     cfg["scale"] = "paper"     # the scale whose keys the top level sets (no override hides them)

@@ -256,6 +256,43 @@ def set_bond_stiffness(pairs, cfg):
         ph.kr = EI / L
 
 
+def hand_spring(a, b, kn, strength):
+    """A spring between discs ``a`` and ``b`` wherever they are: a YADE cohesive interaction set by hand
+    at zero force (its rest length their distance now), normal stiffness ``kn`` (N/m) in extension and
+    compression alike, no shear or bending stiffness, breaking in tension at ``strength`` (N).
+
+    Set by hand because the Ip2's initCohesion gives a non-cohesive material a zero adhesion, and
+    the law breaks such a bond at once. The law reads the stretch from the penetration depth
+    r_a + r_b - d against ``unp``: a disc that grows must move ``unp`` with it (:func:`keep_spring_lengths`).
+    """
+    if O.interactions.has(a, b):
+        O.interactions.erase(a, b)
+    utils.createInteraction(a, b)
+    inter = O.interactions[a, b]
+    ph = inter.phys
+    ph.cohesionBroken = False
+    ph.initCohesion = False
+    ph.fragile = True
+    ph.unp = inter.geom.penetrationDepth
+    ph.kn = kn
+    ph.ks = 0.0
+    ph.kr = 0.0
+    ph.maxRollPl = -1.0
+    ph.normalForce = Vector3(0, 0, 0)
+    ph.shearForce = Vector3(0, 0, 0)
+    ph.normalAdhesion = strength
+    ph.shearAdhesion = 1e30
+
+
+def keep_spring_lengths(pairs, grown):
+    """Keep the rest length of the springs ``pairs`` (hand_spring) across a growth of discs: ``grown``
+    {disc id: radius added, m}. A spring's force is k_n (r_a + r_b - d - unp); its unp takes the
+    radii added, so that growing a disc does not stretch or squeeze the springs on it."""
+    for a, b in pairs:
+        if (a in grown or b in grown) and O.interactions.has(a, b) and O.interactions[a, b].isReal:
+            O.interactions[a, b].phys.unp += grown.get(a, 0.0) + grown.get(b, 0.0)
+
+
 def membrane_springs(loops, cfg):
     """The encasement as a membrane through the ground's discs: axial springs in parallel with their contacts.
 
@@ -283,25 +320,7 @@ def membrane_springs(loops, cfg):
             if O.interactions.has(a, b) and O.interactions[a, b].isReal:
                 touching += 1          # their contact stays: no spring replaces it
                 continue
-            if O.interactions.has(a, b):
-                O.interactions.erase(a, b)
-            utils.createInteraction(a, b)
-            inter = O.interactions[a, b]
-            ph = inter.phys
-            # set the bond by hand: the Ip2's initCohesion gives a non-cohesive material a zero
-            # adhesion, and the law breaks such a bond at once
-            ph.cohesionBroken = False
-            ph.initCohesion = False
-            ph.fragile = True
-            ph.unp = inter.geom.penetrationDepth
-            ph.kn = 0.5 * J * t / (O.bodies[a].state.pos - O.bodies[b].state.pos).norm()
-            ph.ks = 0.0
-            ph.kr = 0.0
-            ph.maxRollPl = -1.0
-            ph.normalForce = Vector3(0, 0, 0)
-            ph.shearForce = Vector3(0, 0, 0)
-            ph.normalAdhesion = 0.5 * normal
-            ph.shearAdhesion = 1e30
+            hand_spring(a, b, 0.5 * J * t / (O.bodies[a].state.pos - O.bodies[b].state.pos).norm(), 0.5 * normal)
             pairs.append((a, b))
     return pairs, touching
 
@@ -325,7 +344,8 @@ def hoop_ties(chains, r, cfg):
 
     ``chains``: [(column, side, ids)] of the membrane's paths. Every disc of a left edge is tied to
     the disc of the same column's right edge nearest in height; its tie stands for the height
-    halfway to its neighbours on the left edge (to the column's ends for the first and last) and
+    halfway to its neighbours on the left edge (the first and last disc: from their own height, so
+    that the ties span the left edge's discs, about a grain short of the column's length) and
     breaks at T_ult h t / r (the sheet's strength); a pair already joined (a contact, a membrane
     spring: the foot of a narrow column) gets no tie. A tie is a spring of YADE's cohesive law set at
     zero force as the column is built, linear in extension and compression (it pushes the edges
@@ -347,23 +367,7 @@ def hoop_ties(chains, r, cfg):
             b = min(right, key=lambda j: abs(O.bodies[j].state.pos[1] - ys[n]))
             if O.interactions.has(a, b) and O.interactions[a, b].isReal:
                 continue           # a contact or a membrane spring already joins them (a narrow column's foot)
-            if O.interactions.has(a, b):
-                O.interactions.erase(a, b)
-            utils.createInteraction(a, b)
-            inter = O.interactions[a, b]
-            ph = inter.phys
-            ph.cohesionBroken = False     # set by hand, as the membrane's springs (membrane_springs)
-            ph.initCohesion = False
-            ph.fragile = True
-            ph.unp = inter.geom.penetrationDepth
-            ph.kn = hoop_tie_stiffness(J, r, h, t)
-            ph.ks = 0.0
-            ph.kr = 0.0
-            ph.maxRollPl = -1.0
-            ph.normalForce = Vector3(0, 0, 0)
-            ph.shearForce = Vector3(0, 0, 0)
-            ph.normalAdhesion = T_ult * h * t / r
-            ph.shearAdhesion = 1e30
+            hand_spring(a, b, hoop_tie_stiffness(J, r, h, t), T_ult * h * t / r)
             pairs.append((a, b))
     return pairs
 
@@ -391,7 +395,7 @@ INSTALLATION_STAGES = 20           # the installation's expansion is applied in 
 INSTALLATION_STEPS_PER_STAGE = 100  # ... each followed by this many time steps (the ground follows it)
 
 
-def expand_column(aggregate_ids, radial_strain, density, thickness, mass_scale, gravity):
+def expand_column(aggregate_ids, radial_strain, density, thickness, mass_scale, gravity, springs=()):
     """Compact a swapped column as it is installed: its discs grow by ``radial_strain`` in radius.
 
     A stone column is rammed or vibrated in, and displaces the ground beside it: the lateral stress
@@ -401,17 +405,22 @@ def expand_column(aggregate_ids, radial_strain, density, thickness, mass_scale, 
     kg/m3; out-of-plane ``thickness``, m) and scaled again by ``mass_scale``, its weight kept
     (dem2d.scale_inertia, ``gravity`` m/s2). The column's area grows by about 2 radial_strain of its
     solid; the contact stiffness and rolling cap, set from the radii when a contact is made, keep
-    their values (a change of the same relative size). Returns the number of discs grown.
+    their values (a change of the same relative size); the springs of a membrane and its ties
+    (``springs``: id pairs) keep their rest lengths (:func:`keep_spring_lengths`). Returns the
+    number of discs grown.
     """
     if radial_strain <= 0.0:
         return 0
     step = (1.0 + radial_strain) ** (1.0 / INSTALLATION_STAGES)
     for _ in range(INSTALLATION_STAGES):
+        grown = {}
         for i in aggregate_ids:
             b = O.bodies[i]
+            grown[i] = b.shape.radius * (step - 1.0)
             b.shape.radius *= step
             dem2d.set_disc_mass(b, density, thickness)
             dem2d.scale_inertia(b, mass_scale, gravity)
+        keep_spring_lengths(springs, grown)
         O.run(INSTALLATION_STEPS_PER_STAGE, True)
     return len(aggregate_ids)
 

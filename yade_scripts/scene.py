@@ -115,14 +115,16 @@ def build(cfg, case_name, packing_file, seed):
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs, touching = col.membrane_springs(loops, cfg)
         membrane_gaps = touching
+        apply_mass_scaling(cfg, [], aggregate)      # the path's discs are ground discs
+        dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
+                  " springs (%d pairs left without one: in contact)" % (len(aggregate), len(pairs), touching))
         if cfg["columns"].get("hoop", "none") == "ties":
+            # the ties are springs of the membrane from here on: in the state dump (kind spring), the
+            # stresses, the encasement's share and the bond counts of run.json
             ties = col.hoop_ties(chains, radius, cfg)
             pairs += ties
             dem2d.log("build: %d hoop ties across the columns (the encasement's hoop tension in the plane)"
                       % len(ties))
-        apply_mass_scaling(cfg, [], aggregate)      # the path's discs are ground discs
-        dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
-                  " springs (%d pairs left without one: in contact)" % (len(aggregate), len(pairs), touching))
         _stage("membrane linked", t_start)
     elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_grains":
         radius = case["column_radius_mm"] * MM
@@ -201,7 +203,7 @@ def build(cfg, case_name, packing_file, seed):
         # columns.installation_expansion: the column compacted as it is installed (column.expand_column)
         grown = col.expand_column(aggregate, cfg["columns"].get("installation_expansion", 0.0),
                                   mats["aggregate"]["density_kg_m3"], t, d["aggregate_mass_scale"],
-                                  m["gravity_m_per_s2"])
+                                  m["gravity_m_per_s2"], springs=pairs)
         if grown:
             _stage("column expanded", t_start)
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
