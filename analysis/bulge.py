@@ -92,6 +92,21 @@ def encasement_from_states(before, after):
     return pd.concat(rows, ignore_index=True)
 
 
+def hoop_tie_pressure(contacts, info):
+    """The radial pressure of the hoop ties (``columns.hoop: ties``) in a state dump, kPa: their tension,
+    summed over every column, over the columns' sides (count x column length x out-of-plane
+    thickness). A tie's tension is its force on body 2 along the branch from body 2 to body 1
+    (state_contacts.csv: kind ``tie``); compression counts negative. Returns (pressure in kPa,
+    ties, ties in compression); (nan, 0, 0) without ties."""
+    ties = contacts[contacts["kind"] == "tie"]
+    if ties.empty:
+        return float("nan"), 0, 0
+    length = np.hypot(ties["lx_mm"], ties["ly_mm"])
+    tension = -(ties["fx_N"] * ties["lx_mm"] + ties["fy_N"] * ties["ly_mm"]) / length
+    side = len(info["column_x_mm"]) * info["column_length_mm"] * MM * info["out_of_plane_thickness_mm"] * MM
+    return float(tension.sum() / side / 1000.0), len(ties), int((tension < 0).sum())
+
+
 def main(argv=None):
     import argparse
     from analysis.ground_state import read_state
@@ -113,6 +128,11 @@ def main(argv=None):
     print(profile.to_markdown(index=False, floatfmt=".4f"))
     print("largest widening %.4f mm at %.0f mm below the head; r_e - r = %.4f mm over l0 = %.0f mm (phi_a %.0f deg)"
           % (widening, depth, re - info["column_radius_mm"], l0, phi))
+    print("mean widening over the depth bins %.5f mm" % profile["widening_mm"].mean())
+    for name, (_, contacts, state_info) in (("before", before), ("after", after)):
+        p, n, compressed = hoop_tie_pressure(contacts, state_info)
+        if n:
+            print("hoop ties %s: %d (%d in compression), radial pressure %.3f kPa" % (name, n, compressed, p))
 
 
 if __name__ == "__main__":

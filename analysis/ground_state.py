@@ -36,6 +36,7 @@ from gesc import packing_state as ps
 REGIONS = ("column", "sand 0-1 d", "sand 1-2 d", "sand 2-4 d", "sand > 4 d", "cushion")
 STRIPS = {"sand 0-1 d": (0.0, 1.0), "sand 1-2 d": (1.0, 2.0), "sand 2-4 d": (2.0, 4.0)}
 FORCE_FLOOR_N = 1e-9          # a contact carries force above this
+SPRING_KINDS = ("spring", "tie")  # state_contacts.csv rows that are the membrane's, not contacts: in sigma only
 
 
 class IncompleteState(RuntimeError):
@@ -136,7 +137,7 @@ def force_contacts(discs, contacts):
     (gesc.packing_state.mechanical_contacts). Returns (contacts per disc, rattler mask), both
     indexed like ``discs``; a disc's contacts with walls and the plate count."""
     if "kind" in contacts:
-        contacts = contacts[contacts["kind"] != "spring"]      # a membrane spring is no contact
+        contacts = contacts[~contacts["kind"].isin(SPRING_KINDS)]      # a membrane spring or tie is no contact
     carrying = contacts[np.hypot(contacts["fx_N"], contacts["fy_N"]) > FORCE_FLOOR_N]
     index = {int(i): k for k, i in enumerate(discs["id"])}
     a = [index.get(int(i), -1) for i in carrying["id1"]]
@@ -148,7 +149,7 @@ def love_weber_stress(contacts, rects, area_mm2, thickness_mm):
     """(sigma_xx, sigma_yy) in kPa, compression positive: sum f l over the disc-disc contacts (and
     membrane springs) whose contact point lies in the rectangles, over the region's area times the
     thickness."""
-    c = contacts[contacts["kind"].isin(("disc", "spring"))]
+    c = contacts[contacts["kind"].isin(("disc",) + SPRING_KINDS)]
     inside = in_rectangles(c["cx_mm"], c["cy_mm"], rects)
     c = c[inside]
     volume = area_mm2 * thickness_mm * 1e-9                       # m3

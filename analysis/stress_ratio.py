@@ -81,6 +81,30 @@ def branch_stress_ratios(fine, history=None):
     return pd.DataFrame(rows)
 
 
+def tangent_stress_ratio_by_tenth(rows):
+    """The tangent n of a single loading tenth by tenth: the head stresses' increments from each row
+    to the next (``single_loading.csv`` as a DataFrame: its ``start`` row at rest, the ``loading``
+    rows at every tenth of the load, the ``unloading`` rows down from the peak), on the way up
+    from rest and on the way down from the peak. A DataFrame of phase, load_fraction (at the end
+    of the tenth) and n_tangent; analysis.unit_cell's by-tenth n are the secants from rest and
+    from the peak of the same rows."""
+    import pandas as pd
+    if rows.iloc[0]["phase"] != "start":
+        raise ValueError("the single loading has no row at rest before the ramp (written before"
+                         " 2026-12-22): rerun it")
+    up = rows[rows["phase"].isin(("start", "loading"))]
+    down = pd.concat([rows[rows["phase"] == "loading"].tail(1), rows[rows["phase"] == "unloading"]])
+    out = []
+    for phase, path in (("loading", up), ("unloading", down)):
+        c, s_ = path["pile_stress_kPa"].to_numpy(dtype=float), path["soil_stress_kPa"].to_numpy(dtype=float)
+        # up, each row over the one before; down, the one before over each row (the soil's stress falls)
+        n = increment_stress_ratio(c[1:], s_[1:], c[:-1], s_[:-1]) if phase == "loading" else \
+            increment_stress_ratio(c[:-1], s_[:-1], c[1:], s_[1:])
+        out.append(pd.DataFrame({"phase": phase, "load_fraction": path["load_fraction"].to_numpy()[1:],
+                                 "n_tangent": np.atleast_1d(n)}))
+    return pd.concat(out, ignore_index=True)
+
+
 def unloading_stress_ratio(history):
     """n of each cycle's unloading, (sigma_c,peak - sigma_c,unloaded) / (sigma_s,peak - sigma_s,unloaded):
     the head stresses' decrements from the load peak to the end of the cycle (zero load), per cycle
@@ -93,21 +117,32 @@ def unloading_stress_ratio(history):
 def main(argv=None):
     """python -m analysis.stress_ratio RUN [RUN ...] [--out CSV]: the n of each recorded cycle's
     loading and unloading near the peak, and over the lower half of the load
-    (:func:`branch_stress_ratios`), from each run's fine.csv and history.csv."""
+    (:func:`branch_stress_ratios`), from each run's fine.csv and history.csv; for a single
+    loading's directory (single_loading.csv) its tangent n tenth by tenth
+    (:func:`tangent_stress_ratio_by_tenth`)."""
     import argparse
     import os
 
     import pandas as pd
     p = argparse.ArgumentParser(prog="python -m analysis.stress_ratio", description="The n of each recorded cycle's loading and unloading near the peak, and over the lower"
-                                " half of the load (with the run's history.csv).")
-    p.add_argument("runs", nargs="+", help="run directories with a fine.csv (yade_scripts/load_case.py)")
+                                " half of the load (with the run's history.csv); a single loading's tangent n"
+                                " tenth by tenth.")
+    p.add_argument("runs", nargs="+", help="run directories with a fine.csv (yade_scripts/load_case.py) or a"
+                   " single_loading.csv (yade_scripts/single_loading.py)")
     p.add_argument("--out", help="write the table as CSV here too")
     args = p.parse_args(argv)
     tables = []
     for run in args.runs:
+        single = os.path.join(run, "single_loading.csv")
+        if os.path.exists(single):
+            t = tangent_stress_ratio_by_tenth(pd.read_csv(single))
+            t.insert(0, "run", run)
+            tables.append(t)
+            continue
         path = os.path.join(run, "fine.csv")
         if not os.path.exists(path):
-            p.error("%s: no fine.csv (the cycles of dem.fine_record_cycles are recorded there)" % run)
+            p.error("%s: no fine.csv (the cycles of dem.fine_record_cycles are recorded there) and no"
+                    " single_loading.csv" % run)
         fine = pd.read_csv(path)
         if "pile_stress_kPa" not in fine:
             p.error("%s: its fine.csv has no head stresses (made before they were recorded): run it again" % run)

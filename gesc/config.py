@@ -78,6 +78,10 @@ def _key(path):
 # leaves out `theory`, so that a theory change does not touch the DEM's input).
 OPTIONAL_FOR_STAGES = ("theory",)
 
+# The column builds that put the aggregate in the footprint as discs of its own material, which can be
+# consolidated, expanded at installation and (encased_membrane) tied across
+SWAPPED_BUILDS = ("material_swap", "encased_membrane")
+
 
 def schema_errors(config, stage_optional=()):
     """Schema violations of ``config`` as 'key = value: reason' strings."""
@@ -245,7 +249,7 @@ def cross_field_errors(config, eff):
 
     expansion = col.get("installation_expansion", 0.0)
     if expansion > 0 and not (col.get("consolidation", "none") == "frictionless"
-                              and col["build"] in ("material_swap", "encased_membrane")):
+                              and col["build"] in SWAPPED_BUILDS):
         problems.append("config key `columns.installation_expansion` = %g: a column is compacted at installation only"
                         " when it is consolidated: it needs `columns.consolidation` = frictionless (now %s) and"
                         " `columns.build` material_swap or encased_membrane (now %s); set it to 0 otherwise"

@@ -1,5 +1,6 @@
 """analysis/: pure functions on synthetic input with known answers."""
 import json
+import math
 
 import numpy as np
 import pandas as pd
@@ -518,3 +519,42 @@ def test_branch_stress_ratios_read_each_half_of_the_load_near_the_peak():
     assert np.isnan(t["n_loading_lower"].iloc[0])
     assert t["n_loading_lower"].iloc[1:].tolist() == pytest.approx([1.2, 1.7], rel=1e-9)
     assert t["n_unloading_lower"].tolist() == pytest.approx([1.9, 2.4, 1.7], rel=1e-9)
+
+
+def test_tangent_stress_ratio_by_tenth_reads_each_tenth_up_and_down():
+    """A single loading whose column takes 2.0 times the soil's increment over the first five tenths
+    and 1.5 times over the last five, and gives back 1.8 times on every tenth down, gives those back."""
+    rows = [{"phase": "start", "load_fraction": 0.0, "pile_stress_kPa": 1.0, "soil_stress_kPa": 1.0}]
+    pile, soil = 1.0, 1.0
+    for k in range(1, 11):
+        soil += 0.5
+        pile += (2.0 if k <= 5 else 1.5) * 0.5
+        rows.append({"phase": "loading", "load_fraction": k / 10, "pile_stress_kPa": pile, "soil_stress_kPa": soil})
+    for k in range(9, -1, -1):
+        soil -= 0.5
+        pile -= 1.8 * 0.5
+        rows.append({"phase": "unloading", "load_fraction": k / 10, "pile_stress_kPa": pile, "soil_stress_kPa": soil})
+    t = stress_ratio.tangent_stress_ratio_by_tenth(pd.DataFrame(rows))
+    up, down = t[t["phase"] == "loading"], t[t["phase"] == "unloading"]
+    assert up["load_fraction"].tolist() == pytest.approx([k / 10 for k in range(1, 11)])
+    assert up["n_tangent"].tolist() == pytest.approx([2.0] * 5 + [1.5] * 5)
+    assert down["load_fraction"].tolist() == pytest.approx([k / 10 for k in range(9, -1, -1)])
+    assert down["n_tangent"].tolist() == pytest.approx([1.8] * 10)
+    with pytest.raises(ValueError, match="at rest"):
+        stress_ratio.tangent_stress_ratio_by_tenth(pd.DataFrame(rows[1:]))
+
+
+def test_hoop_tie_pressure_is_the_ties_tension_over_the_columns_sides():
+    """Two ties in tension (10 N and 30 N, one inclined) and one in compression (-4 N) over one
+    column 250 mm long and 1 m deep: (10 + 30 - 4) N / 0.25 m2 = 0.144 kPa."""
+    rows = []
+    for tension, lx, ly in ((10.0, 25.0, 0.0), (30.0, 24.0, 7.0), (-4.0, -25.0, 0.0)):
+        L = math.hypot(lx, ly)
+        # the force on body 2 pulls it back towards body 1 in tension
+        rows.append({"id1": 1, "id2": 2, "kind": "tie", "fx_N": -tension * lx / L, "fy_N": -tension * ly / L,
+                     "lx_mm": lx, "ly_mm": ly})
+    rows.append({"id1": 3, "id2": 4, "kind": "spring", "fx_N": -50.0, "fy_N": 0.0, "lx_mm": 10.0, "ly_mm": 0.0})
+    info = {"column_x_mm": [300.0], "column_length_mm": 250.0, "out_of_plane_thickness_mm": 1000.0}
+    p, n, compressed = bulge.hoop_tie_pressure(pd.DataFrame(rows), info)
+    assert p == pytest.approx(0.144) and n == 3 and compressed == 1
+    assert np.isnan(bulge.hoop_tie_pressure(pd.DataFrame(rows[3:]), info)[0])

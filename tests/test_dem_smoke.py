@@ -428,11 +428,11 @@ def test_bare_and_a_bad_setting_are_refused_for_staged_cycles(built_D, nominal_c
 
 
 # ----------------------------------------------------------------------------- diagnostics of the build
-def quick_build_state(build, packing, config, tmp_path):
+def quick_build_state(build, packing, config, tmp_path, extra=()):
     """A short smoke build of case D with ``columns.build`` = ``build`` (few settle steps, one drift
-    window) and its state dump; returns the dump's directory."""
+    window; ``extra``: more --set values) and its state dump; returns the dump's directory."""
     settings = ["--set", "columns.build=" + build, "--set", "dem.settle_steps=200",
-                "--set", "dem.zero_load_drift_max_windows=1"]
+                "--set", "dem.zero_load_drift_max_windows=1"] + sum((["--set", e] for e in extra), [])
     res = yade(script("build"), "--config", config, "--scale", "smoke", "--case", "D", "--packing", packing,
                *settings, "--out", str(tmp_path / "b"))
     assert res.returncode == 0, res.stderr[-3000:]
@@ -501,11 +501,12 @@ def test_a_single_loading_goes_up_and_down_through_tenths_of_the_load(built_D, n
     assert summary["pile_stress_start_kPa"] == pytest.approx(float(start["pile_stress_kPa"]), rel=1e-12)
 
 
-@pytest.mark.parametrize("expansion", [0.004])
-def test_a_material_swap_column_removes_no_sand(expansion, smoke_packing, nominal_config, tmp_path):
+def test_a_material_swap_column_removes_no_sand(smoke_packing, nominal_config, tmp_path):
     """The reference column: the footprint's sand discs become aggregate; none is erased or shrunk by
     the build of the column, and there is no chain. Compacted at installation
-    (`columns.installation_expansion`), the column's discs, and only they, grow by that radial strain."""
+    (`columns.installation_expansion`), the column's discs, and only they, grow by that radial strain
+    (the sand's kept radii are the uncompacted build's check too: it skips the growth)."""
+    expansion = 0.004
     settings = ["--set", "columns.build=material_swap", "--set", "dem.settle_steps=200",
                 "--set", "dem.zero_load_drift_max_windows=1",
                 "--set", "columns.installation_expansion=%g" % expansion]
@@ -691,3 +692,28 @@ def test_hoop_ties_pull_the_column_in_as_its_sheet_would(tmp_path):
     assert abs(rest["force_on_right_x_N"]) < 1e-9 * k_total
     assert out_row["force_on_right_x_N"] == pytest.approx(-k_total * out_row["moved_out_m"], rel=1e-6)
     assert in_row["force_on_right_x_N"] == pytest.approx(-k_total * in_row["moved_out_m"], rel=1e-6)
+
+
+def test_a_build_with_hoop_ties_dumps_them_across_each_column(smoke_packing, nominal_config, tmp_path):
+    """`columns.hoop: ties`: the state dump writes the ties as kind ``tie``, each from a membrane disc
+    left of its column's centre to one right of it at about its height (most within a grain); they count in no disc's
+    coordination, and analysis.bulge reads their radial pressure."""
+    import numpy as np
+    from analysis import bulge, ground_state
+    discs, contacts, info = ground_state.read_state(
+        quick_build_state("encased_membrane", smoke_packing, nominal_config, tmp_path, ["columns.hoop=ties"]))
+    ties = contacts[contacts["kind"] == "tie"]
+    assert len(ties) > 0 and (contacts["kind"] == "spring").any()
+    x = discs.set_index("id")["x_mm"]
+    xs = np.asarray(info["column_x_mm"])
+    x1, x2 = x.loc[ties["id1"]].to_numpy(), x.loc[ties["id2"]].to_numpy()
+    centre = xs[np.abs(0.5 * (x1 + x2)[:, None] - xs[None, :]).argmin(axis=1)]
+    assert ((x1 - centre) * (x2 - centre) < 0).all(), "a tie that does not cross its column"
+    # at about its height: within two of the largest grains (a foot's tie leans to the right edge's lowest disc)
+    assert (ties["ly_mm"].abs() < 4 * max(info["sand_radius_mm"])).all()
+    assert ties["ly_mm"].abs().median() < max(info["sand_radius_mm"])
+    pressure, n, _ = bulge.hoop_tie_pressure(contacts, info)
+    assert n == len(ties) and np.isfinite(pressure)
+    counted = ground_state.region_table(discs, contacts, info)
+    without = ground_state.region_table(discs, contacts[contacts["kind"] != "tie"], info)
+    assert counted["coordination"].tolist() == without["coordination"].tolist()

@@ -406,8 +406,10 @@ def expand_column(aggregate_ids, radial_strain, density, thickness, mass_scale, 
     (dem2d.scale_inertia, ``gravity`` m/s2). The column's area grows by about 2 radial_strain of its
     solid; the contact stiffness and rolling cap, set from the radii when a contact is made, keep
     their values (a change of the same relative size); the springs of a membrane and its ties
-    (``springs``: id pairs) keep their rest lengths (:func:`keep_spring_lengths`). Returns the
-    number of discs grown.
+    (``springs``: id pairs) keep their rest lengths (:func:`keep_spring_lengths`). The growth, at
+    most 1 % of a radius, stays inside the collider's sweep margin of the build (half the smallest
+    radius), so no collider run is forced as the larger growths do (dem2d.refresh_contacts).
+    Returns the number of discs grown.
     """
     if radial_strain <= 0.0:
         return 0

@@ -164,12 +164,12 @@ def run_cycles(cfg, scene, steps, n_cycles, out, bare=False, stop_after=None):
             for mark in marks:
                 O.run(mark - done_steps, True)
                 done_steps = mark
-                sc, ss, _ = _head_stresses(scene, geometry)
+                stresses = _head_stresses(scene, geometry)
                 rows.append({"cycle": k, "step_in_cycle": mark, "phase": mark / steps,
                              "plate_force_N": applied_force(), "settlement_mm": settlement_mm(scene),
-                             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA})
+                             "pile_stress_kPa": stresses[0] / KPA, "soil_stress_kPa": stresses[1] / KPA})
                 if mark == half:
-                    peak = peak_record(scene, geometry)
+                    peak = peak_record(scene, geometry, stresses)
             fine_log.append(rows)
         else:
             O.run(half, True)
@@ -229,9 +229,10 @@ def _head_stresses(scene, geometry):
             else (float("nan"),) * 3)
 
 
-def peak_record(scene, geometry):
-    """The history.csv entries read at the load peak (settlement, force, stresses, their ratio)."""
-    sc, ss, share = _head_stresses(scene, geometry)
+def peak_record(scene, geometry, stresses=None):
+    """The history.csv entries read at the load peak (settlement, force, stresses, their ratio);
+    ``stresses``: the head stresses (_head_stresses) if they were just read at this step."""
+    sc, ss, share = stresses if stresses is not None else _head_stresses(scene, geometry)
     return {"settlement_peak_mm": settlement_mm(scene), "plate_force_N": applied_force(),
             "pile_stress_kPa": sc / KPA, "soil_stress_kPa": ss / KPA,
             "stress_ratio": sc / ss if ss and ss > 0 else float("nan"), "encasement_load_share": share}

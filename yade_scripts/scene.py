@@ -10,6 +10,7 @@ from yade import pack, utils
 
 import column as col
 import dem2d
+from gesc.config import SWAPPED_BUILDS
 from gesc.units import MM
 
 
@@ -86,7 +87,7 @@ def build(cfg, case_name, packing_file, seed):
     dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["side_wall"])
 
     case = cfg["cases"][case_name]
-    chains, pairs, aggregate, xs, radius, membrane_gaps = [], [], [], [], None, 0
+    chains, pairs, aggregate, xs, radius, membrane_gaps, ties = [], [], [], [], None, 0, []
     agg_mat = mat["aggregate"]
     if case["column_radius_mm"] is not None and cfg["columns"]["build"] == "material_swap":
         radius = case["column_radius_mm"] * MM
@@ -119,8 +120,8 @@ def build(cfg, case_name, packing_file, seed):
         dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
                   " springs (%d pairs left without one: in contact)" % (len(aggregate), len(pairs), touching))
         if cfg["columns"].get("hoop", "none") == "ties":
-            # the ties are springs of the membrane from here on: in the state dump (kind spring), the
-            # stresses, the encasement's share and the bond counts of run.json
+            # the ties are springs of the membrane from here on: in the stresses, the encasement's
+            # share and the bond counts of run.json; the state dump writes them as kind tie
             ties = col.hoop_ties(chains, radius, cfg)
             pairs += ties
             dem2d.log("build: %d hoop ties across the columns (the encasement's hoop tension in the plane)"
@@ -197,7 +198,7 @@ def build(cfg, case_name, packing_file, seed):
     # columns.consolidation: frictionless: a swapped column (material_swap, encased_membrane) first
     # settles frictionless under its own contact law, as the calibration samples are compacted
     consolidate = bool(aggregate) and cfg["columns"].get("consolidation", "none") == "frictionless" and \
-        cfg["columns"]["build"] in ("material_swap", "encased_membrane")
+        cfg["columns"]["build"] in SWAPPED_BUILDS
     if consolidate:
         set_aggregate_friction(aggregate, 0.0, agg_mat)
         # columns.installation_expansion: the column compacted as it is installed (column.expand_column)
@@ -246,7 +247,7 @@ def build(cfg, case_name, packing_file, seed):
     dt = dem2d.freeze_timestep()
     dem2d.tune_collider_for_loading()
     return Scene(case=case_name, seed=seed, build_settings=build_settings(cfg, case_name), plate=plate, sand=sand,
-                 aggregate=aggregate, chains=chains, pairs=pairs, membrane_gaps=membrane_gaps, column_x=xs,
+                 aggregate=aggregate, chains=chains, pairs=pairs, membrane_gaps=membrane_gaps, hoop_ties=ties, column_x=xs,
                  column_radius=radius, plate_x=xm,
                  y_ref=pb.state.pos[1], dt=dt,
                  zero_load_drift_mm=drift / MM, drift_window_steps=window, drift_ok=abs(drift) < limit,
@@ -301,6 +302,12 @@ def particle_counts(scene):
         counts["membrane_path"] = len(encasement_ids(scene.chains))
         counts["membrane_gaps"] = getattr(scene, "membrane_gaps", 0)
     return counts
+
+
+def hoop_tie_pairs(scene):
+    """The hoop ties across the columns (``columns.hoop: ties``), a subset of the membrane's spring
+    pairs; none for a scene built without them (or before 2026-12-23)."""
+    return [tuple(p) for p in getattr(scene, "hoop_ties", [])]
 
 
 def membrane_pairs(scene):

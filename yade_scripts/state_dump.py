@@ -6,8 +6,9 @@
 mass less the permanent upward force of the scaling, over g). ``state_contacts.csv``: one row per
 real contact between two bodies (``id1, id2, kind, cx_mm, cy_mm, fx_N, fy_N, lx_mm, ly_mm``): the
 force on body 2 and the branch vector from body 1 to body 2 (zero for a wall or the plate, whose
-centre is not a contact's lever). ``kind`` is ``disc``, ``wall`` or ``spring`` (a membrane spring
-of the encased_membrane build, between discs that need not touch). ``state.json``: the geometry
+centre is not a contact's lever). ``kind`` is ``disc``, ``wall``, ``spring`` (a membrane spring
+of the encased_membrane build, between discs that need not touch) or ``tie`` (a hoop tie across a
+column, ``columns.hoop: ties``). ``state.json``: the geometry
 the analysis needs (columns, plate, cushion, gradations, thickness). Read by
 ``python -m analysis.ground_state``; the YADE side computes nothing from them.
 """
@@ -20,7 +21,7 @@ from yade import *  # noqa: F401,F403
 import column
 from diagnostics import disc_materials
 from recorders import is_spring
-from scene import membrane_pairs
+from scene import hoop_tie_pairs, membrane_pairs
 from gesc.units import MM
 
 
@@ -30,7 +31,7 @@ def write_state(out, scene, cfg):
     g = cfg["model"]["gravity_m_per_s2"]
     rows = [(i, kind[i], O.bodies[i].state.pos[0], O.bodies[i].state.pos[1], O.bodies[i].shape.radius,
              O.bodies[i].state.mass) for i in sorted(kind)]
-    write_contacts(out, kind, membrane_pairs(scene))
+    write_contacts(out, kind, membrane_pairs(scene), hoop_tie_pairs(scene))
     # YADE shows a permanent force set after a checkpoint was loaded only once a step has run: the
     # positions and contacts above are written first, the upward forces of the scaling read after
     O.run(1, True)
@@ -47,10 +48,11 @@ def write_state(out, scene, cfg):
     write_info(out, scene, cfg)
 
 
-def write_contacts(out, kind, springs=()):
+def write_contacts(out, kind, springs=(), ties=()):
     """state_contacts.csv: every real contact now (``kind``: {disc id: material}); the membrane's
-    springs (``springs``, pairs of ids) are rows of kind ``spring``."""
-    springs = {frozenset(p) for p in springs}
+    springs (``springs``, pairs of ids) are rows of kind ``spring``, those of them that are hoop
+    ties across a column (``ties``) of kind ``tie``."""
+    springs, ties = {frozenset(p) for p in springs}, {frozenset(p) for p in ties}
     contacts = os.path.join(out, "state_contacts.csv")
     with open(contacts + ".tmp", "w", newline="") as fh:
         w = csv.writer(fh)
@@ -63,7 +65,8 @@ def write_contacts(out, kind, springs=()):
             f = it.phys.normalForce + it.phys.shearForce
             cp = it.geom.contactPoint
             l = (b2.state.pos - b1.state.pos) if both else (0.0 * b1.state.pos)
-            sort = ("spring" if is_spring(it, springs) else "disc") if both else "wall"
+            sort = "wall" if not both else "disc" if not is_spring(it, springs) else \
+                "tie" if frozenset((it.id1, it.id2)) in ties else "spring"
             w.writerow([it.id1, it.id2, sort, "%.6f" % (cp[0] / MM), "%.6f" % (cp[1] / MM),
                         "%.9g" % f[0], "%.9g" % f[1], "%.6f" % (l[0] / MM), "%.6f" % (l[1] / MM)])
     os.replace(contacts + ".tmp", contacts)
