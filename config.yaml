@@ -160,6 +160,7 @@ scales:                      # each overrides only what it must
     dem: {steps_per_cycle: 500, settle_steps: 2000, settle_unbalanced_force: 0.05, settle_max_factor: 3,
           checkpoint_every_cycles: 2,
           fine_record_cycles: [1], zero_load_drift_max_windows: 2,
+          cycle_model_time_s: 0.0675,  # a run without the search's file (the tests' runs): 4x quicker than 0.27
           step_calibration: {candidates_s: [0.005, 0.01, 0.02]}}  # pipeline check only
   quick:                     # default: 4,000 discs, 10 cycles at the searched model time (docs/performance.md)
     packing: {particle_count: 4000, sand_radius_min_mm: 2.35, sand_radius_max_mm: 4.7,

@@ -1,23 +1,53 @@
 """Single loadings of the control and a column case at several resolutions, side by side.
 
-    python -m analysis.resolution --run LABEL CONTROL_DIR COLUMN_DIR [--run ...] [--out FILE]
+    python -m analysis.resolution --run LABEL CONTROL_DIR COLUMN_DIR [--run ...] [--upper-from 0.3] [--out FILE]
 
 Each DIR is a ``single_loading.py`` output (``single_loading.json``) of one built model; give the
-runs from the coarsest resolution to the finest. Per resolution: the time step and
-the ramp, the peak settlement of both models and the column case's against the control's, the
-stress ratio n at the peak of both (the control's read in the column case's footprints), the
-settlement recovered on unloading, the plate's contacts at the peak and the ramp's largest
-inertial number. Settlements in mm.
+runs from the coarsest resolution to the finest. Per resolution: the time step and the ramp, the
+peak settlement of both models and the column case's against the control's, the stress ratio n
+at the peak of both (the control's read in the column case's footprints), the settlement
+recovered on unloading, the plate's contacts at the peak, the ramp's largest inertial number,
+each build's zero-load drift in its last window (µm, downward positive: a deposit still sinking
+under the plate's weight when the loading starts), the settlement of both at a tenth of the load
+and that of the upper part of the load alone, from ``--upper-from`` (a fraction of the peak
+force, 0.3 unless given) to the peak, of both and of the column case against the control. A
+deposit whose surface gives way under the plate's first tenths settles several times the
+elastic twin's at a tenth; what that adds to the peak is not in the upper part. Settlements in mm.
 """
 import argparse
+import os
 
+import numpy as np
 import pandas as pd
 
 from analysis.dem_io import read_single_loading
 
 
-def resolution_row(label, control, column):
-    """One row from the two single_loading.json dicts of one resolution."""
+def settlement_at_load_fraction(path, fraction):
+    """The plate's settlement on the loading at ``fraction`` of the peak force (a tenth), mm, from
+    a single loading's single_loading.csv (``path``: its directory or its single_loading.json);
+    None if the file or that tenth is not there."""
+    directory = path if os.path.isdir(path) else os.path.dirname(path) or "."
+    csv = os.path.join(directory, "single_loading.csv")
+    if not os.path.exists(csv):
+        return None
+    rows = pd.read_csv(csv)
+    rows = rows[rows["phase"].isin(["start", "loading"])]
+    at = rows[np.isclose(rows["load_fraction"], fraction, atol=1e-6)]
+    return None if at.empty else float(at["settlement_peak_mm"].iloc[0])
+
+
+def settlement_over_upper_load(path, from_fraction):
+    """The plate's settlement on the loading from ``from_fraction`` of the peak force to the peak, mm
+    (:func:`settlement_at_load_fraction` at both); None if either is not there."""
+    at, peak = settlement_at_load_fraction(path, from_fraction), settlement_at_load_fraction(path, 1.0)
+    return None if at is None or peak is None else peak - at
+
+
+def resolution_row(label, control, column, upper=(None, None), tenth=(None, None)):
+    """One row from the two single_loading.json dicts of one resolution; ``upper``: the two
+    settlements over the upper part of the load (:func:`settlement_over_upper_load`), ``tenth``:
+    the two at a tenth of it, if read."""
     if abs(control["ramp_time_s"] / column["ramp_time_s"] - 1.0) > 0.01:
         raise ValueError("%s: the control's ramp (%.4g s) and the column case's (%.4g s) differ: compare one"
                          " loading rate" % (label, control["ramp_time_s"], column["ramp_time_s"]))
@@ -33,21 +63,40 @@ def resolution_row(label, control, column):
         "membrane_share": column.get("encasement_load_share_peak"),
         "plate_contacts": "%s, %s" % (control.get("plate_contacts_peak"), column.get("plate_contacts_peak")),
         "I_max": max(control["max_inertial_number"], column["max_inertial_number"]),
+        "drift_control_um": _drift_um(control), "drift_column_um": _drift_um(column),
+        "w_tenth_control_mm": tenth[0], "w_tenth_column_mm": tenth[1],
+        "w_upper_control_mm": upper[0], "w_upper_column_mm": upper[1],
+        "upper_column_against_control_pct": (100.0 * (upper[1] / upper[0] - 1.0)
+                                             if None not in upper and upper[0] > 0 else None),
     }
 
 
-def resolution_table(runs):
-    """DataFrame of :func:`resolution_row` for [(label, control_dir, column_dir)]."""
-    return pd.DataFrame([resolution_row(label, read_single_loading(a), read_single_loading(b)) for label, a, b in runs])
+def _drift_um(run):
+    """The build's zero-load drift of a single_loading.json, in µm (None if it holds none)."""
+    drift = run.get("zero_load_drift_mm")
+    return None if drift is None else 1000.0 * drift
+
+
+def resolution_table(runs, upper_from=0.3):
+    """DataFrame of :func:`resolution_row` for [(label, control_dir, column_dir)], the upper part of
+    the load from ``upper_from`` of the peak force."""
+    return pd.DataFrame([resolution_row(label, read_single_loading(a), read_single_loading(b),
+                                        (settlement_over_upper_load(a, upper_from), settlement_over_upper_load(b, upper_from)),
+                                        (settlement_at_load_fraction(a, 0.1), settlement_at_load_fraction(b, 0.1)))
+                         for label, a, b in runs])
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m analysis.resolution", description=__doc__.split("\n")[0])
     ap.add_argument("--run", nargs=3, action="append", required=True, metavar=("LABEL", "CONTROL_DIR", "COLUMN_DIR"),
                     help="one resolution: its label and the two single loadings' directories")
+    ap.add_argument("--upper-from", type=float, default=0.3,
+                    help="the upper part of the load starts at this fraction of the peak force, a tenth (default 0.3)")
     ap.add_argument("--out", default=None, help="write the table as CSV here too")
     a = ap.parse_args(argv)
-    table = resolution_table(a.run)
+    if not 0.0 <= a.upper_from < 1.0 or abs(10 * a.upper_from - round(10 * a.upper_from)) > 1e-6:
+        ap.error("--upper-from = %g: must be a tenth of the load, 0 to 0.9" % a.upper_from)
+    table = resolution_table(a.run, a.upper_from)
     print(table.to_markdown(index=False, floatfmt=".4g"))
     if a.out:
         table.to_csv(a.out, index=False)

@@ -461,10 +461,10 @@ def test_the_rate_band_sets_the_slower_run_beside_the_run_and_bounds_both(tmp_pa
         rate_band(dict(out), str(tmp_path / "short"))
 
 
-def _single(path, w, n, ramp=0.27, recovered=None):
+def _single(path, w, n, ramp=0.27, recovered=None, drift_mm=2e-5):
     import json
     path.mkdir()
-    (path / "single_loading.json").write_text(json.dumps({
+    (path / "single_loading.json").write_text(json.dumps({"zero_load_drift_mm": drift_mm,
         "complete": True, "dt_s": 2e-5, "ramp_time_s": ramp, "settlement_peak_mm": w, "stress_ratio_peak": n,
         "settlement_recovered_mm": recovered if recovered is not None else 0.9 * w, "max_inertial_number": 1e-5,
         "plate_contacts_peak": 21, "encasement_load_share_peak": 0.07}))
@@ -474,8 +474,10 @@ def _single(path, w, n, ramp=0.27, recovered=None):
 def test_the_resolution_table_compares_the_column_with_the_control(tmp_path):
     from analysis.resolution import resolution_table
     runs = [("coarse", _single(tmp_path / "a1", 0.12, 1.2), _single(tmp_path / "d1", 0.09, 1.8)),
-            ("fine", _single(tmp_path / "a2", 0.10, 1.0), _single(tmp_path / "d2", 0.08, 2.5))]
+            ("fine", _single(tmp_path / "a2", 0.10, 1.0), _single(tmp_path / "d2", 0.08, 2.5, drift_mm=-3e-6))]
     t = resolution_table(runs).set_index("resolution")
+    assert t.loc["fine", "drift_control_um"] == pytest.approx(0.02)
+    assert t.loc["fine", "drift_column_um"] == pytest.approx(-0.003)
     assert t.loc["coarse", "column_against_control_pct"] == pytest.approx(-25.0)
     assert t.loc["fine", "n_column_over_control"] == pytest.approx(2.5)
     # two loading rates are not one comparison
@@ -487,6 +489,34 @@ def test_the_resolution_table_compares_the_column_with_the_control(tmp_path):
     (tmp_path / "d4" / "single_loading.json").write_text('{"complete": false}')
     with pytest.raises(IncompleteRun, match="does not say complete"):
         resolution_table([("unfinished", runs[0][1], unfinished)])
+
+
+def test_the_upper_part_of_the_load_leaves_out_a_surface_that_gives_way_first(tmp_path):
+    """A control whose surface gives way in the first tenths settles more at the peak than a column
+    case, which settles less on every tenth above them; the table reads both, and the tenths of
+    the unloading are not read as the loading's."""
+    from analysis.resolution import resolution_table, settlement_over_upper_load
+
+    def with_tenths(path, first, per_tenth, w):
+        d = _single(path, w, 1.5)
+        rows = ["phase,load_fraction,settlement_peak_mm", "start,0.0,0.0"]
+        rows += ["loading,%r,%r" % (0.1 * k, first * min(k, 3) / 3 + per_tenth * max(k - 3, 0)) for k in range(1, 11)]
+        rows += ["unloading,%r,%r" % (1.0 - 0.1 * k, 0.5) for k in range(1, 11)]
+        (path / "single_loading.csv").write_text("\n".join(rows) + "\n")
+        return d
+    control = with_tenths(tmp_path / "a", 0.12, 0.010, 0.19)
+    column = with_tenths(tmp_path / "d", 0.03, 0.008, 0.086)
+    assert settlement_over_upper_load(control, 0.3) == pytest.approx(0.07)
+    assert settlement_over_upper_load(column, 0.3) == pytest.approx(0.056)
+    t = resolution_table([("gave way", control, column)]).iloc[0]
+    assert t["upper_column_against_control_pct"] == pytest.approx(-20.0)
+    assert (t["w_tenth_control_mm"], t["w_tenth_column_mm"]) == (pytest.approx(0.04), pytest.approx(0.01))
+    assert settlement_over_upper_load(str(tmp_path / "a" / "single_loading.json"), 0.0) == pytest.approx(0.19)
+    # a run without its tenths gives no upper part, not a zero
+    bare = _single(tmp_path / "b", 0.1, 1.2)
+    assert settlement_over_upper_load(bare, 0.3) is None
+    assert resolution_table([("bare", bare, column)]).iloc[0]["upper_column_against_control_pct"] is None
+    assert resolution_table([("bare", bare, column)]).iloc[0]["w_tenth_control_mm"] is None
 
 
 def test_branch_stress_ratios_read_each_half_of_the_load_near_the_peak():

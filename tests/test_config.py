@@ -166,6 +166,16 @@ def test_loader_refuses_bad_config_naming_the_key(what, key, value, named):
     assert named in str(err.value), "expected %r in: %s" % (named, err.value)
 
 
+# The loader's test above refuses every entry of BAD; `snakemake -n` is run on one of each kind of
+# check (the schema's type, key and enum checks, the scale, a geometric and a case-entry check):
+# the Snakefile calls the same validate_config before anything else, so these show that its
+# refusal reaches the user through Snakemake before any job; all 29 cost a minute of the suite.
+DRY_RUN_BAD = [b for b in BAD if b[0] in {
+    "wrong type", "unknown key (typo)", "missing key", "bad enum", "scale that does not exist",
+    "column longer than the depth below the cushion", "particle count does not fit the box",
+    "a case's own J below zero"}]
+
+
 @pytest.fixture(scope="module")
 def bad_config_dry_runs(request, tmp_path_factory):
     """{what: (workflow copy, result)}: `snakemake -n` on each bad config of the tests selected below,
@@ -173,7 +183,7 @@ def bad_config_dry_runs(request, tmp_path_factory):
     selected = {item.callspec.params["what"] for item in request.session.items
                 if getattr(item, "originalname", None) == "test_snakemake_refuses_bad_config_before_any_job"}
     works = {}
-    for what, key, value, _ in BAD:
+    for what, key, value, _ in DRY_RUN_BAD:
         if what in selected:
             works[what] = copy_workflow(str(tmp_path_factory.mktemp("bad_config")))
             with open(os.path.join(works[what], "config.yaml"), "w") as fh:
@@ -190,7 +200,7 @@ def bad_config_dry_runs(request, tmp_path_factory):
     return {what: (works[what], res) for what, res in zip(works, results)}
 
 
-@pytest.mark.parametrize("what,key,value,named", BAD, ids=[b[0] for b in BAD])
+@pytest.mark.parametrize("what,key,value,named", DRY_RUN_BAD, ids=[b[0] for b in DRY_RUN_BAD])
 def test_snakemake_refuses_bad_config_before_any_job(bad_config_dry_runs, what, key, value, named):
     work, res = bad_config_dry_runs[what]
     if isinstance(res, Exception):
