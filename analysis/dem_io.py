@@ -38,6 +38,13 @@ def read_single_loading(path):
     return _read_complete_json(os.path.dirname(path) or ".", os.path.basename(path), "single loading")
 
 
+def read_single_loading_tenths(path):
+    """single_loading.csv of a single loading (its rows tenth by tenth: phase, load_fraction, ...)
+    as a DataFrame, given its directory or its single_loading.json; None if it has none."""
+    csv = os.path.join(path if os.path.isdir(path) else os.path.dirname(path) or ".", "single_loading.csv")
+    return pd.read_csv(csv) if os.path.exists(csv) else None
+
+
 def read_creep(run_dir):
     """(creep.json, creep.csv as a DataFrame) of a finished creep test or zero-load hold
     (creep_test.py; raises :class:`IncompleteRun` otherwise)."""

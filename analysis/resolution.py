@@ -15,32 +15,28 @@ deposit whose surface gives way under the plate's first tenths settles several t
 elastic twin's at a tenth; what that adds to the peak is not in the upper part. Settlements in mm.
 """
 import argparse
-import os
 
 import numpy as np
 import pandas as pd
 
-from analysis.dem_io import read_single_loading
+from analysis.dem_io import read_single_loading, read_single_loading_tenths
 
 
-def settlement_at_load_fraction(path, fraction):
+def settlement_at_load_fraction(tenths, fraction):
     """The plate's settlement on the loading at ``fraction`` of the peak force (a tenth), mm, from
-    a single loading's single_loading.csv (``path``: its directory or its single_loading.json);
-    None if the file or that tenth is not there."""
-    directory = path if os.path.isdir(path) else os.path.dirname(path) or "."
-    csv = os.path.join(directory, "single_loading.csv")
-    if not os.path.exists(csv):
+    a single loading's rows tenth by tenth (:func:`analysis.dem_io.read_single_loading_tenths`);
+    None if there are none or that tenth is not among them."""
+    if tenths is None:
         return None
-    rows = pd.read_csv(csv)
-    rows = rows[rows["phase"].isin(["start", "loading"])]
+    rows = tenths[tenths["phase"].isin(["start", "loading"])]
     at = rows[np.isclose(rows["load_fraction"], fraction, atol=1e-6)]
     return None if at.empty else float(at["settlement_peak_mm"].iloc[0])
 
 
-def settlement_over_upper_load(path, from_fraction):
+def settlement_over_upper_load(tenths, from_fraction):
     """The plate's settlement on the loading from ``from_fraction`` of the peak force to the peak, mm
     (:func:`settlement_at_load_fraction` at both); None if either is not there."""
-    at, peak = settlement_at_load_fraction(path, from_fraction), settlement_at_load_fraction(path, 1.0)
+    at, peak = settlement_at_load_fraction(tenths, from_fraction), settlement_at_load_fraction(tenths, 1.0)
     return None if at is None or peak is None else peak - at
 
 
@@ -80,10 +76,14 @@ def _drift_um(run):
 def resolution_table(runs, upper_from=0.3):
     """DataFrame of :func:`resolution_row` for [(label, control_dir, column_dir)], the upper part of
     the load from ``upper_from`` of the peak force."""
-    return pd.DataFrame([resolution_row(label, read_single_loading(a), read_single_loading(b),
-                                        (settlement_over_upper_load(a, upper_from), settlement_over_upper_load(b, upper_from)),
-                                        (settlement_at_load_fraction(a, 0.1), settlement_at_load_fraction(b, 0.1)))
-                         for label, a, b in runs])
+    rows = []
+    for label, a, b in runs:
+        control, column = read_single_loading(a), read_single_loading(b)
+        tenths = (read_single_loading_tenths(a), read_single_loading_tenths(b))
+        rows.append(resolution_row(label, control, column,
+                                   tuple(settlement_over_upper_load(t, upper_from) for t in tenths),
+                                   tuple(settlement_at_load_fraction(t, 0.1) for t in tenths)))
+    return pd.DataFrame(rows)
 
 
 def main(argv=None):

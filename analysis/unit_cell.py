@@ -17,12 +17,11 @@ the peak, ``stress_ratio_increment_peak``) is the reading both references give.
 import argparse
 import copy
 import math
-import os
 
 import pandas as pd
 
 from analysis import elastic_twin as et
-from analysis.dem_io import read_single_loading
+from analysis.dem_io import read_single_loading, read_single_loading_tenths
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
 from gesc.stress_ratio import increment_stress_ratio
@@ -178,9 +177,8 @@ def main(argv=None):
                                   if a.aggregate_cell and a.surface_mm else ""))
     tenths, downs = {}, {}
     for name, path in (("column", a.column), ("control", a.control)):
-        csv = os.path.join(path if os.path.isdir(path) else os.path.dirname(path) or ".", "single_loading.csv")
-        if os.path.exists(csv):
-            rows = pd.read_csv(csv)
+        rows = read_single_loading_tenths(path)
+        if rows is not None:
             downs[name] = unload_stress_ratio_by_tenth(rows)
             try:
                 tenths[name] = load_stress_ratio_by_tenth(rows)

@@ -495,6 +495,7 @@ def test_the_upper_part_of_the_load_leaves_out_a_surface_that_gives_way_first(tm
     """A control whose surface gives way in the first tenths settles more at the peak than a column
     case, which settles less on every tenth above them; the table reads both, and the tenths of
     the unloading are not read as the loading's."""
+    from analysis.dem_io import read_single_loading_tenths
     from analysis.resolution import resolution_table, settlement_over_upper_load
 
     def with_tenths(path, first, per_tenth, w):
@@ -506,15 +507,16 @@ def test_the_upper_part_of_the_load_leaves_out_a_surface_that_gives_way_first(tm
         return d
     control = with_tenths(tmp_path / "a", 0.12, 0.010, 0.19)
     column = with_tenths(tmp_path / "d", 0.03, 0.008, 0.086)
-    assert settlement_over_upper_load(control, 0.3) == pytest.approx(0.07)
-    assert settlement_over_upper_load(column, 0.3) == pytest.approx(0.056)
+    assert settlement_over_upper_load(read_single_loading_tenths(control), 0.3) == pytest.approx(0.07)
+    assert settlement_over_upper_load(read_single_loading_tenths(column), 0.3) == pytest.approx(0.056)
     t = resolution_table([("gave way", control, column)]).iloc[0]
     assert t["upper_column_against_control_pct"] == pytest.approx(-20.0)
     assert (t["w_tenth_control_mm"], t["w_tenth_column_mm"]) == (pytest.approx(0.04), pytest.approx(0.01))
-    assert settlement_over_upper_load(str(tmp_path / "a" / "single_loading.json"), 0.0) == pytest.approx(0.19)
+    assert settlement_over_upper_load(read_single_loading_tenths(str(tmp_path / "a" / "single_loading.json")), 0.0) \
+        == pytest.approx(0.19)
     # a run without its tenths gives no upper part, not a zero
     bare = _single(tmp_path / "b", 0.1, 1.2)
-    assert settlement_over_upper_load(bare, 0.3) is None
+    assert read_single_loading_tenths(bare) is None and settlement_over_upper_load(None, 0.3) is None
     assert resolution_table([("bare", bare, column)]).iloc[0]["upper_column_against_control_pct"] is None
     assert resolution_table([("bare", bare, column)]).iloc[0]["w_tenth_control_mm"] is None
 

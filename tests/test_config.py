@@ -174,6 +174,7 @@ DRY_RUN_BAD = [b for b in BAD if b[0] in {
     "wrong type", "unknown key (typo)", "missing key", "bad enum", "scale that does not exist",
     "column longer than the depth below the cushion", "particle count does not fit the box",
     "a case's own J below zero"}]
+assert len(DRY_RUN_BAD) == 8, "a name of DRY_RUN_BAD is no longer one of BAD's"
 
 
 @pytest.fixture(scope="module")
