@@ -17,7 +17,10 @@ SNAKEMAKE_ARGS ?=
 SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
 # extra config files laid over config.yaml (e.g. CONFIGFILES=seeds.yaml for a seed ensemble)
 CONFIGFILES ?=
-SCALE_ARG += $(if $(CONFIGFILES),--configfile config.yaml $(CONFIGFILES),)
+# a model variant (configs/variants/<name>.yaml laid over config.yaml; results/<name>/<scale>/)
+VARIANT ?=
+CONFIGFILES += $(if $(VARIANT),configs/variants/$(VARIANT).yaml,)
+SCALE_ARG += $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),)
 
 .PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation unit-cell \
   paper-resolution
@@ -44,8 +47,7 @@ venv: system-deps $(VENV)/.installed
 study: venv
 	$(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) $(SCALE_ARG) $(SNAKEMAKE_ARGS)
 	$(VENV)/bin/snakemake --profile profiles/default --cores 1 $(SCALE_ARG) \
-	  --report results/$$($(VPY) -c 'import sys; sys.path.insert(0, "."); from gesc.config import load_config; \
-	  print(load_config(scale="$(SCALE)" or None)["scale"])')/report.html
+	  --report $$($(VPY) -m gesc.where $(if $(SCALE),--scale $(SCALE),) $(CONFIGFILES))/report.html
 
 dry-run: venv
 	$(VENV)/bin/snakemake --profile profiles/default -n $(SCALE_ARG)
@@ -54,14 +56,24 @@ test: venv
 	$(VPY) -m pytest tests
 
 # the tests that start no YADE and no subprocess (markers `dem` and `subprocess`: tests/conftest.py)
+# the screen of the paper's unstated choices (configs/regime_screen.yaml, rules/screen.smk): every
+# level's single loadings, the cycles where the control yields; then its rows are recorded under
+# docs/data/regime_screen/ (with commit, date and machine), so that a record stands for its run
+.PHONY: screen
+screen: venv
+	$(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) $(SCALE_ARG) $(SNAKEMAKE_ARGS) regime_screen
+	$(VPY) -m analysis.regime_screen publish
+
 .PHONY: test-fast
 test-fast: venv
 	$(VPY) -m pytest -m "not dem and not subprocess" tests
 
-# docs/configuration.md, generated from the schema's descriptions (tests/test_docs.py checks it is current)
+# docs/configuration.md, generated from the schema's descriptions, and the pages' tables, made from
+# the committed summaries under docs/data/ (tests/test_docs.py checks both are current)
 .PHONY: docs
-docs:
-	$(PYTHON) -m gesc.config_doc
+docs: venv
+	$(VPY) -m gesc.config_doc
+	$(VPY) -m analysis.doc_tables
 
 # DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles.
 # The packing and the build of case D are their own (logged, resumable-by-file) steps: at the paper

@@ -9,6 +9,8 @@
 #   rules/theory.smk   the analytical settlement model (§3-4) on the paper's own inputs (Table 3)
 #   rules/elastic_twin.smk the same box as a plane-strain linear-elastic FE model: w and n per case
 #   rules/report.smk   Table 2, Table 3 (DEM against theory), Figs 6-8, the HTML report
+#   rules/screen.smk   the screen of the paper's unstated choices (configs/regime_screen.yaml):
+#                      target `regime_screen`, not part of `all`
 #
 # Pick a scale with `--config scale=smoke|quick|paper` (default: config.yaml's `scale`).
 from snakemake.utils import min_version, validate
@@ -24,6 +26,8 @@ sys.path.insert(0, workflow.basedir)
 from gesc.config import (LOADING_RUN_KEYS, STEP_CALIBRATION_KEYS, packing_inputs, validate_config,
                          without_keys)
 
+# (`--config regime_screen=FILE`: the screen's spec, rules/screen.smk; not a key of the study)
+SCREEN_SPEC = config.pop("regime_screen", "configs/regime_screen.yaml")
 STUDY = validate_config(config)
 validate(config, "schemas/config.schema.yaml")
 SCALE = STUDY["scale"]
@@ -37,6 +41,7 @@ include: "rules/analyse.smk"
 include: "rules/theory.smk"
 include: "rules/elastic_twin.smk"
 include: "rules/report.smk"
+include: "rules/screen.smk"
 
 
 rule all:

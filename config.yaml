@@ -3,6 +3,9 @@
 # The code converts to SI on reading (gesc/config.py). Validated against
 # schemas/config.schema.yaml plus cross-field checks, before any job starts.
 
+# the model variant: dense_elastic (this file as it is) or one of configs/variants/ laid over it
+# (`make study VARIANT=paper_regime`); a variant other than the default writes to results/<variant>/
+model_variant: dense_elastic
 scale: quick                 # which entry of `scales` to run: smoke | quick | long | paper
 seeds: [1]                   # packing seeds; several seeds turn every number into mean ± sd
 

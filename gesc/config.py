@@ -137,7 +137,7 @@ PACKING_READS = {
     "scale": None,
     "model": None,
     "packing": ("particle_count", "sand_radius_min_mm", "sand_radius_max_mm", "deposit", "surface",
-                "levelling_pressure_kPa"),
+                "levelling_pressure_kPa", "expansion_area_fraction"),
     "materials": ("sand",),
     # the deposit is made under the sand's contact law (the calibrated one, as configured)
     "calibration": ("micro_parameters",),
@@ -146,7 +146,7 @@ PACKING_READS = {
 
 def packing_inputs(eff):
     """The part of an effective config that the sand packing depends on (PACKING_READS)."""
-    return {section: eff[section] if names is None else {k: eff[section][k] for k in names}
+    return {section: eff[section] if names is None else {k: eff[section][k] for k in names if k in eff[section]}
             for section, names in PACKING_READS.items()}
 
 
@@ -188,6 +188,16 @@ def column_cases(config):
 def mean_disc_area_mm2(r_min, r_max):
     """Mean disc area for radii uniform in [r_min, r_max]: pi * E[r^2]."""
     return math.pi * (r_min ** 2 + r_min * r_max + r_max ** 2) / 3.0
+
+
+DEFAULT_VARIANT = "dense_elastic"
+
+
+def results_dir(eff):
+    """Where a study's results go: results/<scale>/ for the default variant, else
+    results/<variant>/<scale>/ (``model_variant``; absent = the default)."""
+    variant = eff.get("model_variant", DEFAULT_VARIANT)
+    return "results/%s" % eff["scale"] if variant == DEFAULT_VARIANT else "results/%s/%s" % (variant, eff["scale"])
 
 
 def area_fraction(eff):

@@ -19,6 +19,9 @@ def material_fingerprint(material):
         "out_of_plane_thickness_mm": STUDY["model"]["out_of_plane_thickness_mm"],
         "local_damping": STUDY["dem"]["local_damping"],
         "seed": STUDY["seeds"][0],
+        # a sand sample made as the ground is depends on how the ground is deposited
+        **({"ground": {k: p.get(k) for k in ("deposit", "expansion_area_fraction")}}
+           if material == "sand" and STUDY["calibration"].get("sample_preparation") == "as_the_ground" else {}),
     }
 
 

@@ -7,7 +7,8 @@ import json
 import os
 
 PYTHON = sys.executable
-RESULTS = f"results/{SCALE}"
+from gesc.config import results_dir
+RESULTS = results_dir(STUDY)     # results/<scale>, or results/<variant>/<scale> for a model variant
 
 wildcard_constraints:
     case="[A-Za-z][A-Za-z0-9_]*",

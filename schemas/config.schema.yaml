@@ -9,6 +9,7 @@ type: object
 additionalProperties: false
 required: [scale, seeds, model, plate, load, packing, materials, calibration, columns, dem, theory, cases, scales]
 properties:
+  model_variant: {type: string, pattern: "^[a-z][a-z0-9_]*$", description: "the name of the model variant (configs/variants/<name>.yaml lays its choices over this file): dense_elastic, the default, writes to results/<scale>/, another to results/<name>/<scale>/"}
   scale: {type: string, description: "name of an entry of `scales`"}
   seeds:
     description: "packing seeds; each seed is one realization of every case, several turn every number into mean ± sd over the seeds"
@@ -80,7 +81,8 @@ $defs:
       encasement_radius_mm: {type: number, exclusiveMinimum: 0, description: "radius of the bonded chain discs of the encasement, mm"}
       min_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "smallest area fraction the sand's count and gradation must give in the box (checked before any job)"}
       max_area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.9069, description: "largest area fraction allowed (a random plane disc packing reaches about 0.86)"}
-      deposit: {enum: [frictional, frictionless_first], description: "how the grown packing settles under gravity once its lid is removed: frictional (friction on at once) or frictionless_first (settled frictionless, then friction on: the biaxial samples' way)"}
+      deposit: {enum: [frictional, frictionless_first, radius_expansion], description: "how the packing is made: frictional (grown frictionless, settled under gravity with friction on at once), frictionless_first (grown and settled frictionless, then friction on: the biaxial samples' way) or radius_expansion (PFC2D's generation at a stated porosity: radii multiplied so that the discs cover expansion_area_fraction of the box, grown with the sand's contact friction on, then settled under gravity with friction)"}
+      expansion_area_fraction: {type: number, minimum: 0.70, maximum: 0.86, description: "the area fraction (1 - porosity) of the closed box that the radius expansion grows the discs to (packing.deposit: radius_expansion); the radii of the gradation are multiplied by sqrt(this / the count's own fraction); optional: without it the radius expansion grows the gradation's own radii (the count's fraction)"}
       surface: {enum: [free, levelled], description: "the deposit's surface: free (the lid removed before the deposit settles; the surface keeps a relief of about a grain) or levelled (the lid stays on, free to move down at levelling_pressure_kPa, until the deposit is at rest: the top layer is flat and the plate bears on all of it)"}
       levelling_pressure_kPa: {type: number, exclusiveMinimum: 0, maximum: 100, description: "pressure of the levelling lid on the deposit's surface, kPa (packing.surface: levelled)"}
   granular_material:
@@ -139,6 +141,7 @@ $defs:
       reference_confining_kPa: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "sigma_3 at which E and nu are read, kPa"}
       sample_particles: {type: integer, minimum: 50, maximum: 200000, description: "discs in a biaxial sample (of the scale's gradation)"}
       sample_aspect_ratio: {type: number, minimum: 1, maximum: 4, description: "sample height over width"}
+      sample_preparation: {enum: [frictionless, as_the_ground], description: "how the sand's biaxial samples are made: frictionless (grown and compacted without friction: the densest state; the default) or as_the_ground (the way packing.deposit makes the ground: frictional compaction for `frictional`; growth and compaction with the start friction to the ground's area fraction for `radius_expansion`), so that the sample is calibrated in the ground's state; the aggregate's are always frictionless (the columns are filled so)"}
       inertial_number: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "quasi-static below ~1e-3"}
       max_axial_strain: {type: number, exclusiveMinimum: 0, maximum: 0.3, description: "axial strain at which the shearing stops"}
       tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, description: "relative tolerance of every targeted macro value (0.10: within ±10 %)"}

@@ -9,6 +9,7 @@ import subprocess
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from gesc import biaxial as bx
 from gesc import calibration as gcal
@@ -200,6 +201,30 @@ def test_smoke_biaxial_stress_rises_with_strain_and_confinement_holds(smoke_biax
         # the lateral servo holds sigma3: median within 5 %, over the whole test
         lat = df["lateral_stress_kPa"].to_numpy()
         assert abs(np.median(lat) - sigma) < 0.05 * sigma
+
+
+def test_a_sand_sample_made_as_a_radius_expansion_ground_is_looser(smoke_biaxial, tmp_path):
+    # calibration.sample_preparation: as_the_ground: the sample is grown and compacted with friction
+    # to the deposit's fraction, as packing.deposit: radius_expansion makes the ground: it is
+    # looser, with fewer contacts, than the default (frictionless) sample at every confinement
+    with open(os.path.join(REPO, "config.yaml")) as fh:
+        raw = yaml.safe_load(fh)
+    raw["calibration"]["sample_preparation"] = "as_the_ground"
+    raw["scales"]["smoke"]["packing"].update(deposit="radius_expansion", expansion_area_fraction=0.80)
+    config = tmp_path / "config.yaml"
+    config.write_text(yaml.safe_dump(raw))
+    out = tmp_path / "sand.json"
+    proc = subprocess.run(["yade", "-n", "-x", "-j1", os.path.join(REPO, "yade_scripts", "biaxial.py"),
+                           "--config", str(config), "--material", "sand", "--scale", "smoke", "--no-search",
+                           "--out", str(out)], cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    loose, dense = json.loads(out.read_text()), json.loads(smoke_biaxial.read_text())
+    assert loose["sample"]["preparation"] == "as_the_ground" and loose["sample"]["grown_to_area_fraction"] == 0.80
+    assert loose["sample"]["growth_friction_deg"] == loose["iterations"][0]["micro"]["friction_deg"] > 0
+    for sigma, test in loose["iterations"][0]["tests"].items():
+        state, ref = test["consolidated"], dense["iterations"][0]["tests"][sigma]["consolidated"]
+        assert state["area_fraction"] < ref["area_fraction"] - 0.01, (sigma, state, ref)
+        assert state["coordination"] < ref["coordination"] - 0.2, (sigma, state, ref)
 
 
 def test_smoke_biaxial_macro_values_are_physical(smoke_biaxial):

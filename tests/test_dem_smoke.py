@@ -717,3 +717,21 @@ def test_a_build_with_hoop_ties_dumps_them_across_each_column(smoke_packing, nom
     counted = ground_state.region_table(discs, contacts, info)
     without = ground_state.region_table(discs, contacts[contacts["kind"] != "tie"], info)
     assert counted["coordination"].tolist() == without["coordination"].tolist()
+
+
+def test_the_radius_expansion_grows_the_sand_to_the_stated_porosity(smoke_packing, tmp_path):
+    # PFC2D's generation (packing.deposit: radius_expansion): the radii are multiplied so that the
+    # discs cover the stated fraction of the box, grown with friction; the frictional growth jams
+    # looser, with fewer contacts, than the default frictionless deposit of the same count
+    config = write_nominal_config(tmp_path)
+    out = str(tmp_path / "expansion.txt")
+    res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--config", config, "--scale", "smoke", "--seed", "1",
+               "--set", "packing.deposit=radius_expansion", "--set", "packing.expansion_area_fraction=0.80",
+               "--out", out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    stats = json.load(open(out + ".json"))
+    dense = json.load(open(smoke_packing + ".json"))
+    assert stats["deposit"] == "radius_expansion" and stats["radius_multiplier"] > 1.0
+    # the discs above the levelled surface are removed: the fraction in place is at most the stated one
+    assert 0.76 < stats["area_fraction"] <= 0.80 + 1e-6
+    assert stats["mean_coordination"] < dense["mean_coordination"] - 0.2, (stats, dense)

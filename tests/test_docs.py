@@ -21,6 +21,25 @@ def test_configuration_reference_is_current():
     assert rc == 0
 
 
+def test_every_page_table_is_its_data():
+    """Each table block of README.md and docs/ is what `python -m analysis.doc_tables` makes from docs/data/."""
+    from analysis import doc_tables
+    assert doc_tables.main(["--check"]) == 0, "a page's table differs from docs/data/: run `make docs`"
+
+
+def test_a_stale_page_table_is_found_and_rewritten(tmp_path):
+    from analysis import doc_tables
+    page = tmp_path / "page.md"
+    page.write_text("text\n<!-- data:t -->\nold\n<!-- /data:t -->\nmore\n", encoding="utf-8")
+    tables = {"t": lambda: "| a |\n|---|\n| 1 |\n"}
+    new = doc_tables.render(page.read_text(encoding="utf-8"), tables)
+    assert new == "text\n<!-- data:t -->\n| a |\n|---|\n| 1 |\n<!-- /data:t -->\nmore\n"
+    assert doc_tables.render(new, tables) == new
+    import pytest
+    with pytest.raises(KeyError, match="no table named 'u'"):
+        doc_tables.render("<!-- data:u -->\nx\n<!-- /data:u -->\n", tables)
+
+
 def test_config_doc_check_fails_on_a_stale_page(tmp_path):
     stale = tmp_path / "configuration.md"
     stale.write_text("# an old page\n", encoding="utf-8")

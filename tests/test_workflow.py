@@ -199,13 +199,8 @@ def test_nothing_to_do_after_the_study(smoke_study):
 
 
 def test_theory_change_reruns_no_dem_job(smoke_study):
-    path = os.path.join(smoke_study, "config.yaml")
-    with open(path) as fh:
-        cfg = yaml.safe_load(fh)
-    cfg["theory"]["beta_R"] = 0.8
-    with open(path, "w") as fh:
-        yaml.safe_dump(cfg, fh)
-    jobs, out = _dry_run_jobs(smoke_study)
+    with edited_config(smoke_study, lambda cfg: cfg["theory"].update(beta_R=0.8)):
+        jobs, out = _dry_run_jobs(smoke_study)
     assert "tables" in jobs, out[-2000:]
     assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "simulate_case", "case_summary",
                        "calibrate_material"}, jobs

@@ -62,7 +62,8 @@ from gesc.calibration import GRANULAR as MATERIALS, calibration_start  # noqa: E
 from gesc.config import ConfigError, exit_on_config_error, load_config  # noqa: E402
 from gesc.units import MM  # noqa: E402
 # the PyRunners of the sample call follow_lengths() and record() in this, the main, namespace
-from biaxial_sample import TEST_COLUMNS, build_sample, follow_lengths, record, run_tests  # noqa: E402,F401
+from biaxial_sample import (TEST_COLUMNS, build_sample, follow_lengths, record, run_tests,  # noqa: E402,F401
+                            sample_preparation)
 
 
 
@@ -146,6 +147,10 @@ def write_outputs(out, cfg, material, s, best, iterations, wall):
         "iterations": iterations,
         "method": bx.METHOD,
         "sample": {"particles": len(s.ids), "area_fraction_start": s.area_fraction,
+                   "preparation": cfg["calibration"].get("sample_preparation", "frictionless"),
+                   "grown_to_area_fraction": s.preparation["area_fraction"],
+                   "growth_friction_deg": s.preparation["growth_friction_deg"],
+                   "compaction_friction_deg": s.preparation["compaction_friction_deg"],
                    "radius_min_mm": s.rmin / MM, "radius_max_mm": s.rmax / MM,
                    "out_of_plane_thickness_mm": s.t / MM, "platen_friction_deg": 0.0,
                    "local_damping": cfg["dem"]["local_damping"],
@@ -179,10 +184,13 @@ def main(argv):
             start[k] = v
     seed = args.seed if args.seed is not None else cfg["seeds"][0]
     t0 = time.time()
-    s = build_sample(cfg, args.material, seed)
+    prep = sample_preparation(cfg, args.material, start["friction_deg"])
+    s = build_sample(cfg, args.material, seed, prep)
     O.saveTmp("sample")
-    dem2d.log("biaxial %s: %d discs, %.1f x %.1f mm, area fraction %.3f after frictionless compaction (%.0f s)" % (
-        args.material, len(s.ids), s.width() / MM, s.height() / MM, s.area_fraction, time.time() - t0))
+    dem2d.log("biaxial %s: %d discs, %.1f x %.1f mm, area fraction %.3f after the compaction (grown to %.3f with"
+              " friction %.1f deg, compacted with %.1f deg; %.0f s)" % (
+                  args.material, len(s.ids), s.width() / MM, s.height() / MM, s.area_fraction, prep["area_fraction"],
+                  prep["growth_friction_deg"], prep["compaction_friction_deg"], time.time() - t0))
     best, iterations = calibrate(cfg, args.material, s, start, search=not args.no_search)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     res = write_outputs(args.out, cfg, args.material, s, best, iterations, time.time() - t0)

@@ -44,7 +44,7 @@ TEST_COLUMNS = ["confining_kPa", "axial_strain", "lateral_strain", "volumetric_s
 class Sample:
     """Platen ids and the sample's reference size, kept in Python."""
 
-    def __init__(self, cfg, material):
+    def __init__(self, cfg, material, area_fraction=0.86):
         c = cfg["calibration"]
         self.t = cfg["model"]["out_of_plane_thickness_mm"] * MM
         self.density = cfg["materials"][material]["density_kg_m3"]
@@ -54,7 +54,8 @@ class Sample:
         self.aspect = float(c["sample_aspect_ratio"])
         mean_r2 = (self.rmax ** 3 - self.rmin ** 3) / (3 * (self.rmax - self.rmin)) if self.rmax > self.rmin \
             else self.rmin ** 2
-        area = self.n * math.pi * mean_r2 / 0.86        # 86 %: beyond jamming, the growth compacts it
+        # 86 % (the default): beyond jamming, the growth compacts it; else the stated fraction
+        area = self.n * math.pi * mean_r2 / area_fraction
         self.w0 = math.sqrt(area / self.aspect)
         self.h0 = self.aspect * self.w0
         self.d_mean = self.rmin + self.rmax
@@ -98,12 +99,18 @@ def contact_force(s, wall):
     return abs(f)
 
 
-def build_sample(cfg, material, seed):
-    """Cloud, frictionless growth, frictionless isotropic compaction; returns the Sample (state saved)."""
-    s = Sample(cfg, material)
+def build_sample(cfg, material, seed, preparation=None):
+    """Cloud, growth, isotropic compaction; returns the Sample (state saved).
+
+    ``preparation`` (:func:`sample_preparation`): the area fraction of the box the growth fills,
+    and the contact friction of the growth and of the compaction (degrees); default: the densest
+    state, grown to 86 % and compacted frictionless."""
+    prep = preparation or {"area_fraction": 0.86, "growth_friction_deg": 0.0, "compaction_friction_deg": 0.0}
+    s = Sample(cfg, material, prep["area_fraction"])
+    s.preparation = dict(prep)
     O.reset()
     m = cfg["materials"][material]
-    mat = dem2d.granular_material(cfg, material, friction_deg=0.0)
+    mat = dem2d.granular_material(cfg, material, friction_deg=prep["growth_friction_deg"])
     wall_mat = dem2d.make_frict_material("platen", s.density, 0.0)
     sp = pack.SpherePack()
     placed = sp.makeCloud((0, 0, 0), (s.w0, s.h0, 0), rMean=SHRINK * 0.5 * (s.rmin + s.rmax),
@@ -150,9 +157,42 @@ def build_sample(cfg, material, seed):
         dem2d.refresh_contacts()
         O.run(STEPS_PER_STAGE, True)
     sigma_lo = min(cfg["calibration"]["confining_stresses_kPa"]) * KPA
+    if prep["compaction_friction_deg"] != prep["growth_friction_deg"]:
+        set_friction(s, prep["compaction_friction_deg"])
     consolidate(s, 0.5 * sigma_lo)
     s.area_fraction = sum(math.pi * O.bodies[i].shape.radius ** 2 for i in ids) / (s.width() * s.height())
     return s
+
+
+def sample_preparation(cfg, material, start_friction_deg):
+    """How a material's samples are made (``calibration.sample_preparation``): the area fraction
+    the growth fills and the friction of the growth and of the compaction. ``frictionless`` (and
+    the aggregate always): 0.86, 0, 0. ``as_the_ground`` makes the sand's the way
+    ``packing.deposit`` makes the ground, with the search's start friction: ``frictional``
+    compacts with friction; ``radius_expansion`` grows and compacts with friction to the
+    deposit's stated fraction (``packing.expansion_area_fraction``, else the count's own)."""
+    from gesc.config import area_fraction
+    dense = {"area_fraction": 0.86, "growth_friction_deg": 0.0, "compaction_friction_deg": 0.0}
+    if material != "sand" or cfg["calibration"].get("sample_preparation", "frictionless") == "frictionless":
+        return dense
+    deposit = cfg["packing"].get("deposit", "frictionless_first")
+    if deposit == "frictional":
+        return dict(dense, compaction_friction_deg=start_friction_deg)
+    if deposit == "radius_expansion":
+        fraction = cfg["packing"].get("expansion_area_fraction") or area_fraction(cfg)
+        return {"area_fraction": fraction, "growth_friction_deg": start_friction_deg,
+                "compaction_friction_deg": start_friction_deg}
+    return dense
+
+
+def set_friction(s, friction_deg):
+    """The contact friction of the sample's material and of its existing disc-disc contacts (degrees;
+    the platens stay frictionless)."""
+    O.materials[s.mat].frictionAngle = math.radians(friction_deg)
+    tan_phi = math.tan(math.radians(friction_deg))
+    for i in O.interactions:
+        if i.isReal and "Box" not in (O.bodies[i.id1].shape.__class__.__name__, O.bodies[i.id2].shape.__class__.__name__):
+            i.phys.tangensOfFrictionAngle = tan_phi
 
 
 # ----------------------------------------------------------------------------- platens

@@ -10,7 +10,11 @@ cloud is far slower):
    (the contact law throughout is the sand's: its calibrated kn and ks/kn with
    ``calibration.micro_parameters: calibrated``, as the ground is loaded with; else the config's);
 3. gravity switched on and the deposit settled, frictionless first or with friction at once
-   (``packing.deposit``); with ``packing.surface: levelled`` the lid stays on, free to move down,
+   (``packing.deposit``); ``radius_expansion`` is PFC2D's way of making a sand of a stated
+   porosity instead: the radii are multiplied so that the discs cover
+   ``packing.expansion_area_fraction`` of the closed box, and grown to that size with the sand's
+   contact friction on (a frictional assembly jams looser, and keeps fewer contacts, than a
+   frictionless one), then gravity settles it with friction on; with ``packing.surface: levelled`` the lid stays on, free to move down,
    pressing the surface at ``packing.levelling_pressure_kPa`` (a screed: the surface grains
    conform to a flat plane, so that the plate later bears on the whole top layer), and is
    removed once the deposit has friction and is at rest; with ``free`` it is removed at once;
@@ -33,7 +37,7 @@ from yade import pack, utils  # noqa: E402
 
 import dem2d  # noqa: E402
 from gesc.calibration import with_micro_parameters  # noqa: E402
-from gesc.config import load_config, packing_inputs  # noqa: E402
+from gesc.config import area_fraction, load_config, packing_inputs  # noqa: E402
 from gesc.units import MM  # noqa: E402
 
 SHRINK = 0.6          # cloud radii relative to the gradation
@@ -54,14 +58,30 @@ def parse(argv):
     ap.add_argument("--materials", default=None,
                     help="directory of the material calibration (default: results/<scale>/materials); its"
                          " sand.json gives the contact law when calibration.micro_parameters is 'calibrated'")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a config key for this run (dotted key, YAML value; validated like the file),"
+                         " e.g. --set packing.deposit=frictional")
     return ap.parse_args(argv)
+
+
+def radius_multiplier(cfg):
+    """The factor on every radius of the gradation that makes the sand's discs cover
+    ``packing.expansion_area_fraction`` of the model box (1 for the other deposits, and for the
+    radius expansion without a stated fraction: the count's own): PFC2D's radius expansion to a
+    stated porosity n = 1 - area fraction, at the config's count."""
+    p = cfg["packing"]
+    if p.get("deposit") != "radius_expansion" or p.get("expansion_area_fraction") is None:
+        return 1.0
+    return math.sqrt(p["expansion_area_fraction"] / area_fraction(cfg))
 
 
 def build_packing(cfg, seed):
     m, p, sand = cfg["model"], cfg["packing"], cfg["materials"]["sand"]
     W, H, t = m["width_mm"] * MM, m["height_mm"] * MM, m["out_of_plane_thickness_mm"] * MM
-    rmin, rmax = p["sand_radius_min_mm"] * MM, p["sand_radius_max_mm"] * MM
+    scale = radius_multiplier(cfg)
+    rmin, rmax = scale * p["sand_radius_min_mm"] * MM, scale * p["sand_radius_max_mm"] * MM
     n = p["particle_count"]
+    expansion = p.get("deposit") == "radius_expansion"
     O.reset()
     sand_id = dem2d.make_frict_material("sand", sand["density_kg_m3"], 0.0)
     wall_id = dem2d.make_frict_material("wall", sand["density_kg_m3"], 0.0)
@@ -88,6 +108,11 @@ def build_packing(cfg, seed):
     kn_mm, ks_mm = dem2d.stiffness_matchmakers([], kn, ks)
     O.engines = dem2d.engines(kn_mm, ks_mm, damping=0.7, gravity=0.0, timestep_safety=0.8)
     O.dt = 1e-7
+    if expansion:
+        # the radius expansion is frictional from the start: PFC2D's generation of a sand at a porosity
+        O.materials[sand_id].frictionAngle = math.radians(sand["contact_friction_deg"])
+        dem2d.log("packing: radius expansion with friction %.1f deg to an area fraction of %.3f (radii x %.4f)"
+                  % (sand["contact_friction_deg"], scale ** 2 * area_fraction(cfg), scale))
     grow = (1.0 / SHRINK) ** (1.0 / GROWTH_STAGES)
     t0 = time.time()
     for stage in range(GROWTH_STAGES):
@@ -149,6 +174,7 @@ def build_packing(cfg, seed):
                         "friction_deg": sand["contact_friction_deg"]},
         "seed": seed, "scale": cfg["scale"], "particles_requested": n, "particles": len(out),
         "area_fraction": area / (W * H), "unbalanced_force": unbalanced, "steps": O.iter,
+        "deposit": p.get("deposit", "frictional"), "radius_multiplier": scale,
         "wall_time_s": time.time() - t0, "threads": O.numThreads,
         "mean_coordination": 2.0 * sum(1 for i in O.interactions if i.isReal and O.bodies[i.id1].shape.__class__.__name__ == "Sphere" and O.bodies[i.id2].shape.__class__.__name__ == "Sphere") / max(1, len(out)),
     }
@@ -157,7 +183,7 @@ def build_packing(cfg, seed):
 
 def main(argv):
     args = parse(argv)
-    cfg = packing_inputs(load_config(args.config, args.scale))   # nothing else may matter
+    cfg = packing_inputs(load_config(args.config, args.scale, settings=args.set))   # nothing else may matter
     cfg, source = with_micro_parameters(cfg, args.materials or os.path.join(REPO, "results", cfg["scale"], "materials"),
                                         ("sand",))
     sand = cfg["materials"]["sand"]

@@ -1,0 +1,103 @@
+"""The user pages' tables, made from the committed summaries under docs/data/ (one source).
+
+    python -m analysis.doc_tables            rewrite every table block of README.md and docs/*.md
+    python -m analysis.doc_tables --check    exit 1 (and show the difference) where a block is stale
+
+A page holds a table between ``<!-- data:NAME -->`` and ``<!-- /data:NAME -->``; :data:`TABLES`
+says which function makes table NAME from which data. ``make docs`` runs this; the test suite
+runs the check, so that a page never disagrees with its data.
+"""
+import argparse
+import difflib
+import glob
+import json
+import os
+import re
+import sys
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BLOCK = re.compile(r"(<!-- data:(?P<name>[\w.-]+) -->\n)(?P<body>.*?)(<!-- /data:(?P=name) -->)", re.S)
+
+
+def screen_records(scale):
+    """The committed rows of the screen at ``scale`` (docs/data/regime_screen/<scale>/)."""
+    rows = []
+    for path in sorted(glob.glob(os.path.join(REPO, "docs", "data", "regime_screen", scale, "*", "*.json"))):
+        with open(path) as fh:
+            rows.append(json.load(fh))
+    return rows
+
+
+def provenance_line(rows):
+    """'Made by commit(s) ..., on date(s) ..., machine ...' of a set of records."""
+    if not rows:
+        return "No records yet.\n"
+    commits = sorted({r.get("commit", "?") for r in rows})
+    dates = sorted({r.get("date", "?") for r in rows})
+    machines = sorted({r.get("machine", "?") for r in rows})
+    return "%d runs; commit %s; %s; %s.\n" % (len(rows), ", ".join(commits), " to ".join([dates[0], dates[-1]])
+                                              if len(dates) > 1 else dates[0], "; ".join(machines))
+
+
+def regime_screen_table(scale="quick"):
+    """The screen's table (analysis.regime_screen.screen_table) from its committed records."""
+    from analysis.regime_screen import screen_table
+    from gesc.config import load_config
+    from gesc.screen import load_screen
+    cfg = load_config(None, scale)
+    control = next(n for n, c in cfg["cases"].items() if c["column_radius_mm"] is None)
+    screen = load_screen(os.path.join(REPO, "configs", "regime_screen.yaml"), cfg["cases"])
+    rows = screen_records(scale)
+    _, md = screen_table(screen, rows, control)
+    return md + "\n" + provenance_line(rows)
+
+
+TABLES = {
+    "regime_screen_quick": lambda: regime_screen_table("quick"),
+}
+
+
+def pages():
+    return [os.path.join(REPO, "README.md")] + sorted(glob.glob(os.path.join(REPO, "docs", "**", "*.md"), recursive=True))
+
+
+def render(text, tables=None):
+    """``text`` with every data block's body made anew; a block of an unknown name is an error."""
+    tables = tables or TABLES
+
+    def body(m):
+        name = m.group("name")
+        if name not in tables:
+            raise KeyError("no table named %r (known: %s)" % (name, ", ".join(sorted(tables))))
+        return m.group(1) + tables[name]() + m.group(4)
+    return BLOCK.sub(body, text)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.doc_tables", description=__doc__.split("\n")[0])
+    ap.add_argument("--check", action="store_true", help="exit 1 where a page's block differs from its data")
+    ap.add_argument("paths", nargs="*", help="pages (default: README.md and docs/**/*.md)")
+    a = ap.parse_args(argv)
+    stale = 0
+    for path in a.paths or pages():
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read()
+        if not BLOCK.search(text):
+            continue
+        new = render(text)
+        if new == text:
+            continue
+        if a.check:
+            stale += 1
+            sys.stderr.write("%s: a table differs from its data: run `make docs`\n" % path)
+            sys.stderr.writelines(difflib.unified_diff(text.splitlines(True), new.splitlines(True), path,
+                                                       "from docs/data", n=1))
+        else:
+            with open(path, "w", encoding="utf-8") as fh:
+                fh.write(new)
+            print("wrote", os.path.relpath(path, REPO))
+    return 1 if stale else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
