@@ -55,7 +55,6 @@ dry-run: venv
 test: venv
 	$(VPY) -m pytest tests
 
-# the tests that start no YADE and no subprocess (markers `dem` and `subprocess`: tests/conftest.py)
 # the screen of the paper's unstated choices (configs/regime_screen.yaml, rules/screen.smk): every
 # level's single loadings, the cycles where the control yields; then its rows are recorded under
 # docs/data/regime_screen/ (with commit, date and machine), so that a record stands for its run
@@ -64,6 +63,7 @@ screen: venv
 	$(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) $(SCALE_ARG) $(SNAKEMAKE_ARGS) regime_screen
 	$(VPY) -m analysis.regime_screen publish
 
+# the tests that start no YADE and no subprocess (markers `dem` and `subprocess`: tests/conftest.py)
 .PHONY: test-fast
 test-fast: venv
 	$(VPY) -m pytest -m "not dem and not subprocess" tests

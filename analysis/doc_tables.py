@@ -39,21 +39,23 @@ def provenance_line(rows):
                                               if len(dates) > 1 else dates[0], "; ".join(machines))
 
 
-def regime_screen_table(scale="quick"):
-    """The screen's table (analysis.regime_screen.screen_table) from its committed records."""
-    from analysis.regime_screen import screen_table
+def regime_screen_table(scale="quick", part="single"):
+    """The screen's table (analysis.regime_screen.screen_table) from its committed records: ``part``
+    single (the slow loading) or cycles."""
+    from analysis.regime_screen import CYCLE_COLUMNS, SINGLE_COLUMNS, screen_table
     from gesc.config import load_config
     from gesc.screen import load_screen
     cfg = load_config(None, scale)
     control = next(n for n, c in cfg["cases"].items() if c["column_radius_mm"] is None)
     screen = load_screen(os.path.join(REPO, "configs", "regime_screen.yaml"), cfg["cases"])
     rows = screen_records(scale)
-    _, md = screen_table(screen, rows, control)
+    _, md = screen_table(screen, rows, control, SINGLE_COLUMNS if part == "single" else CYCLE_COLUMNS)
     return md + "\n" + provenance_line(rows)
 
 
 TABLES = {
     "regime_screen_quick": lambda: regime_screen_table("quick"),
+    "regime_screen_cycles_quick": lambda: regime_screen_table("quick", "cycles"),
 }
 
 

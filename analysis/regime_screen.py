@@ -152,7 +152,7 @@ def level_rows(screen, rows, control):
                             "bulge_D_mm": d.get("bulge_max_mm"), "bulge_depth_D_mm": d.get("bulge_depth_mm"),
                             "re_minus_r_D_mm": d.get("re_minus_r_mm"),
                             "drift_D_um": 1000 * (d["zero_load_drift_mm"] or np.nan)})
-            if ac is not None:
+            if ac is not None and (other == level or dc is not None):     # (a level's own cycles)
                 rec.update({"A10_over_twin": ac["w_peak_mm"][-1] / a["w_twin_mm"],
                             "A_increment_first_mm": ac["increments_mm"][0], "A_increment_last_mm": ac["increments_mm"][-1]})
             if ac is not None and dc is not None:
@@ -165,7 +165,7 @@ def level_rows(screen, rows, control):
     return pd.DataFrame(out)
 
 
-TABLE_COLUMNS = [  # (column of level_rows, heading, format)
+SINGLE_COLUMNS = [  # (column of level_rows, heading, format): the single slow loading
     ("area_fraction", "area fraction", "%.3f"), ("coordination", "coordination", "%.2f"),
     ("sand_phi_deg", "φ_s, °", "%.1f"),
     ("A_over_twin", "A over its twin", "%.3g"), ("A_recovered", "A recovered", "%.2f"),
@@ -175,28 +175,45 @@ TABLE_COLUMNS = [  # (column of level_rows, heading, format)
     ("bulge_D_mm", "D's largest bulge, mm", "%.2g"), ("bulge_depth_D_mm", "at depth, mm", "%.0f"),
     ("re_minus_r_D_mm", "r_e − r, mm", "%.2g"),
     ("drift_A_um", "drift A, µm", "%.2g"), ("drift_D_um", "drift D, µm", "%.2g"),
+]
+CYCLE_COLUMNS = [  # the 10 cycles, of the levels whose control yields
     ("A10_over_twin", "A at cycle 10 over its twin", "%.3g"),
     ("A_increment_first_mm", "A: cycle 2 adds, mm", "%.3g"), ("A_increment_last_mm", "A: the last cycle adds, mm", "%.3g"),
     ("D_against_A_first_pct", "D against A, cycle 1, %", "%.3g"),
     ("D_against_A_last_pct", "D against A, last cycle, %", "%.3g"),
     ("n_D_first", "n_D, cycle 1", "%.3g"), ("n_D_last", "n_D, last cycle", "%.3g"),
     ("n_D_over_A_last", "n_D over A's, last cycle", "%.3g"),
+    ("bulge_D_last_mm", "D's largest bulge, last cycle, mm", "%.2g"),
 ]
+TABLE_COLUMNS = SINGLE_COLUMNS + CYCLE_COLUMNS
 
 
-def screen_table(screen, rows, control):
-    """(per-seed DataFrame, Markdown table: one row per level, each column 'mean (min–max)' over the seeds)."""
-    df = level_rows(screen, rows, control)
-    lines = ["| level | seeds | " + " | ".join(h for _, h, _ in TABLE_COLUMNS) + " |",
-             "|---|---|" + "---|" * len(TABLE_COLUMNS)]
+def _markdown(screen, df, columns, only_measured=False):
+    """One row per level of ``screen``; ``only_measured``: leave out the levels (and seeds) with
+    none of ``columns`` measured."""
+    lines = ["| level | seeds | " + " | ".join(h for _, h, _ in columns) + " |",
+             "|---|---|" + "---|" * len(columns)]
+    present = [c for c, _, _ in columns if c in df]
     for level in screen["levels"]:
         sub = df[df["level"] == level] if len(df) else df
+        if only_measured:
+            sub = sub[sub[present].notna().any(axis=1)] if present and not sub.empty else sub.iloc[0:0]
+            if sub.empty:
+                continue
         if sub.empty:
-            lines.append("| %s | 0 |" % level + " - |" * len(TABLE_COLUMNS))
+            lines.append("| %s | 0 |" % level + " - |" * len(columns))
             continue
-        cells = [_spread(sub[c].tolist(), f) if c in sub else "-" for c, _, f in TABLE_COLUMNS]
+        cells = [_spread(sub[c].tolist(), f) if c in sub else "-" for c, _, f in columns]
         lines.append("| %s | %d | %s |" % (level, len(sub), " | ".join(cells)))
-    return df, "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n"
+
+
+def screen_table(screen, rows, control, columns=None):
+    """(per-seed DataFrame, Markdown table: one row per level, each column 'mean (min–max)' over the
+    seeds). ``columns``: a list like :data:`SINGLE_COLUMNS` (default: all); with
+    :data:`CYCLE_COLUMNS` only the levels with cycles are listed."""
+    df = level_rows(screen, rows, control)
+    return df, _markdown(screen, df, columns or TABLE_COLUMNS, only_measured=columns is CYCLE_COLUMNS)
 
 
 def provenance():
@@ -276,7 +293,9 @@ def main(argv=None):
         cfg = load_config()
         screen = load_screen(a.screen, cfg["cases"])
         control = next(n for n, c in cfg["cases"].items() if c["column_radius_mm"] is None)
-        df, md = screen_table(screen, [_read_json(p) for p in a.rows], control)
+        rows = [_read_json(p) for p in a.rows]
+        df, single = screen_table(screen, rows, control, SINGLE_COLUMNS)
+        md = "One slow loading\n\n" + single + "\n10 cycles\n\n" + screen_table(screen, rows, control, CYCLE_COLUMNS)[1]
         df.to_csv(a.out_csv, index=False)
         with open(a.out_md, "w") as fh:
             fh.write(md)

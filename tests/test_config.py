@@ -225,3 +225,36 @@ def test_a_setting_reaches_a_section_no_scale_may_override():
     assert load_config(None, "quick")["materials"]["encasement"]["tensile_stiffness_kN_per_m"] == 30.0
     with pytest.raises(ConfigError, match="tensile_stiffness_kN_per_m"):
         load_config(None, "quick", settings=["materials.encasement.tensile_stiffness_kN_per_m=-1"])
+
+
+def _variants():
+    folder = os.path.join(REPO, "configs", "variants")
+    return sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".yaml"))
+
+
+def test_every_model_variant_is_valid_at_every_scale_and_has_its_own_results():
+    from gesc.config import DEFAULT_VARIANT, results_dir
+    names = _variants()
+    assert DEFAULT_VARIANT in names and "paper_regime" in names
+    seen = {}
+    for name in names:
+        over = read_yaml(os.path.join(REPO, "configs", "variants", name + ".yaml"))
+        assert over["model_variant"] == name, "configs/variants/%s.yaml names itself %r" % (name, over["model_variant"])
+        for scale in BASE["scales"]:
+            eff = load_config(scale=scale, overrides=over)
+            where = results_dir(eff)
+            assert where not in seen, "%s and %s write to %s" % (name, seen.get(where), where)
+            seen[where] = name
+    assert results_dir(load_config(scale="quick")) == "results/quick"     # the default keeps its place
+
+
+def test_the_paper_regime_variant_makes_its_ground_and_samples_by_radius_expansion():
+    over = read_yaml(os.path.join(REPO, "configs", "variants", "paper_regime.yaml"))
+    eff = load_config(scale="quick", overrides=over)
+    assert eff["packing"]["deposit"] == "radius_expansion"
+    assert eff["calibration"]["sample_preparation"] == "as_the_ground"
+
+
+def test_a_bad_model_variant_name_is_refused():
+    with pytest.raises(ConfigError, match="model_variant"):
+        load_config(scale="quick", overrides={"model_variant": "Paper Regime"})

@@ -91,6 +91,10 @@ def test_the_cycles_give_the_increments_and_the_course_of_D_against_A(cases):
     assert r["D_against_A_first_pct"] == pytest.approx(-20.0)
     assert r["D_against_A_last_pct"] == pytest.approx(100 * (1.02 / 1.7 - 1))
     assert r["n_D_over_A_last"] == pytest.approx(2.4)
+    _, md = rs.screen_table(screen, rows, "A", rs.CYCLE_COLUMNS)     # only the levels that were cycled
+    assert [x.split("|")[1].strip() for x in md.splitlines()[2:]] == ["reference"]
+    _, md = rs.screen_table(screen, rows, "A", rs.SINGLE_COLUMNS)    # every level, measured or not
+    assert len(md.splitlines()) == 2 + len(screen["levels"])
 
 
 def test_publish_records_each_row_once_with_its_provenance(tmp_path):

@@ -353,3 +353,13 @@ def test_a_material_change_recalibrates_that_material_only(smoke_study):
         assert "aggregate" in recalibrated, out[-3000:]
         assert "sand" not in recalibrated, out[-3000:]
 
+
+
+def test_a_model_variant_is_a_whole_study_of_its_own(smoke_study):
+    # the variant's jobs write under results/<variant>/<scale>/ and leave the default's alone
+    jobs, out = _dry_run_jobs(smoke_study, ["--configfile", "config.yaml", "configs/variants/paper_regime.yaml"])
+    assert {"packing", "calibrate_material", "all"} <= jobs, jobs
+    outputs = re.findall(r"^\s+output: (.+)$", out, flags=re.M)
+    assert outputs and all(o.startswith("results/paper_regime/smoke/") for line in outputs for o in line.split(", ")), outputs[:5]
+    jobs, _ = _dry_run_jobs(smoke_study)
+    assert not jobs, "the variant's dry run touched the default study: %s" % jobs
