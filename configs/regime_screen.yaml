@@ -22,6 +22,10 @@ materials:
   calibrated: {}                # the default calibration (results/<scale>/materials/)
   sand_mu_0.5:                  # the friction a PFC2D user takes for a sand, mu = 0.5 (26.57 deg),
     sand_contact_friction_deg: 26.565   # kn and ks of the calibration kept; phi_s as it comes out
+  as_expansion:                 # calibrated afresh (E_s, nu_s) on samples made as the radius-expansion
+    calibrated_with:            # ground is, to its area fraction: the calibration in the ground's state
+      - packing.deposit=radius_expansion
+      - calibration.sample_preparation=as_the_ground
 
 grounds:
   dense:                        # the default: grown and settled frictionless, then friction on
@@ -39,6 +43,9 @@ grounds:
   expansion_0.78:               # ... to 0.78 (porosity 0.22)
     packing: [packing.deposit=radius_expansion, packing.expansion_area_fraction=0.78]
     materials: calibrated
+  expansion_calibrated:         # PFC2D's generation, its sand calibrated in that state
+    packing: [packing.deposit=radius_expansion]
+    materials: as_expansion
   dense_mu_0.5:                 # the default deposit under the sand of mu = 0.5
     packing: []
     materials: sand_mu_0.5
@@ -63,6 +70,8 @@ levels:
     ground: expansion_0.80
   radius_expansion_0.78:
     ground: expansion_0.78
+  radius_expansion_calibrated:  # ... with E_s and nu_s calibrated in the ground's state (configs/variants/paper_regime.yaml)
+    ground: expansion_calibrated
   law_as_printed:               # the paper's linear law: no rolling resistance
     ground: dense
     set: *no_rolling

@@ -16,7 +16,7 @@ from gesc.config import ConfigError, load_config
 
 LEVEL_KEYS = {"ground", "set", "cases", "control_from"}
 GROUND_KEYS = {"packing", "materials"}
-MATERIAL_KEYS = {"sand_contact_friction_deg"}
+MATERIAL_KEYS = {"sand_contact_friction_deg", "calibrated_with"}
 TOP_KEYS = {"seeds", "cases", "single_loading_ramp_s", "rate_band_ramp_s", "cycles", "cycle_model_time_s",
             "cycles_when_control_over_twin", "materials", "grounds", "levels", "no_rolling_resistance"}
 CALIBRATED = "calibrated"
@@ -67,6 +67,11 @@ def screen_errors(screen, study_cases):
         m = m or {}
         for key in sorted(set(m) - MATERIAL_KEYS):
             problems.append("`materials.%s.%s`: unknown key (allowed: %s)" % (name, key, ", ".join(MATERIAL_KEYS)))
+        if "calibrated_with" in m:
+            _settings(problems, "materials.%s.calibrated_with" % name, m["calibrated_with"])
+            if "sand_contact_friction_deg" in m:
+                problems.append("`materials.%s`: give sand_contact_friction_deg (the calibration's kn kept) or"
+                                " calibrated_with (a new search), not both" % name)
         f = m.get("sand_contact_friction_deg")
         if f is not None and not (isinstance(f, (int, float)) and 0 < f < 90):
             problems.append("`materials.%s.sand_contact_friction_deg` = %r: must be in (0, 90) degrees" % (name, f))
@@ -141,14 +146,19 @@ def control_level(screen, level):
 
 
 def check_level_configs(screen, config_path, scale):
-    """Load the effective config of every level (the file, the scale, its settings), so that a bad
-    setting is refused before any job; ConfigError names the level."""
+    """Load the effective config of every level and of every material searched afresh (the file, the
+    scale, its settings), so that a bad setting is refused before any job; ConfigError names it."""
     problems = []
     for name in screen["levels"]:
         try:
             load_config(config_path, scale, settings=level_settings(screen, name))
         except ConfigError as err:
             problems += ["level %s: %s" % (name, p) for p in err.problems]
+    for name, m in screen["materials"].items():
+        try:
+            load_config(config_path, scale, settings=m.get("calibrated_with", []))
+        except ConfigError as err:
+            problems += ["materials %s: %s" % (name, p) for p in err.problems]
     if problems:
         raise ConfigError(problems)
 

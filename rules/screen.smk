@@ -64,9 +64,22 @@ def screen_row(level, case, seed, kind):
     return made
 
 
+def screen_material_args(mat):
+    """biaxial.py's arguments for a screen's sand: ``sand_contact_friction_deg`` keeps the
+    calibration's kn and ks/kn and runs the tests once (no search); ``calibrated_with`` searches
+    afresh under those config settings (e.g. samples made as the level's ground is)."""
+    m = SCREEN["materials"][mat]
+    if "calibrated_with" in m:
+        return "".join(" --set %s" % s for s in m["calibrated_with"])
+    return (" --no-search $({PYTHON} -m analysis.regime_screen micro-args --calibration {sand}"
+            " --friction-deg {f})").format(PYTHON=PYTHON, sand=f"{RESULTS}/materials/sand.json",
+                                          f=m["sand_contact_friction_deg"])
+
+
 rule screen_sand_material:
-    # the sand of another contact friction: the calibration's kn and ks/kn kept, the biaxial tests
-    # run once (no search) to report the E, nu and phi that result; the aggregate's calibration kept
+    # the sand of another contact law or another sample: another contact friction with the
+    # calibration's kn and ks/kn (the tests run once to report the E, nu and phi that result), or
+    # a calibration searched afresh under the material's settings; the aggregate's calibration kept
     input:
         sand=f"{RESULTS}/materials/sand.json",
         aggregate=f"{RESULTS}/materials/aggregate.json",
@@ -74,7 +87,7 @@ rule screen_sand_material:
         sand=f"{SCREEN_DIR}/materials/{{mat}}/sand.json",
         aggregate=f"{SCREEN_DIR}/materials/{{mat}}/aggregate.json",
     params:
-        friction=lambda w: SCREEN["materials"][w.mat]["sand_contact_friction_deg"],
+        args=lambda w: screen_material_args(w.mat),
     log:
         f"{SCREEN_DIR}/logs/material_{{mat}}.log",
     threads: 1
@@ -82,8 +95,7 @@ rule screen_sand_material:
         mem_mb=job_mem_mb(),
         runtime=job_minutes("calibrate_material"),
     shell:
-        "{YADE} -j1 yade_scripts/biaxial.py --config {DEM_CONFIG} --material sand --no-search"
-        " $({PYTHON} -m analysis.regime_screen micro-args --calibration {input.sand} --friction-deg {params.friction})"
+        "{YADE} -j1 yade_scripts/biaxial.py --config {DEM_CONFIG} --material sand{params.args}"
         " --out {output.sand} > {log} 2>&1 && cp {input.aggregate} {output.aggregate}"
 
 

@@ -34,6 +34,10 @@ def test_the_shipped_screen_is_sound_and_every_level_loads(cases):
     (lambda s: s.update(cases=["D"]), "`cases`"),
     (lambda s: s.update(cycles=0), "`cycles`"),
     (lambda s: s["grounds"]["dense"].update(packing="packing.deposit=frictional"), "grounds.dense.packing"),
+    (lambda s: s["materials"]["sand_mu_0.5"].update(calibrated_with=["calibration.sample_preparation=as_the_ground"]),
+     "materials.sand_mu_0.5"),
+    (lambda s: s["materials"]["as_expansion"].update(calibrated_with="packing.deposit=frictional"),
+     "materials.as_expansion.calibrated_with"),
 ])
 def test_a_bad_screen_is_refused_naming_the_key(cases, edit, named):
     with open(SCREEN) as fh:
@@ -115,3 +119,10 @@ def test_the_sand_of_another_friction_keeps_the_calibrated_stiffness(tmp_path):
     cal = tmp_path / "sand.json"
     cal.write_text(json.dumps({"micro": {"kn_N_per_m": 2.0e7, "ks_ratio": 0.5, "friction_deg": 14.6}}))
     assert rs.micro_args(str(cal), 26.565) == "--kn 20000000.0 --ks-ratio 0.5 --friction-deg 26.565"
+
+
+def test_a_bad_setting_of_a_material_searched_afresh_is_refused_before_any_job(cases):
+    screen = load_screen(SCREEN, cases)
+    screen["materials"]["as_expansion"]["calibrated_with"] = ["calibration.sample_preparation=loose"]
+    with pytest.raises(ConfigError, match="materials as_expansion"):
+        check_level_configs(screen, None, "quick")

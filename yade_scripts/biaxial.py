@@ -80,6 +80,8 @@ def parse(argv):
     ap.add_argument("--kn", type=float, default=None, help="start contact normal stiffness (N/m)")
     ap.add_argument("--ks-ratio", type=float, default=None, help="start ks/kn")
     ap.add_argument("--friction-deg", type=float, default=None, help="start contact friction angle (deg)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a config value (repeatable), e.g. --set calibration.sample_preparation=as_the_ground")
     return ap.parse_args(argv)
 
 
@@ -176,7 +178,7 @@ def write_outputs(out, cfg, material, s, best, iterations, wall):
 
 def main(argv):
     args = parse(argv)
-    cfg = load_config(args.config, args.scale)
+    cfg = load_config(args.config, args.scale, settings=args.set)
     check_inputs(cfg, args)
     start = calibration_start(cfg, args.material)
     for k, v in (("kn_N_per_m", args.kn), ("ks_ratio", args.ks_ratio), ("friction_deg", args.friction_deg)):

@@ -171,7 +171,7 @@ def _shortest_path(nodes, start, end, touching, cost):
     return None
 
 
-def grain_chain(xc, r, y_lo, y_hi, disc_ids, band, gap_tolerances=(0.02, 0.05, 0.1, 0.2, 0.35, 0.5)):
+def grain_chain(xc, r, y_lo, y_hi, disc_ids, band, gap_tolerances=(0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5)):
     """An encasement made of the ground's own discs: a U path of touching discs along the footprint.
 
     The footprint's left side, bottom and right side (:func:`_u_segments`) are followed in turn,
@@ -179,7 +179,9 @@ def grain_chain(xc, r, y_lo, y_hi, disc_ids, band, gap_tolerances=(0.02, 0.05, 0
     smaller radius, the smallest tolerance that connects; a bond holds its pair at the distance it
     is made at) not yet in the chain, whose centres lie within ``band`` (m) of that
     segment; a step costs its length times (1 + 4 d / band), d the mean distance of its two
-    centres from the segment, so that the path hugs the line. No disc is moved, added or removed:
+    centres from the segment, so that the path hugs the line. In a loose ground (coordination
+    about 3.3) the discs along a line may touch nowhere across it: the tolerance then goes up to
+    1.5 radii, a spring or bond spanning the gap at its length (the build logs the tolerance). No disc is moved, added or removed:
     the ground keeps its state. Returns [(side, [ids])] in chain order, each corner disc in the
     side that reaches it first.
     """
