@@ -735,3 +735,17 @@ def test_the_radius_expansion_grows_the_sand_to_the_stated_porosity(smoke_packin
     # the discs above the levelled surface are removed: the fraction in place is at most the stated one
     assert 0.76 < stats["area_fraction"] <= 0.80 + 1e-6
     assert stats["mean_coordination"] < dense["mean_coordination"] - 0.2, (stats, dense)
+
+
+def test_the_membrane_path_crosses_the_gaps_of_a_loose_line_of_discs(tmp_path):
+    """column.grain_chain (tests/yade/grain_chain_gap_check.py): discs along a column's U, each
+    0.6 radii from the next (nowhere in contact): the path goes through all of them in order, at a
+    gap tolerance above 0.5 radii, where a search limited to half a radius finds none."""
+    out = str(tmp_path / "chain.json")
+    res = yade(os.path.join(REPO, "tests", "yade", "grain_chain_gap_check.py"), out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    r = json.load(open(out))
+    assert r["smallest_gap_radii"] > 0.5
+    assert r["path"] == r["ids"] and r["sides"] == ["left", "bottom", "right"]
+    assert 0.5 < r["tolerance"] <= 1.5
+    assert "no path" in r["tight_search"]
