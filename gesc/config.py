@@ -342,12 +342,28 @@ def cross_field_errors(config, eff):
                         " (column_radius_mm: null) among `cases`")
     if mode == "fit" and not column_cases(eff):
         problems.append("config key `theory.cyclic_ratio_m` = 'fit': needs at least one column case")
+    band = eff["dem"].get("rate_band")
+    if isinstance(band, list):
+        for c in band:
+            if c not in config.get("cases", {}):
+                problems.append("config key `dem.rate_band` names case %r: must be one of %s"
+                                % (c, sorted(config.get("cases", {}))))
     for name, over in (config.get("scales") or {}).items():
         for c in over.get("cases", []) or []:
             if c not in config.get("cases", {}):
                 problems.append("config key `scales.%s.cases` names case %r: must be one of %s"
                                 % (name, c, sorted(config.get("cases", {}))))
     return problems
+
+
+def rate_band_cases(eff):
+    """The cases of a study loaded again at twice the model time per cycle (``dem.rate_band``: true
+    for every case, false for none, or a list of names), among the cases the scale runs; none for a
+    staged loading (the band is of continuous cycles)."""
+    band = eff["dem"].get("rate_band", False)
+    if eff["dem"].get("loading_protocol") == "staged" or not band:
+        return []
+    return sorted(eff["cases"]) if band is True else [c for c in sorted(eff["cases"]) if c in band]
 
 
 def for_case(cfg, case):

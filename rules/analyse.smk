@@ -11,13 +11,15 @@ rule case_summary:
         history=f"{RESULTS}/dem/{{case}}/seed{{seed}}/history.csv",
         encasement=f"{RESULTS}/dem/{{case}}/seed{{seed}}/encasement.csv",
         # the rate band: the same case at twice the model time per cycle
-        twice_the_time=f"{RESULTS}/dem/{{case}}/seed{{seed}}/{RATE_BAND_DIR}/run.json" if RATE_BAND else [],
+        twice_the_time=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}/{RATE_BAND_DIR}/run.json"
+                                 if w.case in RATE_BAND_CASES else [],
     output:
         bulge=f"{RESULTS}/analysis/{{case}}/seed{{seed}}/bulge.csv",
         summary=f"{RESULTS}/analysis/{{case}}/seed{{seed}}/summary.json",
     params:
         run_dir=lambda w: f"{RESULTS}/dem/{w.case}/seed{w.seed}",
-        band=lambda w: f" --twice-the-time {RESULTS}/dem/{w.case}/seed{w.seed}/{RATE_BAND_DIR}" if RATE_BAND else "",
+        band=lambda w: f" --twice-the-time {RESULTS}/dem/{w.case}/seed{w.seed}/{RATE_BAND_DIR}"
+                       if w.case in RATE_BAND_CASES else "",
     log:
         f"{RESULTS}/logs/case_summary_{{case}}_seed{{seed}}.log",
     threads: 1

@@ -92,9 +92,11 @@ STAGED = STUDY["dem"]["loading_protocol"] == "staged"
 # at its own time step), or as configured (dem.steps_per_cycle_source: model_time or config): then
 # no search runs
 CALIBRATED_STEPS = not STAGED and STUDY["dem"]["steps_per_cycle_source"] == "calibration"
-# the rate band (dem.rate_band): every case loaded again at twice the model time per cycle, in
-# results/<scale>/dem/<case>/seed<k>/twice_the_time/ (continuous cycles only)
-RATE_BAND = not STAGED and STUDY["dem"]["rate_band"]
+# the rate band (dem.rate_band): the cases loaded again at twice the model time per cycle (every
+# case, or those named), in results/<scale>/dem/<case>/seed<k>/twice_the_time/ (continuous cycles only)
+from gesc.config import rate_band_cases
+RATE_BAND_CASES = rate_band_cases(STUDY)
+RATE_BAND = bool(RATE_BAND_CASES)
 from gesc.dem_files import RATE_BAND_DIR
 # which keys each stage leaves out of its fingerprint: gesc/config.py (LOADING_RUN_KEYS, read by the
 # loading runs only; STEP_CALIBRATION_KEYS, by the step calibration only), shared with the step
@@ -133,6 +135,9 @@ def case_config(case):
     if STUDY["cases"][case]["column_radius_mm"] is None and widest_case():
         keep.add(widest_case())
     data["cases"] = {k: v for k, v in STUDY["cases"].items() if k in keep}
+    # which cases carry a rate band is the workflow's (RATE_BAND_CASES): no run reads it, so that
+    # naming another case for the band reruns no run
+    data["dem"] = {k: v for k, v in data["dem"].items() if k != "rate_band"}
     return data
 
 

@@ -59,8 +59,7 @@ rule figures:
         runs=expand(f"{RESULTS}/dem/{{case}}/seed{FIRST_SEED}/run.json", case=sorted(STUDY["cases"])),
         bulges=expand(f"{RESULTS}/analysis/{{case}}/seed{FIRST_SEED}/bulge.csv", case=COLUMN_CASES),
         # the rate band's runs, drawn beside the runs
-        slower=expand(f"{RESULTS}/dem/{{case}}/seed{FIRST_SEED}/{RATE_BAND_DIR}/run.json",
-                      case=sorted(STUDY["cases"])) if RATE_BAND else [],
+        slower=expand(f"{RESULTS}/dem/{{case}}/seed{FIRST_SEED}/{RATE_BAND_DIR}/run.json", case=RATE_BAND_CASES),
     output:
         fig6=report(f"{RESULTS}/figures/fig6_bulge.png", caption="../report/fig6.rst", category="Figures"),
         fig7=report(f"{RESULTS}/figures/fig7_settlement.png", caption="../report/fig7.rst", category="Figures"),

@@ -258,3 +258,13 @@ def test_the_paper_regime_variant_makes_its_ground_and_samples_by_radius_expansi
 def test_a_bad_model_variant_name_is_refused():
     with pytest.raises(ConfigError, match="model_variant"):
         load_config(scale="quick", overrides={"model_variant": "Paper Regime"})
+
+
+def test_the_rate_band_is_every_case_none_or_the_cases_named():
+    from gesc.config import rate_band_cases
+    assert rate_band_cases(load_config(scale="quick")) == ["A", "B", "C", "D", "E", "F"]
+    assert rate_band_cases(load_config(scale="quick", settings=["dem.rate_band=[A, D]"])) == ["A", "D"]
+    assert rate_band_cases(load_config(scale="quick", settings=["dem.rate_band=false"])) == []
+    assert rate_band_cases(load_config(scale="long", settings=["dem.rate_band=[A, B]"])) == ["A"]   # long runs A, D
+    with pytest.raises(ConfigError, match="dem.rate_band.*'Q'"):
+        load_config(scale="quick", settings=["dem.rate_band=[A, Q]"])

@@ -257,6 +257,19 @@ def test_a_loading_run_setting_reruns_the_loading_runs_only(smoke_study):
         assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "calibrate_material"}, jobs
 
 
+def test_a_rate_band_of_named_cases_reruns_no_loading_run(smoke_study):
+    # which cases carry the band is the workflow's: no run reads dem.rate_band (rules/common.smk)
+    def edit(cfg):
+        cfg["dem"]["rate_band"] = ["A"]
+    with edited_config(smoke_study, edit):
+        jobs, out = _dry_run_jobs(smoke_study)
+        assert "case_summary" in jobs, out[-3000:]
+        assert not jobs & {"packing", "build_case", "find_steps_per_cycle", "simulate_case",
+                           "simulate_case_at_twice_the_time"}, jobs
+        summaries = re.findall(r"^(?:local)?rule case_summary:.*?wildcards: case=(\w+)", out, flags=re.M | re.S)
+        assert "A" not in summaries, summaries        # A keeps its band, and its summary
+
+
 def test_a_staged_setting_reruns_no_continuous_run(smoke_study):
     # continuous runs read none of dem.staged_loading: their configs leave it out (rules/common.smk)
     def edit(cfg):

@@ -20,3 +20,7 @@ packing:
   deposit: radius_expansion
 calibration:
   sample_preparation: as_the_ground
+dem:
+  # the rate band for the control and one column case (the widest, longest: Table 3 says which
+  # cases carry one), so that three deposits of the six cases fit in a working day at quick
+  rate_band: [A, D]
