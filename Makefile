@@ -63,6 +63,13 @@ screen: venv
 	$(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) $(SCALE_ARG) $(SNAKEMAKE_ARGS) regime_screen
 	$(VPY) -m analysis.regime_screen publish
 
+# a finished study's summary into docs/data/study/<variant>/<scale>/ (analysis.publish_study), and
+# the pages' tables made anew from it (`make docs`): what README and docs/results.md show
+.PHONY: publish
+publish: venv
+	$(VPY) -m analysis.publish_study $$($(VPY) -m gesc.where $(if $(SCALE),--scale $(SCALE),) $(CONFIGFILES))
+	$(MAKE) docs
+
 # the tests that start no YADE and no subprocess (markers `dem` and `subprocess`: tests/conftest.py)
 .PHONY: test-fast
 test-fast: venv

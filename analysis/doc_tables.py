@@ -53,10 +53,44 @@ def regime_screen_table(scale="quick", part="single"):
     return md + "\n" + provenance_line(rows)
 
 
+def _fmt(v, digits=3):
+    try:
+        v = float(v)
+    except (TypeError, ValueError):
+        return "–"
+    return "–" if v != v else "%.*g" % (digits, v)
+
+
+def study_table(variant, scale):
+    """The headline table of a study (case, geometry, the DEM's settlement after the last cycle and
+    against the control, n, the theory, the paper's values) from docs/data/study/<variant>/<scale>/."""
+    import pandas as pd
+    folder = os.path.join(REPO, "docs", "data", "study", variant, scale)
+    t2 = pd.read_csv(os.path.join(folder, "table2.csv")).set_index("case")
+    t3 = pd.read_csv(os.path.join(folder, "table3.csv")).set_index("case")
+    with open(os.path.join(folder, "provenance.json")) as fh:
+        meta = json.load(fh)
+    lines = ["| case | r, mm | l, mm | w DEM, mm | less than A, % | n DEM | n over A's reading | w theory, mm |"
+             " paper: w DEM, mm | paper: n |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for case, r in t3.iterrows():
+        n = t2.loc[case] if case in t2.index else {}
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            case, _fmt(r.get("r_mm")), _fmt(r.get("l_mm")), _fmt(r.get("w_dem_mm"), 4),
+            _fmt(r.get("reduction_vs_A_pct")), _fmt(n.get("n_dem")), _fmt(n.get("n_dem_over_control")),
+            _fmt(r.get("w_theory_mm"), 4), _fmt(r.get("w_dem_paper_mm")), _fmt(n.get("n_paper"))))
+    return "\n".join(lines) + "\n\n`%s`, %d cycles at %s s of model time per cycle, seeds %s; commit %s; %s; %s.\n" % (
+        meta["command"], meta["cycles"], _fmt(meta.get("cycle_model_time_s")), ", ".join(map(str, meta["seeds"])),
+        meta["commit"], meta["date"], meta["machine"])
+
+
 TABLES = {
     "regime_screen_quick": lambda: regime_screen_table("quick"),
     "regime_screen_cycles_quick": lambda: regime_screen_table("quick", "cycles"),
 }
+# a study's table for every summary under docs/data/study/<variant>/<scale>/ (analysis.publish_study)
+for _folder in sorted(glob.glob(os.path.join(REPO, "docs", "data", "study", "*", "*"))):
+    _variant, _scale = _folder.split(os.sep)[-2:]
+    TABLES["study_%s_%s" % (_variant, _scale)] = (lambda v=_variant, s=_scale: study_table(v, s))
 
 
 def pages():

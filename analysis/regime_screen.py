@@ -17,12 +17,9 @@ cycled run, the settlement and n at each cycle's peak. ``publish`` copies the ro
 committed records (with the commit, date and machine) that the docs' table is made from.
 """
 import argparse
-import datetime
 import glob
 import json
 import os
-import platform
-import subprocess
 import sys
 
 import numpy as np
@@ -31,6 +28,7 @@ import pandas as pd
 from analysis import bulge
 from analysis.case_summary import BULGE_BIN_MM
 from analysis.dem_io import read_encasement, read_history, read_run, read_single_loading
+from analysis.provenance import provenance
 from gesc.config import load_config
 from gesc.screen import control_level, load_screen
 
@@ -214,26 +212,6 @@ def screen_table(screen, rows, control, columns=None):
     :data:`CYCLE_COLUMNS` only the levels with cycles are listed."""
     df = level_rows(screen, rows, control)
     return df, _markdown(screen, df, columns or TABLE_COLUMNS, only_measured=columns is CYCLE_COLUMNS)
-
-
-def provenance():
-    """The commit (with '+changes' when the tree differs from it), the UTC date and the machine of a record."""
-    def git(*a):
-        try:
-            return subprocess.run(("git",) + a, capture_output=True, text=True, check=True).stdout.strip()
-        except (OSError, subprocess.CalledProcessError):
-            return ""
-    commit = git("rev-parse", "--short", "HEAD") or "unknown"
-    if git("status", "--porcelain", "--untracked-files=no"):
-        commit += "+changes"
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as fh:
-            cpu = next(line.split(":", 1)[1].strip() for line in fh if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    return {"commit": commit, "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d"),
-            "machine": "%s, %d cores, %s" % (cpu, os.cpu_count() or 0, platform.platform())}
 
 
 def publish(results, records):

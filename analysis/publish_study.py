@@ -1,0 +1,88 @@
+"""A study's small summary, committed under docs/data/study/<variant>/<scale>/, that the user pages'
+tables are made from (analysis/doc_tables.py), so that no two pages disagree.
+
+    python -m analysis.publish_study results/quick [--records docs/data/study]
+    python -m analysis.publish_study results/paper_regime/quick
+
+writes, from a finished study's directory, ``table2.csv`` and ``table3.csv`` (as the study wrote
+them), ``cycles.csv`` (every case and seed: the settlement at each cycle's peak and at its end,
+n at the peak, in mm) and ``provenance.json`` (the variant, scale, seeds, model time per cycle, the
+commit, date and machine). A study that is not finished (a table or a run missing) is refused
+by name, so that no half-study is recorded.
+"""
+import argparse
+import json
+import os
+import sys
+
+import pandas as pd
+
+from analysis.dem_io import IncompleteRun, read_history
+from analysis.provenance import provenance
+
+CYCLE_COLUMNS = ["settlement_peak_mm", "settlement_residual_mm", "stress_ratio"]
+
+
+def study_identity(study_dir):
+    """(variant, scale, effective DEM config) of a study's results directory."""
+    path = os.path.join(study_dir, "config", "dem.json")
+    if not os.path.exists(path):
+        raise SystemExit("publish_study: %s has no config/dem.json: not a study's results directory" % study_dir)
+    with open(path) as fh:
+        cfg = json.load(fh)
+    return cfg.get("model_variant", "dense_elastic"), cfg["scale"], cfg
+
+
+def cycles_table(study_dir, cfg):
+    """One row per case, seed and cycle of the study's runs (a DataFrame)."""
+    frames = []
+    for case in sorted(cfg["cases"]):
+        for seed in cfg["seeds"]:
+            run = os.path.join(study_dir, "dem", case, "seed%d" % seed)
+            try:
+                h = read_history(run)
+            except (IncompleteRun, OSError) as err:
+                raise SystemExit("publish_study: the run of case %s, seed %d is not finished (%s): finish the"
+                                 " study first" % (case, seed, err))
+            frames.append(pd.DataFrame({"case": case, "seed": seed, "cycle": h["cycle"],
+                                        **{c: h[c] for c in CYCLE_COLUMNS if c in h}}))
+    return pd.concat(frames, ignore_index=True)
+
+
+def publish(study_dir, records="docs/data/study"):
+    """Write the summary of ``study_dir``; returns the directory written."""
+    variant, scale, cfg = study_identity(study_dir)
+    for name in ("table2.csv", "table3.csv"):
+        if not os.path.exists(os.path.join(study_dir, name)):
+            raise SystemExit("publish_study: %s is missing: finish the study first" % os.path.join(study_dir, name))
+    cycles = cycles_table(study_dir, cfg)
+    out = os.path.join(records, variant, scale)
+    os.makedirs(out, exist_ok=True)
+    for name in ("table2.csv", "table3.csv"):
+        pd.read_csv(os.path.join(study_dir, name)).to_csv(os.path.join(out, name), index=False, float_format="%.6g")
+    cycles.to_csv(os.path.join(out, "cycles.csv"), index=False, float_format="%.6g")
+    steps = os.path.join(study_dir, "steps_per_cycle.json")
+    model_time = None
+    if os.path.exists(steps):
+        with open(steps) as fh:
+            model_time = json.load(fh).get("cycle_model_time_s")
+    meta = dict(provenance(), variant=variant, scale=scale, seeds=cfg["seeds"], cases=sorted(cfg["cases"]),
+                cycles=int(cycles["cycle"].max()), cycle_model_time_s=model_time,
+                command="make study%s" % ("" if variant == "dense_elastic" else " VARIANT=%s" % variant))
+    with open(os.path.join(out, "provenance.json"), "w") as fh:
+        json.dump(meta, fh, indent=1, sort_keys=True)
+        fh.write("\n")
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m analysis.publish_study", description=__doc__.split("\n")[0])
+    ap.add_argument("study_dir", help="a finished study's results directory (results/<scale> or results/<variant>/<scale>)")
+    ap.add_argument("--records", default="docs/data/study", help="where the summaries are kept")
+    a = ap.parse_args(argv)
+    print("recorded", publish(a.study_dir, a.records))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
