@@ -52,6 +52,23 @@ def _macro(materials, name):
     return m.get("youngs_modulus_MPa"), m.get("poisson_ratio"), m.get("friction_angle_deg")
 
 
+def sample_state(materials):
+    """The sand's calibration in a calibration directory: its samples' preparation, their area
+    fraction and coordination consolidated at the lowest confining stress (the chosen iteration's),
+    and the contact normal stiffness kn (N/m)."""
+    m = _read_json(os.path.join(materials, "sand.json"))
+    its = m.get("iterations") or []
+    chosen = m.get("chosen_iteration") or len(its)
+    state = {}
+    if its:
+        tests = its[min(max(chosen, 1), len(its)) - 1].get("tests", {})
+        if tests:
+            state = tests[min(tests, key=float)].get("consolidated", {})
+    return {"sample_preparation": m.get("sample", {}).get("preparation", "frictionless"),
+            "sample_area_fraction": state.get("area_fraction"), "sample_coordination": state.get("coordination"),
+            "sand_kn_N_per_m": m.get("micro", {}).get("kn_N_per_m")}
+
+
 def peak_bulge(case, cfg, before_dir, after_dir, phi_a_deg):
     """(largest widening in mm, its depth below the head in mm, r_e - r in mm, l0 in mm) of a column
     case between two state dumps of one build (the built scene, the peak of the loading)."""
@@ -86,6 +103,7 @@ def single_row(cfg, level, case, seed, run, packing, materials, twin, fingerprin
         "sand_E_MPa": E_s, "sand_nu": nu_s, "sand_phi_deg": phi_s,
         "sand_contact_friction_deg": stats["contact_law"]["friction_deg"] if "contact_law" in stats else None,
         "gravity_m_per_s2": cfg["model"]["gravity_m_per_s2"], "column_build": s.get("column_build"),
+        **sample_state(materials),
     }
     fast = os.path.join(run, "single_fast")
     if os.path.exists(os.path.join(fast, "single_loading.json")):
@@ -140,7 +158,8 @@ def level_rows(screen, rows, control):
                 continue
             rec = {"level": level, "seed": seed, "ground": lv["ground"],
                    "area_fraction": (d or a)["area_fraction"], "coordination": (d or a)["coordination"],
-                   "sand_phi_deg": a["sand_phi_deg"],
+                   "sand_phi_deg": a["sand_phi_deg"], "sand_E_MPa": a.get("sand_E_MPa"),
+                   "sample_area_fraction": a.get("sample_area_fraction"), "sample_coordination": a.get("sample_coordination"),
                    "A_over_twin": a["w_peak_mm"] / a["w_twin_mm"], "A_recovered": a["recovered_fraction"],
                    "A_fast_over_slow": a.get("w_peak_fast_mm", np.nan) / a["w_peak_mm"],
                    "contacts_A": a["plate_contacts_peak"], "drift_A_um": 1000 * (a["zero_load_drift_mm"] or np.nan)}
@@ -165,7 +184,8 @@ def level_rows(screen, rows, control):
 
 SINGLE_COLUMNS = [  # (column of level_rows, heading, format): the single slow loading
     ("area_fraction", "area fraction", "%.3f"), ("coordination", "coordination", "%.2f"),
-    ("sand_phi_deg", "φ_s, °", "%.1f"),
+    ("sample_area_fraction", "sample's area fraction", "%.3f"), ("sample_coordination", "sample's coordination", "%.2f"),
+    ("sand_E_MPa", "E_s, MPa", "%.3g"), ("sand_phi_deg", "φ_s, °", "%.1f"),
     ("A_over_twin", "A over its twin", "%.3g"), ("A_recovered", "A recovered", "%.2f"),
     ("A_fast_over_slow", "A at half the ramp over A", "%.3g"),
     ("D_against_A_pct", "D against A, %", "%.3g"), ("n_D", "n_D", "%.3g"), ("n_D_over_A", "n_D over A's reading", "%.3g"),
