@@ -83,7 +83,35 @@ def study_table(variant, scale):
         meta["commit"], meta["date"], meta["machine"])
 
 
+def screen_materials_table(scale="quick"):
+    """The screen's sand calibrations, iteration by iteration (analysis.regime_screen.publish_materials):
+    how each sample was made, its state at the lowest confinement, the micro-parameters tried and
+    the E_s, nu_s and phi_s they gave."""
+    lines = ["| sand | samples | iteration | kn, N/m | ks/kn | friction, ° | E_s, MPa | ν_s | φ_s, ° |"
+             " area fraction | coordination | within tolerance |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = []
+    for path in sorted(glob.glob(os.path.join(REPO, "docs", "data", "regime_screen_materials", scale, "*.json"))):
+        with open(path) as fh:
+            m = json.load(fh)
+        rows.append(m)
+        name = os.path.basename(path)[:-5]
+        sample = m.get("sample") or {}
+        prep = "%s, grown to %s" % (sample.get("preparation", "frictionless"), _fmt(sample.get("grown_to_area_fraction")))
+        for k, it in enumerate(m["iterations"], 1):
+            micro, macro = it.get("micro") or {}, it.get("macro") or {}
+            low = min(it["consolidated"], key=float) if it.get("consolidated") else None
+            state = it["consolidated"][low] if low else {}
+            lines.append("| %s | %s | %d%s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                name, prep, k, " (chosen)" if k == m.get("chosen_iteration") else "",
+                _fmt(micro.get("kn_N_per_m")), _fmt(micro.get("ks_ratio")), _fmt(micro.get("friction_deg")),
+                _fmt(macro.get("youngs_modulus_MPa")), _fmt(macro.get("poisson_ratio")),
+                _fmt(macro.get("friction_angle_deg")), _fmt(state.get("area_fraction")), _fmt(state.get("coordination")),
+                "yes" if it.get("within_tolerance") else "no"))
+    return "\n".join(lines) + "\n\n" + provenance_line(rows)
+
+
 TABLES = {
+    "regime_screen_materials_quick": lambda: screen_materials_table("quick"),
     "regime_screen_quick": lambda: regime_screen_table("quick"),
     "regime_screen_cycles_quick": lambda: regime_screen_table("quick", "cycles"),
 }

@@ -252,6 +252,42 @@ def publish(results, records):
     return written
 
 
+def calibration_summary(path):
+    """A sand calibration (biaxial.py's JSON) in brief: the samples' preparation, the targets, and per
+    iteration the micro-parameters, the macro values and the samples' state at each confinement."""
+    m = _read_json(path)
+    its = []
+    for it in m.get("iterations", []):
+        its.append({"micro": it.get("micro"),
+                    "macro": {k: it.get("macro", {}).get(k) for k in ("youngs_modulus_MPa", "poisson_ratio",
+                                                                     "friction_angle_deg")},
+                    "consolidated": {k: v.get("consolidated") for k, v in it.get("tests", {}).items()},
+                    "within_tolerance": it.get("within_tolerance")})
+    return {"sample": m.get("sample"), "targets": m.get("targets"), "converged": m.get("converged"),
+            "chosen_iteration": m.get("chosen_iteration"), "micro": m.get("micro"), "iterations": its}
+
+
+def publish_materials(results, records, prov):
+    """The sand calibrations of the screen (<scale>/materials/<name>/sand.json) and of the study it
+    reads (``calibrated``: results/<scale>/materials/sand.json), in brief, as records under
+    ``records``/<scale>/<name>.json. Returns the paths written."""
+    written = []
+    found = [(p.split(os.sep)[-4], p.split(os.sep)[-2], p)
+             for p in glob.glob(os.path.join(results, "*", "materials", "*", "sand.json"))]
+    found += [(scale, "calibrated", os.path.join(os.path.dirname(results), scale, "materials", "sand.json"))
+              for scale in sorted({f[0] for f in found})]
+    for scale, name, path in sorted(found):
+        if not os.path.exists(path):
+            continue
+        summary = calibration_summary(path)
+        target = os.path.join(records, scale, name + ".json")
+        if os.path.exists(target) and {k: v for k, v in _read_json(target).items() if k not in prov} == summary:
+            continue
+        _write_json(target, dict(summary, **prov))
+        written.append(target)
+    return written
+
+
 def micro_args(calibration, friction_deg):
     """biaxial.py's arguments for a sand of the calibration's kn and ks/kn at another contact friction."""
     m = _read_json(calibration)["micro"]
@@ -277,6 +313,7 @@ def main(argv=None):
     p = sub.add_parser("publish")
     p.add_argument("--results", default="results/screen")
     p.add_argument("--records", default="docs/data/regime_screen")
+    p.add_argument("--material-records", default="docs/data/regime_screen_materials")
     p = sub.add_parser("micro-args")
     p.add_argument("--calibration", required=True)
     p.add_argument("--friction-deg", type=float, required=True)
@@ -299,7 +336,7 @@ def main(argv=None):
             fh.write(md)
         print(md)
     elif a.job == "publish":
-        for path in publish(a.results, a.records):
+        for path in publish(a.results, a.records) + publish_materials(a.results, a.material_records, provenance()):
             print("recorded", path)
     else:
         print(micro_args(a.calibration, a.friction_deg))

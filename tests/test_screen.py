@@ -126,3 +126,35 @@ def test_a_bad_setting_of_a_material_searched_afresh_is_refused_before_any_job(c
     screen["materials"]["as_expansion"]["calibrated_with"] = ["calibration.sample_preparation=loose"]
     with pytest.raises(ConfigError, match="materials as_expansion"):
         check_level_configs(screen, None, "quick")
+
+
+def test_the_sand_calibrations_are_recorded_iteration_by_iteration(tmp_path, monkeypatch):
+    from analysis import doc_tables
+
+    def calibration(kn, E, af):
+        return {"sample": {"preparation": "as_the_ground", "grown_to_area_fraction": 0.818}, "targets": {},
+                "converged": True, "chosen_iteration": 2, "micro": {"kn_N_per_m": kn},
+                "iterations": [{"micro": {"kn_N_per_m": 1e7, "ks_ratio": 0.5, "friction_deg": 14.6},
+                                "macro": {"youngs_modulus_MPa": 0.87, "poisson_ratio": 0.39, "friction_angle_deg": 20.1},
+                                "tests": {"5.0": {"consolidated": {"area_fraction": af, "coordination": 3.16}},
+                                          "20.0": {"consolidated": {"area_fraction": 0.8, "coordination": 3.3}}},
+                                "within_tolerance": False},
+                               {"micro": {"kn_N_per_m": kn, "ks_ratio": 0.5, "friction_deg": 14.6},
+                                "macro": {"youngs_modulus_MPa": E, "poisson_ratio": 0.3, "friction_angle_deg": 21.0},
+                                "tests": {"5.0": {"consolidated": {"area_fraction": af, "coordination": 3.1}}},
+                                "within_tolerance": True}]}
+    for path, kn in ((tmp_path / "results" / "screen" / "quick" / "materials" / "as_expansion" / "sand.json", 1.2e8),
+                     (tmp_path / "results" / "quick" / "materials" / "sand.json", 1.9e7)):
+        path.parent.mkdir(parents=True)
+        path.write_text(json.dumps(calibration(kn, 10.1, 0.789)))
+    records = tmp_path / "repo" / "docs" / "data" / "regime_screen_materials"
+    written = rs.publish_materials(str(tmp_path / "results" / "screen"), str(records), {"commit": "c", "date": "d",
+                                                                                          "machine": "m"})
+    assert sorted(os.path.basename(p) for p in written) == ["as_expansion.json", "calibrated.json"]
+    assert rs.publish_materials(str(tmp_path / "results" / "screen"), str(records),
+                                {"commit": "c", "date": "d", "machine": "m"}) == []        # unchanged: left alone
+    monkeypatch.setattr(doc_tables, "REPO", str(tmp_path / "repo"))
+    md = doc_tables.screen_materials_table("quick")
+    first = next(x for x in md.splitlines() if x.startswith("| as_expansion |") and "| 1 |" in x)
+    assert "| 0.87 | 0.39 | 20.1 | 0.789 | 3.16 | no |" in first          # the lowest confinement's state
+    assert any("2 (chosen)" in x and "1.2e+08" in x for x in md.splitlines())
