@@ -288,10 +288,12 @@ def publish_materials(results, records, prov):
     return written
 
 
-def micro_args(calibration, friction_deg):
-    """biaxial.py's arguments for a sand of the calibration's kn and ks/kn at another contact friction."""
+def micro_args(calibration, friction_deg=None):
+    """biaxial.py's arguments for a sand of the calibration's kn and ks/kn at its own contact friction
+    or ``friction_deg``."""
     m = _read_json(calibration)["micro"]
-    return "--kn %r --ks-ratio %r --friction-deg %r" % (m["kn_N_per_m"], m["ks_ratio"], friction_deg)
+    return "--kn %r --ks-ratio %r --friction-deg %r" % (m["kn_N_per_m"], m["ks_ratio"],
+                                                        m["friction_deg"] if friction_deg is None else friction_deg)
 
 
 def main(argv=None):
@@ -316,7 +318,7 @@ def main(argv=None):
     p.add_argument("--material-records", default="docs/data/regime_screen_materials")
     p = sub.add_parser("micro-args")
     p.add_argument("--calibration", required=True)
-    p.add_argument("--friction-deg", type=float, required=True)
+    p.add_argument("--friction-deg", type=float, default=None, help="default: the calibration's own")
     a = ap.parse_args(argv)
     if a.job in ("single-row", "cycles-row"):
         cfg = load_config(a.config)

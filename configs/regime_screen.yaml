@@ -22,10 +22,18 @@ materials:
   calibrated: {}                # the default calibration (results/<scale>/materials/)
   sand_mu_0.5:                  # the friction a PFC2D user takes for a sand, mu = 0.5 (26.57 deg),
     sand_contact_friction_deg: 26.565   # kn and ks of the calibration kept; phi_s as it comes out
-  as_expansion:                 # calibrated afresh (E_s, nu_s) on samples made as the radius-expansion
-    calibrated_with:            # ground is, to its area fraction: the calibration in the ground's state
-      - packing.deposit=radius_expansion
-      - calibration.sample_preparation=as_the_ground
+  # the calibrated sand tested on samples made as each ground is, to its area fraction (no search):
+  # the ground's E_s, nu_s and phi_s in its own state (no ground is made with these)
+  in_place_frictional:
+    settings: [packing.deposit=frictional, calibration.sample_preparation=as_the_ground]
+  in_place_expansion:
+    settings: [packing.deposit=radius_expansion, calibration.sample_preparation=as_the_ground]
+  in_place_expansion_0.80:
+    settings: [packing.deposit=radius_expansion, packing.expansion_area_fraction=0.80,
+               calibration.sample_preparation=as_the_ground]
+  in_place_expansion_0.78:
+    settings: [packing.deposit=radius_expansion, packing.expansion_area_fraction=0.78,
+               calibration.sample_preparation=as_the_ground]
 
 grounds:
   dense:                        # the default: grown and settled frictionless, then friction on
@@ -43,9 +51,6 @@ grounds:
   expansion_0.78:               # ... to 0.78 (porosity 0.22)
     packing: [packing.deposit=radius_expansion, packing.expansion_area_fraction=0.78]
     materials: calibrated
-  expansion_calibrated:         # PFC2D's generation, its sand calibrated in that state
-    packing: [packing.deposit=radius_expansion]
-    materials: as_expansion
   dense_mu_0.5:                 # the default deposit under the sand of mu = 0.5
     packing: []
     materials: sand_mu_0.5
@@ -70,8 +75,6 @@ levels:
     ground: expansion_0.80
   radius_expansion_0.78:
     ground: expansion_0.78
-  radius_expansion_calibrated:  # ... with E_s and nu_s calibrated in the ground's state (configs/variants/paper_regime.yaml)
-    ground: expansion_calibrated
   law_as_printed:               # the paper's linear law: no rolling resistance
     ground: dense
     set: *no_rolling

@@ -16,7 +16,7 @@ from gesc.config import ConfigError, load_config
 
 LEVEL_KEYS = {"ground", "set", "cases", "control_from"}
 GROUND_KEYS = {"packing", "materials"}
-MATERIAL_KEYS = {"sand_contact_friction_deg", "calibrated_with"}
+MATERIAL_KEYS = {"sand_contact_friction_deg", "settings", "search"}
 TOP_KEYS = {"seeds", "cases", "single_loading_ramp_s", "rate_band_ramp_s", "cycles", "cycle_model_time_s",
             "cycles_when_control_over_twin", "materials", "grounds", "levels", "no_rolling_resistance"}
 CALIBRATED = "calibrated"
@@ -67,11 +67,13 @@ def screen_errors(screen, study_cases):
         m = m or {}
         for key in sorted(set(m) - MATERIAL_KEYS):
             problems.append("`materials.%s.%s`: unknown key (allowed: %s)" % (name, key, ", ".join(MATERIAL_KEYS)))
-        if "calibrated_with" in m:
-            _settings(problems, "materials.%s.calibrated_with" % name, m["calibrated_with"])
-            if "sand_contact_friction_deg" in m:
-                problems.append("`materials.%s`: give sand_contact_friction_deg (the calibration's kn kept) or"
-                                " calibrated_with (a new search), not both" % name)
+        if "settings" in m:
+            _settings(problems, "materials.%s.settings" % name, m["settings"])
+        if "search" in m and not isinstance(m["search"], bool):
+            problems.append("`materials.%s.search` = %r: must be true or false" % (name, m["search"]))
+        if m.get("search") and "sand_contact_friction_deg" in m:
+            problems.append("`materials.%s`: give sand_contact_friction_deg (the calibration's kn kept) or"
+                            " search: true (a new search), not both" % name)
         f = m.get("sand_contact_friction_deg")
         if f is not None and not (isinstance(f, (int, float)) and 0 < f < 90):
             problems.append("`materials.%s.sand_contact_friction_deg` = %r: must be in (0, 90) degrees" % (name, f))
@@ -129,6 +131,11 @@ def ground_of(screen, level):
     return screen["levels"][level]["ground"]
 
 
+def grounds_materials(screen):
+    """The names of the materials the grounds are made with."""
+    return sorted({g["materials"] for g in screen["grounds"].values()})
+
+
 def materials_of(screen, level):
     """The name of the sand's contact law of a level's ground (a key of ``materials``)."""
     return screen["grounds"][ground_of(screen, level)]["materials"]
@@ -156,7 +163,7 @@ def check_level_configs(screen, config_path, scale):
             problems += ["level %s: %s" % (name, p) for p in err.problems]
     for name, m in screen["materials"].items():
         try:
-            load_config(config_path, scale, settings=m.get("calibrated_with", []))
+            load_config(config_path, scale, settings=m.get("settings", []))
         except ConfigError as err:
             problems += ["materials %s: %s" % (name, p) for p in err.problems]
     if problems:

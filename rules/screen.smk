@@ -65,21 +65,23 @@ def screen_row(level, case, seed, kind):
 
 
 def screen_material_args(mat):
-    """biaxial.py's arguments for a screen's sand: ``sand_contact_friction_deg`` keeps the
-    calibration's kn and ks/kn and runs the tests once (no search); ``calibrated_with`` searches
-    afresh under those config settings (e.g. samples made as the level's ground is)."""
+    """biaxial.py's arguments for a screen's sand: its config ``settings`` (e.g. samples made as a
+    ground is), and either a search afresh to the targets (``search: true``) or the calibration's
+    kn and ks/kn at its own or another contact friction (``sand_contact_friction_deg``), the tests
+    run once to report the E, nu and phi that result."""
     m = SCREEN["materials"][mat]
-    if "calibrated_with" in m:
-        return "".join(" --set %s" % s for s in m["calibrated_with"])
-    return (" --no-search $({PYTHON} -m analysis.regime_screen micro-args --calibration {sand}"
-            " --friction-deg {f})").format(PYTHON=PYTHON, sand=f"{RESULTS}/materials/sand.json",
-                                          f=m["sand_contact_friction_deg"])
+    sets = "".join(" --set %s" % s for s in m.get("settings", []))
+    if m.get("search"):
+        return sets
+    friction = m.get("sand_contact_friction_deg")
+    return sets + (" --no-search $({PYTHON} -m analysis.regime_screen micro-args --calibration {sand}{f})").format(
+        PYTHON=PYTHON, sand=f"{RESULTS}/materials/sand.json", f="" if friction is None else " --friction-deg %r" % friction)
 
 
 rule screen_sand_material:
-    # the sand of another contact law or another sample: another contact friction with the
-    # calibration's kn and ks/kn (the tests run once to report the E, nu and phi that result), or
-    # a calibration searched afresh under the material's settings; the aggregate's calibration kept
+    # the sand of another contact law or tested on other samples: the calibration's kn and ks/kn at
+    # its own or another contact friction (the tests run once to report the E, nu and phi that
+    # result), or a calibration searched afresh, under the material's settings; the aggregate's kept
     input:
         sand=f"{RESULTS}/materials/sand.json",
         aggregate=f"{RESULTS}/materials/aggregate.json",
@@ -330,6 +332,8 @@ rule regime_screen:
     input:
         singles=screen_single_rows(),
         cycles=screen_cycle_rows,
+        # every material, those no ground is made with too (the calibrated sand tested in a state)
+        materials=[f"{SCREEN_DIR}/materials/{m}/sand.json" for m in SCREEN["materials"] if m != CALIBRATED],
         screen=SCREEN_SPEC,
     output:
         csv=f"{SCREEN_DIR}/regime_screen.csv",

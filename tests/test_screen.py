@@ -34,10 +34,10 @@ def test_the_shipped_screen_is_sound_and_every_level_loads(cases):
     (lambda s: s.update(cases=["D"]), "`cases`"),
     (lambda s: s.update(cycles=0), "`cycles`"),
     (lambda s: s["grounds"]["dense"].update(packing="packing.deposit=frictional"), "grounds.dense.packing"),
-    (lambda s: s["materials"]["sand_mu_0.5"].update(calibrated_with=["calibration.sample_preparation=as_the_ground"]),
-     "materials.sand_mu_0.5"),
-    (lambda s: s["materials"]["as_expansion"].update(calibrated_with="packing.deposit=frictional"),
-     "materials.as_expansion.calibrated_with"),
+    (lambda s: s["materials"]["sand_mu_0.5"].update(search=True), "materials.sand_mu_0.5"),
+    (lambda s: s["materials"]["in_place_expansion"].update(search="yes"), "materials.in_place_expansion.search"),
+    (lambda s: s["materials"]["in_place_expansion"].update(settings="packing.deposit=frictional"),
+     "materials.in_place_expansion.settings"),
 ])
 def test_a_bad_screen_is_refused_naming_the_key(cases, edit, named):
     with open(SCREEN) as fh:
@@ -121,10 +121,10 @@ def test_the_sand_of_another_friction_keeps_the_calibrated_stiffness(tmp_path):
     assert rs.micro_args(str(cal), 26.565) == "--kn 20000000.0 --ks-ratio 0.5 --friction-deg 26.565"
 
 
-def test_a_bad_setting_of_a_material_searched_afresh_is_refused_before_any_job(cases):
+def test_a_bad_setting_of_a_material_is_refused_before_any_job(cases):
     screen = load_screen(SCREEN, cases)
-    screen["materials"]["as_expansion"]["calibrated_with"] = ["calibration.sample_preparation=loose"]
-    with pytest.raises(ConfigError, match="materials as_expansion"):
+    screen["materials"]["in_place_expansion"]["settings"] = ["calibration.sample_preparation=loose"]
+    with pytest.raises(ConfigError, match="materials in_place_expansion"):
         check_level_configs(screen, None, "quick")
 
 
