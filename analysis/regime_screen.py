@@ -236,18 +236,18 @@ def screen_table(screen, rows, control, columns=None):
 
 def publish(results, records):
     """Copy every row under ``results`` (<scale>/<level>/<case>/seed<k>/<kind>_row.json) into
-    ``records`` (<scale>/<level>/<case>_seed<k>_<kind>.json) with the provenance; a record whose
-    fingerprint and values are the row's already is left as it is. Returns the paths written."""
+    ``records`` (<scale>/<level>/<case>_seed<k>_<kind>.json), with the provenance the row was made
+    with (or, for a row without one, today's); a record equal to its row is left as it is. Returns
+    the paths written."""
     written, prov = [], provenance()
     for path in sorted(glob.glob(os.path.join(results, "*", "*", "*", "seed*", "*_row.json"))):
         scale, level, case, seed = path.split(os.sep)[-5:-1]
         row = _read_json(path)
+        row = dict(prov, **row)
         target = os.path.join(records, scale, level, "%s_%s_%s.json" % (case, seed, row["kind"]))
-        if os.path.exists(target):
-            old = _read_json(target)
-            if {k: v for k, v in old.items() if k not in prov} == row:
-                continue
-        _write_json(target, dict(row, **prov))
+        if os.path.exists(target) and _read_json(target) == row:
+            continue
+        _write_json(target, row)
         written.append(target)
     return written
 
@@ -324,6 +324,7 @@ def main(argv=None):
         cfg = load_config(a.config)
         row = (single_row(cfg, a.level, a.case, a.seed, a.run, a.packing, a.materials, a.twin, a.fingerprint)
                if a.job == "single-row" else cycles_row(cfg, a.level, a.case, a.seed, a.run, a.fingerprint))
+        row.update(provenance())           # the code, date and machine the run's row was made with
         _write_json(a.out, row)
         print(json.dumps(row, indent=1))
     elif a.job == "table":

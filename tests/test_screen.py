@@ -113,6 +113,9 @@ def test_publish_records_each_row_once_with_its_provenance(tmp_path):
     assert rs.publish(str(tmp_path / "results"), str(tmp_path / "records")) == []     # unchanged: not rewritten
     path.write_text(json.dumps(dict(row, w_peak_mm=0.2)))
     assert len(rs.publish(str(tmp_path / "results"), str(tmp_path / "records"))) == 1
+    path.write_text(json.dumps(dict(row, commit="abc1234", date="2026-12-01", machine="m")))    # the run's own
+    record = json.loads(open(rs.publish(str(tmp_path / "results"), str(tmp_path / "records"))[0]).read())
+    assert (record["commit"], record["date"]) == ("abc1234", "2026-12-01")
 
 
 def test_the_sand_of_another_friction_keeps_the_calibrated_stiffness(tmp_path):
