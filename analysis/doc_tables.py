@@ -88,7 +88,7 @@ def screen_materials_table(scale="quick"):
     how each sample was made, its state at the lowest confinement, the micro-parameters tried and
     the E_s, nu_s and phi_s they gave."""
     lines = ["| sand | samples | iteration | kn, N/m | ks/kn | friction, ° | E_s, MPa | ν_s | φ_s, ° |"
-             " area fraction | coordination | within tolerance |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             " area fraction | coordination | within the targets' tolerance |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     rows = []
     for path in sorted(glob.glob(os.path.join(REPO, "docs", "data", "regime_screen_materials", scale, "*.json"))):
         with open(path) as fh:
