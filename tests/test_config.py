@@ -248,10 +248,10 @@ def test_every_model_variant_is_valid_at_every_scale_and_has_its_own_results():
     assert results_dir(load_config(scale="quick")) == "results/quick"     # the default keeps its place
 
 
-def test_the_paper_regime_variant_makes_its_ground_by_radius_expansion_with_the_default_calibration():
+def test_the_paper_regime_variant_pours_its_ground_with_friction_under_the_default_calibration():
     over = read_yaml(os.path.join(REPO, "configs", "variants", "paper_regime.yaml"))
     eff = load_config(scale="quick", overrides=over)
-    assert eff["packing"]["deposit"] == "radius_expansion"
+    assert eff["packing"]["deposit"] == "frictional"
     assert eff["calibration"].get("sample_preparation", "frictionless") == "frictionless"
     assert eff["materials"] == load_config(scale="quick")["materials"]
 
