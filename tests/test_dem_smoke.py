@@ -731,10 +731,15 @@ def test_the_radius_expansion_grows_the_sand_to_the_stated_porosity(smoke_packin
     assert res.returncode == 0, res.stderr[-3000:]
     stats = json.load(open(out + ".json"))
     dense = json.load(open(smoke_packing + ".json"))
-    assert stats["deposit"] == "radius_expansion" and stats["radius_multiplier"] > 1.0
+    from gesc.config import area_fraction, load_config
+    own = area_fraction(load_config(config, "smoke"))        # the count's own fraction of the box
+    assert stats["deposit"] == "radius_expansion"
+    assert stats["radius_multiplier"] == pytest.approx((0.80 / own) ** 0.5, rel=1e-9)
     # the discs above the levelled surface are removed: the fraction in place is at most the stated one
     assert 0.76 < stats["area_fraction"] <= 0.80 + 1e-6
-    assert stats["mean_coordination"] < dense["mean_coordination"] - 0.2, (stats, dense)
+    # grown with friction, it jams with fewer contacts than a frictionless deposit's 3.8 (quick:
+    # 3.2-3.3 against 3.81, docs/methods.md); the smoke study's own deposit is frictional too
+    assert stats["mean_coordination"] < 3.6 and dense["deposit"] == "frictional", (stats, dense)
 
 
 def test_the_membrane_path_crosses_the_gaps_of_a_loose_line_of_discs(tmp_path):

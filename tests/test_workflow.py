@@ -373,6 +373,9 @@ def test_a_model_variant_is_a_whole_study_of_its_own(smoke_study):
     jobs, out = _dry_run_jobs(smoke_study, ["--configfile", "config.yaml", "configs/variants/paper_regime.yaml"])
     assert {"packing", "calibrate_material", "all"} <= jobs, jobs
     outputs = re.findall(r"^\s+output: (.+)$", out, flags=re.M)
-    assert outputs and all(o.startswith("results/paper_regime/smoke/") for line in outputs for o in line.split(", ")), outputs[:5]
+    # (results/theory/: the paper's own theory column, of no model)
+    outside = [o for line in outputs for o in line.split(", ")
+               if not o.startswith(("results/paper_regime/smoke/", "results/theory/"))]
+    assert outputs and not outside, outside[:5]
     jobs, _ = _dry_run_jobs(smoke_study)
     assert not jobs, "the variant's dry run touched the default study: %s" % jobs
