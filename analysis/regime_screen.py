@@ -243,10 +243,12 @@ def publish(results, records):
     for path in sorted(glob.glob(os.path.join(results, "*", "*", "*", "seed*", "*_row.json"))):
         scale, level, case, seed = path.split(os.sep)[-5:-1]
         row = _read_json(path)
-        row = dict(prov, **row)
         target = os.path.join(records, scale, level, "%s_%s_%s.json" % (case, seed, row["kind"]))
-        if os.path.exists(target) and _read_json(target) == row:
-            continue
+        if os.path.exists(target):
+            old = _read_json(target)
+            if old == dict(old, **row):       # the record holds the row (and, without its own, a provenance)
+                continue
+        row = dict(prov, **row)
         _write_json(target, row)
         written.append(target)
     return written
