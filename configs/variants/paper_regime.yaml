@@ -11,8 +11,8 @@
 #   gradation"; generating the balls and cycling them to rest under gravity is PFC2D's common
 #   way to make a ground). The ground is looser than the default's densest random packing (area
 #   fraction 0.81 against 0.82, coordination 3.4 against 3.8). Of the screen's grounds it is the
-#   one whose first deposit comes closest to the paper's regime: the control 30 times its twin
-#   after 10 cycles, rising rapidly then gently, D 22-26 % below A and the gap growing
+#   one whose first deposits come closest to the paper's regime: the control 30-41 times its
+#   twin after 10 cycles, rising rapidly then gently, D 12-26 % below A and the gap growing
 #   (docs/regime.md; PFC2D's radius expansion gave D as much as A in its first deposit).
 # - the contact law is the default calibration's, made on the densest samples (paper §2.2 calibrates
 #   E_s = 10 MPa and nu_s = 0.3 by biaxial tests and does not say how its samples were made). In
