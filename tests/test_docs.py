@@ -79,6 +79,6 @@ def test_no_session_numbers_in_the_tree():
 def test_readme_is_short_and_names_the_two_commands():
     with open(os.path.join(REPO, "README.md"), encoding="utf-8") as fh:
         text = fh.read()
-    assert len(text.splitlines()) <= 250
+    assert len(text.splitlines()) <= 200
     assert "make study" in text
     assert "make test" in text
