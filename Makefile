@@ -19,7 +19,7 @@ SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
 CONFIGFILES ?=
 # a model variant (configs/variants/<name>.yaml laid over config.yaml; results/<name>/<scale>/)
 VARIANT ?=
-CONFIGFILES += $(if $(VARIANT),configs/variants/$(VARIANT).yaml,)
+override CONFIGFILES += $(if $(VARIANT),configs/variants/$(VARIANT).yaml,)
 SCALE_ARG += $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),)
 
 .PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation unit-cell \

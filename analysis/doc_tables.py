@@ -15,6 +15,8 @@ import os
 import re
 import sys
 
+from analysis.formatting import significant
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BLOCK = re.compile(r"(<!-- data:(?P<name>[\w.-]+) -->\n)(?P<body>.*?)(<!-- /data:(?P=name) -->)", re.S)
 
@@ -53,14 +55,6 @@ def regime_screen_table(scale="quick", part="single"):
     return md + "\n" + provenance_line(rows)
 
 
-def _fmt(v, digits=3):
-    try:
-        v = float(v)
-    except (TypeError, ValueError):
-        return "–"
-    return "–" if v != v else "%.*g" % (digits, v)
-
-
 def study_table(variant, scale):
     """The headline table of a study (case, geometry, the DEM's settlement after the last cycle and
     against the control, n, the theory, the paper's values) from docs/data/study/<variant>/<scale>/."""
@@ -75,11 +69,11 @@ def study_table(variant, scale):
     for case, r in t3.iterrows():
         n = t2.loc[case] if case in t2.index else {}
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            case, _fmt(r.get("r_mm")), _fmt(r.get("l_mm")), _fmt(r.get("w_dem_mm"), 4),
-            _fmt(r.get("reduction_vs_A_pct")), _fmt(n.get("n_dem")), _fmt(n.get("n_dem_over_control")),
-            _fmt(r.get("w_theory_mm"), 4), _fmt(r.get("w_dem_paper_mm")), _fmt(n.get("n_paper"))))
+            case, significant(r.get("r_mm")), significant(r.get("l_mm")), significant(r.get("w_dem_mm"), 4),
+            significant(r.get("reduction_vs_A_pct")), significant(n.get("n_dem")), significant(n.get("n_dem_over_control")),
+            significant(r.get("w_theory_mm"), 4), significant(r.get("w_dem_paper_mm")), significant(n.get("n_paper"))))
     return "\n".join(lines) + "\n\n`%s`, %d cycles at %s s of model time per cycle, seeds %s; commit %s; %s; %s.\n" % (
-        meta["command"], meta["cycles"], _fmt(meta.get("cycle_model_time_s")), ", ".join(map(str, meta["seeds"])),
+        meta["command"], meta["cycles"], significant(meta.get("cycle_model_time_s")), ", ".join(map(str, meta["seeds"])),
         meta["commit"], meta["date"], meta["machine"])
 
 
@@ -96,16 +90,16 @@ def screen_materials_table(scale="quick"):
         rows.append(m)
         name = os.path.basename(path)[:-5]
         sample = m.get("sample") or {}
-        prep = "%s, grown to %s" % (sample.get("preparation", "frictionless"), _fmt(sample.get("grown_to_area_fraction")))
+        prep = "%s, grown to %s" % (sample.get("preparation", "frictionless"), significant(sample.get("grown_to_area_fraction")))
         for k, it in enumerate(m["iterations"], 1):
             micro, macro = it.get("micro") or {}, it.get("macro") or {}
             low = min(it["consolidated"], key=float) if it.get("consolidated") else None
             state = it["consolidated"][low] if low else {}
             lines.append("| %s | %s | %d%s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 name, prep, k, " (chosen)" if k == m.get("chosen_iteration") else "",
-                _fmt(micro.get("kn_N_per_m")), _fmt(micro.get("ks_ratio")), _fmt(micro.get("friction_deg")),
-                _fmt(macro.get("youngs_modulus_MPa")), _fmt(macro.get("poisson_ratio")),
-                _fmt(macro.get("friction_angle_deg")), _fmt(state.get("area_fraction")), _fmt(state.get("coordination")),
+                significant(micro.get("kn_N_per_m")), significant(micro.get("ks_ratio")), significant(micro.get("friction_deg")),
+                significant(macro.get("youngs_modulus_MPa")), significant(macro.get("poisson_ratio")),
+                significant(macro.get("friction_angle_deg")), significant(state.get("area_fraction")), significant(state.get("coordination")),
                 "yes" if it.get("within_tolerance") else "no"))
     return "\n".join(lines) + "\n\n" + provenance_line(rows)
 

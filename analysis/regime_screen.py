@@ -282,10 +282,21 @@ def publish_materials(results, records, prov):
         if not os.path.exists(path):
             continue
         summary = calibration_summary(path)
+        made_with = os.path.join(os.path.dirname(path), "fingerprint.txt")
+        if name != "calibrated" and os.path.exists(made_with):
+            with open(made_with) as fh:
+                summary["fingerprint"] = fh.read().strip()
         target = os.path.join(records, scale, name + ".json")
-        if os.path.exists(target) and {k: v for k, v in _read_json(target).items() if k not in prov} == summary:
-            continue
-        _write_json(target, dict(summary, **prov))
+        made_by = prov
+        if os.path.exists(target):
+            old = _read_json(target)
+            if {k: v for k, v in old.items() if k not in prov} == summary:
+                continue
+            # the same calibration, recorded before its fingerprint was: it keeps its provenance
+            if {k: v for k, v in old.items() if k not in prov and k != "fingerprint"} == \
+                    {k: v for k, v in summary.items() if k != "fingerprint"}:
+                made_by = {k: old[k] for k in prov if k in old}
+        _write_json(target, dict(summary, **made_by))
         written.append(target)
     return written
 

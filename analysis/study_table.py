@@ -17,14 +17,11 @@ import sys
 import pandas as pd
 
 from analysis.dem_io import read_run, steps_per_cycle_source
+from analysis.formatting import significant
 
 
-def _fmt(v, digits=2):
-    if v is None or (isinstance(v, float) and v != v):
-        return ""
-    if isinstance(v, float):
-        return "%.*f" % (digits, v)
-    return str(v)
+def _fmt(v, digits=3):
+    return significant(v, digits, missing="")
 
 
 def summarised_cases(results):
@@ -52,13 +49,13 @@ def study_table(results):
         sources.setdefault(steps_per_cycle_source(run), []).append(case)
         against = r.get("reduction_vs_A_pct")
         band = (summ.get("w_1500_band_lo_mm"), summ.get("w_1500_band_hi_mm"))
-        rows.append([case, _fmt(r["r_mm"], 1), _fmt(r["l_mm"], 0), _fmt(r["w_dem_mm"], 4),
+        rows.append([case, _fmt(r["r_mm"]), _fmt(r["l_mm"]), _fmt(r["w_dem_mm"], 4),
                      "" if against is None or against != against or case == "A" else "%+.1f %%" % -against,
                      _fmt(summ.get("w_dem_2T_mm"), 4),
                      "; ".join(_fmt(summ.get(k), 4) for k in ("accumulated_mm", "accumulated_2T_mm") if k in summ),
-                     "%.3f–%.3f" % band if None not in band else _fmt(summ.get("w_1500_mm"), 3),
+                     "%s–%s" % (_fmt(band[0]), _fmt(band[1])) if None not in band else _fmt(summ.get("w_1500_mm"), 3),
                      _fmt(summ.get("n_limit")), _fmt(r["re_mm"]), str(run["broken_bonds"]), str(run["steps_per_cycle"]),
-                     str(run["zero_load_drift_ok"]), _fmt(run["zero_load_drift_mm"], 5), "%.0f" % run["build_wall_s"],
+                     str(run["zero_load_drift_ok"]), _fmt(run["zero_load_drift_mm"]), "%.0f" % run["build_wall_s"],
                      "%.0f" % run["loading_wall_s"], "%.1e" % summ["loading_inertial_number"]
                      if summ.get("loading_inertial_number") else "", _fmt(r["w_theory_mm"], 4),
                      _fmt(r["w_dem_paper_mm"])])

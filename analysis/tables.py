@@ -11,6 +11,7 @@ import sys
 import numpy as np
 import pandas as pd
 
+from analysis.formatting import significant
 from analysis.ensemble import ensemble
 from analysis.settlement import reduction_vs_control
 from gesc.calibration import with_measured_macro
@@ -180,18 +181,23 @@ def table3(cfg, ens):
     return pd.DataFrame(rows, columns=TABLE3_COLUMNS), meta
 
 
-def to_markdown(df, digits=2):
-    cols = list(df.columns)
+# The few columns a reader compares, in the Markdown tables (the CSVs keep every column): the
+# DEM's settlement and n, against the control, the theory (the paper's reading and as printed),
+# the paper's values and the 1500-cycle band.
+READER_COLUMNS = {
+    "table2": ["case", "r_mm", "l_mm", "n_dem", "n_dem_over_control", "encasement_load_share", "n_paper"],
+    "table3": ["case", "r_mm", "l_mm", "w_dem_mm", "reduction_vs_A_pct", "w_theory_mm", "w_theory_as_printed_mm",
+               "w_dem_paper_mm", "w_theory_paper_mm", "w_dem_1500_band_lo_mm", "w_dem_1500_band_hi_mm"],
+}
+
+
+def to_markdown(df, columns=None, digits=4):
+    """``df`` as a Markdown table of ``columns`` (those present; all when None), every number to
+    ``digits`` significant digits, a missing one blank."""
+    cols = [c for c in (columns or df.columns) if c in df.columns]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for _, r in df.iterrows():
-        cells = []
-        for c in cols:
-            v = r[c]
-            if isinstance(v, (float, np.floating)):
-                cells.append("" if not math.isfinite(v) else ("%.*f" % (digits, v)))
-            else:
-                cells.append(str(v))
-        lines.append("| " + " | ".join(cells) + " |")
+        lines.append("| " + " | ".join(significant(r[c], digits, missing="") for c in cols) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -220,7 +226,7 @@ def main(argv=None):
     for name, df in (("table2", t2), ("table3", t3)):
         df.to_csv(os.path.join(a.out_dir, name + ".csv"), index=False)
         with open(os.path.join(a.out_dir, name + ".md"), "w") as fh:
-            fh.write(to_markdown(df))
+            fh.write(to_markdown(df, READER_COLUMNS[name]))
     with open(os.path.join(a.out_dir, "theory.json"), "w") as fh:
         json.dump(meta, fh, indent=1, sort_keys=True)
     return 0

@@ -155,7 +155,7 @@ def packing_inputs(eff):
 # of their fingerprints (rules/common.smk), and changing one reruns the loading runs only.
 LOADING_RUN_KEYS = {
     "load": ("cycles",),
-    "dem": ("steps_per_cycle", "steps_per_cycle_source", "cycle_model_time_s", "rate_band", "stress_band_mm",
+    "dem": ("steps_per_cycle", "steps_per_cycle_source", "cycle_model_time_s", "stress_band_mm",
             "fine_record_cycles", "vtk",
             "checkpoint_every_cycles", "loading_protocol", "staged_loading"),
 }

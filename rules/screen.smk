@@ -64,6 +64,23 @@ def screen_row(level, case, seed, kind):
     return made
 
 
+def material_fingerprint(mat):
+    """The identity of one screen material's calibration: its spec and the study's DEM config."""
+    return fingerprint("material", SCREEN["materials"][mat], _DEM_CONFIG_DATA)
+
+
+def screen_material_report(mat):
+    """A material's calibration as the screen's table needs it: its committed record when that has
+    the calibration's fingerprint and results/ holds none, else the one results/ makes."""
+    made = f"{SCREEN_DIR}/materials/{mat}/sand.json"
+    record = f"docs/data/regime_screen_materials/{SCALE}/{mat}.json"
+    if not os.path.exists(made) and os.path.exists(record):
+        with open(record) as fh:
+            if json.load(fh).get("fingerprint") == material_fingerprint(mat):
+                return record
+    return made
+
+
 def screen_material_args(mat):
     """biaxial.py's arguments for a screen's sand: its config ``settings`` (e.g. samples made as a
     ground is), and either a search afresh to the targets (``search: true``) or the calibration's
@@ -88,8 +105,10 @@ rule screen_sand_material:
     output:
         sand=f"{SCREEN_DIR}/materials/{{mat}}/sand.json",
         aggregate=f"{SCREEN_DIR}/materials/{{mat}}/aggregate.json",
+        fingerprint=f"{SCREEN_DIR}/materials/{{mat}}/fingerprint.txt",
     params:
         args=lambda w: screen_material_args(w.mat),
+        fingerprint=lambda w: material_fingerprint(w.mat),
     log:
         f"{SCREEN_DIR}/logs/material_{{mat}}.log",
     threads: 1
@@ -99,6 +118,7 @@ rule screen_sand_material:
     shell:
         "{YADE} -j1 yade_scripts/biaxial.py --config {DEM_CONFIG} --material sand{params.args}"
         " --out {output.sand} > {log} 2>&1 && cp {input.aggregate} {output.aggregate}"
+        " && echo {params.fingerprint} > {output.fingerprint}"
 
 
 def _ground_level(ground):
@@ -332,8 +352,9 @@ rule regime_screen:
     input:
         singles=screen_single_rows(),
         cycles=screen_cycle_rows,
-        # every material, those no ground is made with too (the calibrated sand tested in a state)
-        materials=[f"{SCREEN_DIR}/materials/{m}/sand.json" for m in SCREEN["materials"] if m != CALIBRATED],
+        # every material, those no ground is made with too (the calibrated sand tested in a state);
+        # a committed record of the same calibration stands for it
+        materials=[screen_material_report(m) for m in SCREEN["materials"] if m != CALIBRATED],
         screen=SCREEN_SPEC,
     output:
         csv=f"{SCREEN_DIR}/regime_screen.csv",

@@ -339,7 +339,7 @@ def test_study_table_of_a_study_still_running_lists_the_cases_summarised(tmp_pat
     assert [row.split(" | ")[0] for row in rows] == ["| A", "| E"]
     e = [cell.strip() for cell in rows[1].split("|")[1:-1]]
     # r, l, w, (against A: with table3.csv; no rate band), n, r_e from the summary
-    assert e[1:4] + e[8:10] == ["12.5", "200", "3.0100", "1.10", "12.60"]
+    assert e[1:4] + e[8:10] == ["12.5", "200", "3.01", "1.1", "12.6"]
     assert e[4:8] == ["", "", "", ""]
     assert e[-2:] == ["", ""]                                   # w theory, w paper DEM: with table3.csv
     assert "steps per cycle from: config (A, E)" in lines

@@ -156,6 +156,14 @@ def test_the_sand_calibrations_are_recorded_iteration_by_iteration(tmp_path, mon
     assert sorted(os.path.basename(p) for p in written) == ["as_expansion.json", "calibrated.json"]
     assert rs.publish_materials(str(tmp_path / "results" / "screen"), str(records),
                                 {"commit": "c", "date": "d", "machine": "m"}) == []        # unchanged: left alone
+    # the calibration's fingerprint, written beside it by the workflow, joins its record; the same
+    # calibration recorded before keeps the provenance it was made with
+    (tmp_path / "results" / "screen" / "quick" / "materials" / "as_expansion" / "fingerprint.txt").write_text("f00\n")
+    written = rs.publish_materials(str(tmp_path / "results" / "screen"), str(records),
+                                   {"commit": "later", "date": "d2", "machine": "m"})
+    record = json.loads((records / "quick" / "as_expansion.json").read_text())
+    assert [os.path.basename(p) for p in written] == ["as_expansion.json"]
+    assert record["fingerprint"] == "f00" and (record["commit"], record["date"]) == ("c", "d")
     monkeypatch.setattr(doc_tables, "REPO", str(tmp_path / "repo"))
     md = doc_tables.screen_materials_table("quick")
     first = next(x for x in md.splitlines() if x.startswith("| as_expansion |") and "| 1 |" in x)
