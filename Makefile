@@ -15,10 +15,11 @@ SCALE ?=
 CORES ?= all
 SNAKEMAKE_ARGS ?=
 SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
-# extra config files laid over config.yaml (e.g. CONFIGFILES=seeds.yaml for a seed ensemble)
+# extra config files laid over config.yaml (e.g. CONFIGFILES=configs/three_deposits.yaml: seeds 1-3)
 CONFIGFILES ?=
 # a model variant (configs/variants/<name>.yaml laid over config.yaml; results/<name>/<scale>/)
 VARIANT ?=
+STUDY_COMMAND := make study$(if $(VARIANT), VARIANT=$(VARIANT),)$(if $(strip $(CONFIGFILES)), CONFIGFILES="$(strip $(CONFIGFILES))",)
 override CONFIGFILES += $(if $(VARIANT),configs/variants/$(VARIANT).yaml,)
 SCALE_ARG += $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),)
 
@@ -67,7 +68,7 @@ screen: venv
 # the pages' tables made anew from it (`make docs`): what README and docs/results.md show
 .PHONY: publish
 publish: venv
-	$(VPY) -m analysis.publish_study $$($(VPY) -m gesc.where $(if $(SCALE),--scale $(SCALE),) $(CONFIGFILES))
+	$(VPY) -m analysis.publish_study --command '$(STUDY_COMMAND)' $$($(VPY) -m gesc.where $(if $(SCALE),--scale $(SCALE),) $(CONFIGFILES))
 	$(MAKE) docs
 
 # the tests that start no YADE and no subprocess (markers `dem` and `subprocess`: tests/conftest.py)
@@ -213,8 +214,11 @@ RES_DEFAULT_MATERIALS := results/quick/materials
 RES_MATERIALS ?= $(RES_DEFAULT_MATERIALS)
 # another scale's sand and count (RES_SCALE=smoke: a check of the target in minutes)
 RES_SCALE ?= paper
-RES := results/$(RES_SCALE)_resolution/seed$(RES_SEED)
-RES_COMMON = --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) --packing $(RES)/packing.txt
+# a model variant (VARIANT=paper_regime): its settings on every step, its results apart
+RES_SETS := $(if $(VARIANT),$(shell $(VPY) -m gesc.where --sets configs/variants/$(VARIANT).yaml),)
+RES := results/$(if $(VARIANT),$(VARIANT)/,)$(RES_SCALE)_resolution/seed$(RES_SEED)
+RES_COMMON = --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) --packing $(RES)/packing.txt \
+  $(RES_SETS)
 ifneq ($(filter paper-resolution,$(MAKECMDGOALS)),)
 ifeq ($(filter A,$(RES_CASES)),)
 $(error paper-resolution: RES_CASES = "$(RES_CASES)" must hold the control, A)
@@ -239,7 +243,7 @@ $(RES)/packing.txt: $(RES)/materials.txt | venv
 	  $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) \
 	  $(RES_DEFAULT_MATERIALS)/sand.json $(RES_DEFAULT_MATERIALS)/aggregate.json --config scale=quick
 	yade -n -x -j1 yade_scripts/packing.py --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) \
-	  --out $@ > $(RES)/packing.log 2>&1
+	  $(RES_SETS) --out $@ > $(RES)/packing.log 2>&1
 
 $(RES)/build_%/built.json: $(RES)/packing.txt
 	yade -n -x -j1 yade_scripts/build_case.py $(RES_COMMON) --case $* --out $(RES)/build_$* \

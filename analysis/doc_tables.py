@@ -104,6 +104,15 @@ def screen_materials_table(scale="quick"):
     return "\n".join(lines) + "\n\n" + provenance_line(rows)
 
 
+def deposit_course_tables(folder):
+    """A published study's regime checks, its cases over the deposits and the settlement each cycle
+    adds (analysis.deposit_course)."""
+    from analysis import deposit_course as dc
+    return ("Checks:\n\n" + dc.checks_table(folder) + "\nThe cases:\n\n" + dc.case_table(folder)
+            + "\nThe settlement each cycle adds at its peak (the first: the first peak), mm, mean over the deposits:\n\n"
+            + dc.increment_table(folder) + "\n" + dc.provenance_note(folder))
+
+
 TABLES = {
     "regime_screen_materials_quick": lambda: screen_materials_table("quick"),
     "regime_screen_quick": lambda: regime_screen_table("quick"),
@@ -113,6 +122,10 @@ TABLES = {
 for _folder in sorted(glob.glob(os.path.join(REPO, "docs", "data", "study", "*", "*"))):
     _variant, _scale = _folder.split(os.sep)[-2:]
     TABLES["study_%s_%s" % (_variant, _scale)] = (lambda v=_variant, s=_scale: study_table(v, s))
+    # its course over the deposits and the regime's checks (analysis.deposit_course), where the
+    # summary carries the runs' summaries
+    if os.path.exists(os.path.join(_folder, "summaries.csv")):
+        TABLES["study_course_%s_%s" % (_variant, _scale)] = (lambda f=_folder: deposit_course_tables(f))
 
 
 def pages():

@@ -6,8 +6,10 @@ tables are made from (analysis/doc_tables.py), so that no two pages disagree.
 
 writes, from a finished study's directory, ``table2.csv`` and ``table3.csv`` (as the study wrote
 them), ``cycles.csv`` (every case and seed: the settlement at each cycle's peak and at its end,
-n at the peak, in mm) and ``provenance.json`` (the variant, scale, seeds, model time per cycle, the
-commit, date and machine). A study that is not finished (a table or a run missing) is refused
+n at the peak, in mm), ``summaries.csv`` (every case and seed: what its run summary reports, the
+largest bulge and its depth among it), ``elastic_twin.csv`` (the twin's settlements) and
+``provenance.json`` (the variant, scale, seeds, model time per cycle, the command, the commit,
+date and machine). A study that is not finished (a table or a run missing) is refused
 by name, so that no half-study is recorded.
 """
 import argparse
@@ -21,6 +23,11 @@ from analysis.dem_io import IncompleteRun, read_history
 from analysis.provenance import provenance
 
 CYCLE_COLUMNS = ["settlement_peak_mm", "settlement_residual_mm", "stress_ratio"]
+# what each case's run summary (analysis/<case>/seed<k>/summary.json) gives the summary
+SUMMARY_COLUMNS = ["case", "seed", "r_mm", "l_mm", "w_dem_mm", "w_first_peak_mm", "accumulated_mm", "w_residual_mm",
+                   "n_limit", "encasement_load_share", "re_mm", "max_bulge_mm", "max_bulge_depth_mm",
+                   "w_dem_2T_mm", "accumulated_2T_mm", "w_1500_band_lo_mm", "w_1500_band_hi_mm",
+                   "loading_inertial_number", "cycle_model_time_s", "steps_per_cycle", "wall_s"]
 
 
 def study_identity(study_dir):
@@ -49,18 +56,38 @@ def cycles_table(study_dir, cfg):
     return pd.concat(frames, ignore_index=True)
 
 
-def publish(study_dir, records="docs/data/study"):
+def summaries_table(study_dir, cfg):
+    """One row per case and seed of the study's run summaries (a DataFrame of SUMMARY_COLUMNS)."""
+    rows = []
+    for case in sorted(cfg["cases"]):
+        for seed in cfg["seeds"]:
+            path = os.path.join(study_dir, "analysis", case, "seed%d" % seed, "summary.json")
+            if not os.path.exists(path):
+                raise SystemExit("publish_study: %s is missing: finish the study first" % path)
+            with open(path) as fh:
+                summ = json.load(fh)
+            rows.append({k: summ.get(k) for k in SUMMARY_COLUMNS})
+    return pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
+
+
+def publish(study_dir, records="docs/data/study", command=None):
     """Write the summary of ``study_dir``; returns the directory written."""
     variant, scale, cfg = study_identity(study_dir)
     for name in ("table2.csv", "table3.csv"):
         if not os.path.exists(os.path.join(study_dir, name)):
             raise SystemExit("publish_study: %s is missing: finish the study first" % os.path.join(study_dir, name))
     cycles = cycles_table(study_dir, cfg)
+    summaries = summaries_table(study_dir, cfg)
+    twin = os.path.join(study_dir, "elastic_twin.csv")
+    if not os.path.exists(twin):
+        raise SystemExit("publish_study: %s is missing: finish the study first" % twin)
     out = os.path.join(records, variant, scale)
     os.makedirs(out, exist_ok=True)
     for name in ("table2.csv", "table3.csv"):
         pd.read_csv(os.path.join(study_dir, name)).to_csv(os.path.join(out, name), index=False, float_format="%.6g")
     cycles.to_csv(os.path.join(out, "cycles.csv"), index=False, float_format="%.6g")
+    summaries.to_csv(os.path.join(out, "summaries.csv"), index=False, float_format="%.6g")
+    pd.read_csv(twin).to_csv(os.path.join(out, "elastic_twin.csv"), index=False, float_format="%.6g")
     steps = os.path.join(study_dir, "steps_per_cycle.json")
     model_time = None
     if os.path.exists(steps):
@@ -68,7 +95,7 @@ def publish(study_dir, records="docs/data/study"):
             model_time = json.load(fh).get("cycle_model_time_s")
     meta = dict(provenance(), variant=variant, scale=scale, seeds=cfg["seeds"], cases=sorted(cfg["cases"]),
                 cycles=int(cycles["cycle"].max()), cycle_model_time_s=model_time,
-                command="make study%s" % ("" if variant == "dense_elastic" else " VARIANT=%s" % variant))
+                command=command or "make study%s" % ("" if variant == "dense_elastic" else " VARIANT=%s" % variant))
     with open(os.path.join(out, "provenance.json"), "w") as fh:
         json.dump(meta, fh, indent=1, sort_keys=True)
         fh.write("\n")
@@ -79,8 +106,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m analysis.publish_study", description=__doc__.split("\n")[0])
     ap.add_argument("study_dir", help="a finished study's results directory (results/<scale> or results/<variant>/<scale>)")
     ap.add_argument("--records", default="docs/data/study", help="where the summaries are kept")
+    ap.add_argument("--command", default=None, help="the command that made the study (default: make study [VARIANT=])")
     a = ap.parse_args(argv)
-    print("recorded", publish(a.study_dir, a.records))
+    print("recorded", publish(a.study_dir, a.records, a.command))
     return 0
 
 

@@ -269,3 +269,14 @@ def test_the_rate_band_is_every_case_none_or_the_cases_named():
     assert rate_band_cases(load_config(scale="long", settings=["dem.rate_band=[A, B]"])) == ["A"]   # long runs A, D
     with pytest.raises(ConfigError, match="dem.rate_band.*'Q'"):
         load_config(scale="quick", settings=["dem.rate_band=[A, Q]"])
+
+
+def test_a_variants_model_settings_are_given_to_the_scripts_and_the_workflows_keys_are_not(capsys):
+    from gesc import where
+    assert where.model_settings({"model_variant": "x", "dem": {"rate_band": ["A"], "threads": 2},
+                                 "packing": {"deposit": "frictional", "seeds_used": [1, 2]}}) == [
+        "dem.threads=2", "packing.deposit=frictional", "packing.seeds_used=[1, 2]"]
+    where.main(["--sets", "configs/variants/paper_regime.yaml"])
+    assert capsys.readouterr().out.strip() == "--set packing.deposit=frictional"
+    where.main(["configs/variants/paper_regime.yaml"])
+    assert capsys.readouterr().out.strip() == os.path.join("results", "paper_regime", "quick")

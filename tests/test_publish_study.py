@@ -9,6 +9,10 @@ from analysis import doc_tables
 from analysis.publish_study import publish
 
 
+# each case's settlement is the control's times this (D 30 % below A), each seed's the first's plus this
+FACTOR, SEED_STEP = {"A": 1.0, "D": 0.7}, 0.1
+
+
 def _study(tmp_path, cases=("A", "D"), seeds=(1,), cycles=3, missing=None):
     study = tmp_path / "results" / "paper_regime" / "quick"
     (study / "config").mkdir(parents=True)
@@ -29,11 +33,22 @@ def _study(tmp_path, cases=("A", "D"), seeds=(1,), cycles=3, missing=None):
             run = study / "dem" / c / ("seed%d" % s)
             run.mkdir(parents=True)
             (run / "run.json").write_text(json.dumps({"cycles": cycles, "complete": True}))
-            pd.DataFrame({"cycle": range(1, cycles + 1), "settlement_peak_mm": [1.0, 1.5, 2.0][:cycles],
-                          "settlement_residual_mm": [0.8, 1.3, 1.8][:cycles], "stress_ratio": [2.0, 2.1, 2.2][:cycles],
+            f, d = FACTOR[c], SEED_STEP * (s - 1)
+            pd.DataFrame({"cycle": range(1, cycles + 1),
+                          "settlement_peak_mm": [f * (w + d) for w in [1.0, 1.5, 1.75][:cycles]],
+                          "settlement_residual_mm": [f * (w + d) for w in [0.8, 1.3, 1.55][:cycles]],
+                          "stress_ratio": [f * 3 * n for n in [2.0, 2.1, 2.2][:cycles]],
                           **{k: 0.0 for k in ("plate_force_N", "pile_stress_kPa", "soil_stress_kPa",
                                               "encasement_load_share", "broken_bonds", "elapsed_s")}}
                          ).to_csv(run / "history.csv", index=False)
+            summary = study / "analysis" / c / ("seed%d" % s)
+            summary.mkdir(parents=True)
+            column = c != "A"
+            (summary / "summary.json").write_text(json.dumps(
+                {"case": c, "seed": s, "r_mm": 12.5 if column else None, "l_mm": 250 if column else None,
+                 "w_dem_mm": f * (1.75 + d), "n_limit": 2.2, "re_mm": 13.0 + d if column else None,
+                 "max_bulge_mm": 0.4 + d if column else None, "max_bulge_depth_mm": 60.0 if column else None}))
+    pd.DataFrame({"case": list(cases), "w_mm": [0.1, 0.08][:len(cases)]}).to_csv(study / "elastic_twin.csv", index=False)
     return study
 
 
@@ -41,7 +56,9 @@ def test_a_finished_study_is_recorded_with_its_cycles_and_provenance(tmp_path):
     out = publish(str(_study(tmp_path)), str(tmp_path / "records"))
     assert out.endswith(os.path.join("paper_regime", "quick"))
     cycles = pd.read_csv(os.path.join(out, "cycles.csv"))
-    assert len(cycles) == 6 and list(cycles[cycles["case"] == "D"]["settlement_peak_mm"]) == [1.0, 1.5, 2.0]
+    assert len(cycles) == 6 and list(cycles[cycles["case"] == "D"]["settlement_peak_mm"]) == [0.7, 1.05, 1.225]
+    summaries = pd.read_csv(os.path.join(out, "summaries.csv")).set_index("case")
+    assert summaries.loc["D", "max_bulge_mm"] == 0.4 and summaries.loc["D", "max_bulge_depth_mm"] == 60.0
     meta = json.load(open(os.path.join(out, "provenance.json")))
     assert meta["variant"] == "paper_regime" and meta["cycle_model_time_s"] == 0.27
     assert meta["command"] == "make study VARIANT=paper_regime" and meta["commit"] and meta["date"]
@@ -61,3 +78,22 @@ def test_the_page_table_of_a_study_is_made_from_its_record(tmp_path, monkeypatch
     row = next(x for x in md.splitlines() if x.startswith("| D |"))
     assert "| 1.5 |" in row and "| 25 |" in row and "| 9.29 | 9.2 |" in row
     assert "make study VARIANT=paper_regime" in md
+
+
+def test_the_course_over_the_deposits_gives_mean_range_and_the_checks(tmp_path):
+    from analysis import deposit_course
+    out = publish(str(_study(tmp_path, seeds=(1, 2))), str(tmp_path / "records"), command="make study X")
+    table = deposit_course.case_table(out)
+    d = [x.strip() for x in next(r for r in table.splitlines() if r.startswith("| D |")).split("|")[1:-1]]
+    # w at cycle 3: 0.7 x 1.75 and 0.7 x 1.85, their mean and range; over the twin's 0.08 mm
+    assert d[1] == "1.26 (1.225–1.295)" and d[2] == "15.8 (15.3–16.2)"
+    assert d[3] == d[4] == "-30"             # D 30 % below A in each deposit and cycle
+    assert d[7] == "0.7"                       # n over the control's reading in the same deposit
+    assert d[9:12] == ["0.45 (0.4–0.5)", "60", "0.55 (0.5–0.6)"]
+    checks = {what.split(" (")[0]: (fig, ok) for what, fig, ok in deposit_course.checks(out)}
+    assert checks["A after cycle 3 over its elastic twin"] == ("18", True)         # (1.75 + 1.85) / 2 / 0.1
+    assert checks["D against A after cycle 3"] == ("-30 %", True)
+    assert checks["D against A grows from cycle 1 to 3"][1] is False             # -30 % throughout: it does not
+    # the control's added settlement: first peak 1.05, then 0.5, then 0.25 mm: falling
+    assert checks["A's settlement added per cycle: first peak; cycles 2-2; 3-3"] == ("1.05; 0.5; 0.25", True)
+    assert "make study X" in deposit_course.provenance_note(out)
