@@ -110,7 +110,10 @@ dem:                         # numerical settings of the YADE model (reasons: do
   # its count at its own time step; config: steps_per_cycle above; model_time: cycle_model_time_s
   steps_per_cycle_source: calibration
   cycle_model_time_s: 0.27   # model time per cycle where steps_per_cycle_source is model_time (one rate for every case)
-  rate_band: true            # every case run again at twice the model time per cycle: how much the rate moves the answer
+  # the cases run again at twice the model time per cycle (how much the rate moves the answer): the
+  # control and the widest, longest column; at quick the band moved every case's settlement by 1.1 %
+  # or less when all six carried it (docs/results.md). `true`: every case (configs/rate_band_all_cases.yaml)
+  rate_band: [A, D]
   # continuous: each half-sine in steps_per_cycle steps; staged: force levels, each held to rest
   loading_protocol: continuous
   staged_loading:

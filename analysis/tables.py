@@ -28,7 +28,14 @@ TABLE3_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "w_dem_mm", "w_theory_mm", "e
                   "w_priebe_mm", "priebe_n0", "w_balaam_booker_mm", "balaam_booker_ratio", "m", "m_closed",
                   "m_as_printed", "w_dem_1500_mm", "w_dem_1500_lo_mm", "w_dem_1500_hi_mm", "w_dem_1500_log_mm",
                   "cycle_model_time_s", "accumulated_mm", "accumulated_2T_mm", "w_dem_2T_mm", "w_dem_1500_2T_mm",
-                  "w_dem_1500_band_lo_mm", "w_dem_1500_band_hi_mm"]
+                  "w_dem_1500_band_lo_mm", "w_dem_1500_band_hi_mm", "rate_band"]
+
+
+def _is_number(v):
+    try:
+        return math.isfinite(float(v))
+    except (TypeError, ValueError):
+        return False
 
 
 def control_case(cfg):
@@ -149,6 +156,7 @@ def table3(cfg, ens):
                "accumulated_2T_mm": r.get("accumulated_2T_mm"), "w_dem_2T_mm": r.get("w_dem_2T_mm"),
                "w_dem_1500_2T_mm": r.get("w_1500_2T_mm"), "w_dem_1500_band_lo_mm": r.get("w_1500_band_lo_mm"),
                "w_dem_1500_band_hi_mm": r.get("w_1500_band_hi_mm"),
+               "rate_band": "yes" if _is_number(r.get("w_dem_2T_mm")) else "no",
                "reduction_vs_A_pct": reduction_vs_control(r["w_dem_mm"], ctrl["w_dem_mm"]) if ctrl is not None else float("nan")}
         if case == ctrl_name and ctrl_terms is not None:
             row["w_elastic_theory_mm"] = elastic_settlement(ctrl_terms) / MM
@@ -187,7 +195,7 @@ def table3(cfg, ens):
 READER_COLUMNS = {
     "table2": ["case", "r_mm", "l_mm", "n_dem", "n_dem_over_control", "encasement_load_share", "n_paper"],
     "table3": ["case", "r_mm", "l_mm", "w_dem_mm", "reduction_vs_A_pct", "w_theory_mm", "w_theory_as_printed_mm",
-               "w_dem_paper_mm", "w_theory_paper_mm", "w_dem_1500_band_lo_mm", "w_dem_1500_band_hi_mm"],
+               "w_dem_paper_mm", "w_theory_paper_mm", "rate_band", "w_dem_1500_band_lo_mm", "w_dem_1500_band_hi_mm"],
 }
 
 

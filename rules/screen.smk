@@ -17,6 +17,10 @@ SCREEN_DIR = f"results/screen/{SCALE}"
 SCREEN_RECORDS = f"docs/data/regime_screen/{SCALE}"
 with open(DEM_CONFIG) as _fh:
     _DEM_CONFIG_DATA = json.load(_fh)
+# no screen run reads dem.rate_band (which of the study's cases also run at twice the time): in
+# the runs' identity it is held at `true`, the value the records were first made under, so that
+# choosing the study's band cases reruns none of the screen
+_DEM_CONFIG_DATA["dem"]["rate_band"] = True
 
 wildcard_constraints:
     level="[A-Za-z0-9_.]+",

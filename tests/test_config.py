@@ -263,7 +263,8 @@ def test_a_bad_model_variant_name_is_refused():
 
 def test_the_rate_band_is_every_case_none_or_the_cases_named():
     from gesc.config import rate_band_cases
-    assert rate_band_cases(load_config(scale="quick")) == ["A", "B", "C", "D", "E", "F"]
+    assert rate_band_cases(load_config(scale="quick")) == ["A", "D"]                  # the shipped default
+    assert rate_band_cases(load_config(scale="quick", settings=["dem.rate_band=true"])) == ["A", "B", "C", "D", "E", "F"]
     assert rate_band_cases(load_config(scale="quick", settings=["dem.rate_band=[A, D]"])) == ["A", "D"]
     assert rate_band_cases(load_config(scale="quick", settings=["dem.rate_band=false"])) == []
     assert rate_band_cases(load_config(scale="long", settings=["dem.rate_band=[A, B]"])) == ["A"]   # long runs A, D

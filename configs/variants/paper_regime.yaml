@@ -22,11 +22,8 @@
 #   differ, the only one the screen found in the paper's regime.
 # - everything else as the default: the linear law with rolling resistance 0.1 (rolling resistance
 #   stands in for the angularity of real grains in a disc model, a common practice; the screen's
-#   law_as_printed level measures what dropping it does), the membrane encasement at the printed J.
+#   law_as_printed level measures what dropping it does), the membrane encasement at the printed J,
+#   the rate band for the control and D (config.yaml's dem.rate_band).
 model_variant: paper_regime
 packing:
   deposit: frictional
-dem:
-  # the rate band for the control and one column case (the widest and longest), so that three
-  # deposits of the six cases fit in a working day at quick
-  rate_band: [A, D]
