@@ -83,6 +83,19 @@ docs: venv
 	$(VPY) -m gesc.config_doc
 	$(VPY) -m analysis.doc_tables
 
+# the pages' figures (docs/img/, committed): the default model's case D as built (the screen's
+# reference build of seed 1, made by Snakemake if missing), and each published study's course
+# over the cycles from its summary under docs/data/study/
+MODEL_STATE := results/screen/quick/reference/D/seed1/built_state
+.PHONY: docs-figures
+docs-figures: venv
+	[ -f $(MODEL_STATE)/state.json ] || $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) \
+	  $(MODEL_STATE)/state.json
+	$(VPY) -m analysis.doc_figures model $(MODEL_STATE) --out docs/img/model.png
+	for d in docs/data/study/*/*/; do [ -f $$d/cycles.csv ] || continue; \
+	  v=$$(basename $$(dirname $$d)); s=$$(basename $$d); \
+	  $(VPY) -m analysis.doc_figures course $$d --out docs/img/course_$${v}_$${s}.png || exit 1; done
+
 # DEM cost at the paper scale: naive vs tuned engines vs full recorders, projected 1500 cycles.
 # The packing and the build of case D are their own (logged, resumable-by-file) steps: at the paper
 # scale they take hours. Micro-parameters: the scale's own material calibration, else the quick study's.

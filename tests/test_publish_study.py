@@ -97,3 +97,22 @@ def test_the_course_over_the_deposits_gives_mean_range_and_the_checks(tmp_path):
     # the control's added settlement: first peak 1.05, then 0.5, then 0.25 mm: falling
     assert checks["A's settlement added per cycle: first peak; cycles 2-2; 3-3"] == ("1.05; 0.5; 0.25", True)
     assert "make study X" in deposit_course.provenance_note(out)
+
+
+def test_the_pages_figures_are_made_from_a_record_and_a_build_dump(tmp_path):
+    from analysis import doc_figures
+    out = publish(str(_study(tmp_path, seeds=(1, 2))), str(tmp_path / "records"))
+    png = doc_figures.course_figure(out, str(tmp_path / "course.png"))
+    assert open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+    state = tmp_path / "state"
+    state.mkdir()
+    (state / "state.json").write_text(json.dumps(
+        {"case": "D", "scale": "smoke", "seed": 1, "height_mm": 330.0, "cushion_thickness_mm": 30.0, "width_mm": 600.0,
+         "column_radius_mm": 12.5, "column_length_mm": 250.0, "column_x_mm": [300.0], "plate_width_mm": 290.0,
+         "plate_x_mm": 300.0, "surface_mm": 326.0}))
+    pd.DataFrame({"material": ["sand", "sand", "aggregate"], "x_mm": [100.0, 300.0, 300.0], "y_mm": [320.0, 100.0, 200.0],
+                  "r_mm": [4.0, 4.0, 4.0]}).to_csv(state / "state_discs.csv", index=False)
+    with pytest.raises(SystemExit):                                     # a missing dump is refused by name
+        doc_figures.main(["model", str(tmp_path / "nowhere"), "--out", str(tmp_path / "m.png")])
+    assert doc_figures.main(["model", str(state), "--out", str(tmp_path / "m.png")]) == 0
+    assert (tmp_path / "m.png").stat().st_size > 1000
