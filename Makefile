@@ -165,9 +165,9 @@ $(LONG)/extrapolation_%.json: $(LONG)/build/%/built.yade.gz $(LONG)/steps_per_cy
 	  --out $@ --figure $(LONG)/figures/extrapolation_$*.png
 
 # the unit cell: one column in a cell of the spacing's width between smooth walls (gesc/unit_cell.py),
-# A and the widest case single-loaded, against Balaam & Booker's plane cell (docs/validation.md).
+# A and the widest case single-loaded, against Balaam & Booker's plane cell (docs/validation/unit_cell.md).
 # Micro-parameters: the scale's material calibration (made by the workflow if missing), or those in
-# CELL_MATERIALS (the finer resolutions use the quick calibration's: docs/validation.md).
+# CELL_MATERIALS (the finer resolutions use the quick calibration's: docs/validation/resolution.md).
 # CELL_GEOMETRY=balaam_booker: their own cell, no cushion and the column on the base.
 CELL_SCALE := $(or $(SCALE),quick)
 CELL_GEOMETRY ?= study
@@ -211,14 +211,14 @@ unit-cell: venv
 	  --surface-mm $$($(VPY) -c 'import json; print(json.load(open("$(CELL)/state_A/state.json"))["surface_mm"])') \
 	  --out $(CELL)/unit_cell.csv
 
-# The paper's resolution for ten cycles (docs/validation.md, Resolution): the paper's 22,286 sand
+# The paper's resolution for ten cycles (docs/validation/resolution.md): the paper's 22,286 sand
 # discs under the quick calibration's micro-parameters (so that the resolution alone changes), one
 # deposit of RES_SEED, every case of RES_CASES built from it and cycled at RES_CYCLE_S of model time
 # per cycle, each build's state dumped; then the cases' cycles beside the control's
 # (analysis.cycles_table) and the ground by region (analysis.ground_state). A finished step is
 # skipped and a stopped loading resumes from its checkpoint (started afresh if the build or the
 # time per cycle changed since); `make -j2 paper-resolution` runs two cases side by side. On the
-# 2-core machine (2026-12-22, docs/validation.md): 45-70 min for the packing, 5-11 min a build,
+# 2-core machine (2026-12-22, docs/validation/resolution.md): 45-70 min for the packing, 5-11 min a build,
 # 35-38 min a case's ten cycles.
 RES_SEED ?= 1
 RES_CASES ?= A B C D E F

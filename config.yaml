@@ -174,7 +174,7 @@ scales:                      # each overrides only what it must
     load: {cycles: 10}
     calibration: {sample_particles: 1000, max_iterations: 6}
     # one loading rate for every case: the search's model time per cycle, each case's count that
-    # time over its own time step (docs/validation.md, "Step count and rate")
+    # time over its own time step (docs/validation/rate.md, "Step count and rate")
     dem: {steps_per_cycle: 8000, checkpoint_every_cycles: 5, settle_steps: 2000}
   long:                      # the smoke model for all 1500 cycles: checks the extrapolation to 1500
     packing: *smoke_packing  # make validate-extrapolation: each case's own steps-per-cycle search

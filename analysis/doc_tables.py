@@ -104,6 +104,18 @@ def screen_materials_table(scale="quick"):
     return "\n".join(lines) + "\n\n" + provenance_line(rows)
 
 
+def step_search_table(folder):
+    """A published study's search of the model time per cycle (analysis.rate_search), and the time
+    its runs were loaded at."""
+    from analysis.rate_search import search_table
+    with open(os.path.join(folder, "step_search.json")) as fh:
+        found = json.load(fh)
+    with open(os.path.join(folder, "provenance.json")) as fh:
+        prov = json.load(fh)
+    return "\n".join(search_table(found)) + "\n\nThe study's runs: T = %s s per cycle. %s" % (
+        significant(prov.get("cycle_model_time_s")), provenance_line([prov]))
+
+
 def deposit_course_tables(folder):
     """A published study's regime checks, its cases over the deposits and the settlement each cycle
     adds (analysis.deposit_course)."""
@@ -124,6 +136,8 @@ for _folder in sorted(glob.glob(os.path.join(REPO, "docs", "data", "study", "*",
     TABLES["study_%s_%s" % (_variant, _scale)] = (lambda v=_variant, s=_scale: study_table(v, s))
     # its course over the deposits and the regime's checks (analysis.deposit_course), where the
     # summary carries the runs' summaries
+    if os.path.exists(os.path.join(_folder, "step_search.json")):
+        TABLES["step_search_%s_%s" % (_variant, _scale)] = (lambda f=_folder: step_search_table(f))
     if os.path.exists(os.path.join(_folder, "summaries.csv")):
         TABLES["study_course_%s_%s" % (_variant, _scale)] = (lambda f=_folder: deposit_course_tables(f))
 

@@ -7,7 +7,8 @@ tables are made from (analysis/doc_tables.py), so that no two pages disagree.
 writes, from a finished study's directory, ``table2.csv`` and ``table3.csv`` (as the study wrote
 them), ``cycles.csv`` (every case and seed: the settlement at each cycle's peak and at its end,
 n at the peak, in mm), ``summaries.csv`` (every case and seed: what its run summary reports, the
-largest bulge and its depth among it), ``elastic_twin.csv`` (the twin's settlements) and
+largest bulge and its depth among it), ``elastic_twin.csv`` (the twin's settlements), ``step_search.json`` (the search of the model
+time per cycle, where the study ran one) and
 ``provenance.json`` (the variant, scale, seeds, model time per cycle, the command, the commit,
 date and machine). A study that is not finished (a table or a run missing) is refused
 by name, so that no half-study is recorded.
@@ -88,11 +89,17 @@ def publish(study_dir, records="docs/data/study", command=None):
     cycles.to_csv(os.path.join(out, "cycles.csv"), index=False, float_format="%.6g")
     summaries.to_csv(os.path.join(out, "summaries.csv"), index=False, float_format="%.6g")
     pd.read_csv(twin).to_csv(os.path.join(out, "elastic_twin.csv"), index=False, float_format="%.6g")
-    steps = os.path.join(study_dir, "steps_per_cycle.json")
-    model_time = None
-    if os.path.exists(steps):
-        with open(steps) as fh:
-            model_time = json.load(fh).get("cycle_model_time_s")
+    # the search of the model time per cycle, where the study ran it (its table: analysis.rate_search)
+    search = os.path.join(study_dir, "steps_per_cycle.json")
+    if os.path.exists(search):
+        with open(search) as fh:
+            found = json.load(fh)
+        with open(os.path.join(out, "step_search.json"), "w") as fh:
+            json.dump(found, fh, indent=1, sort_keys=True)
+            fh.write("\n")
+    # the model time per cycle the runs were loaded at (the search's or the config's)
+    times = sorted({round(float(t), 9) for t in summaries["cycle_model_time_s"].dropna()})
+    model_time = times[0] if len(times) == 1 else (times or None)
     meta = dict(provenance(), variant=variant, scale=scale, seeds=cfg["seeds"], cases=sorted(cfg["cases"]),
                 cycles=int(cycles["cycle"].max()), cycle_model_time_s=model_time,
                 command=command or "make study%s" % ("" if variant == "dense_elastic" else " VARIANT=%s" % variant))

@@ -1,4 +1,4 @@
-"""The search of the model time per cycle, as a Markdown table (docs/validation.md, "Step count and rate").
+"""The search of the model time per cycle, as a Markdown table (docs/validation/rate.md, "Step count and rate").
 
     python -m analysis.rate_search results/quick/steps_per_cycle.json
 

@@ -50,7 +50,7 @@ def branch_stress_ratios(fine, history=None):
     the build's) and from the unloading's half-load mark to the cycle's end
     (``n_unloading_lower``). The two halves of one cycle see the same ground at the same loads, so
     their difference is what the loading does and the unloading does not give back
-    (docs/validation.md). Returns a DataFrame: cycle, the n, and the force range of each (N).
+    (docs/validation/cycles.md). Returns a DataFrame: cycle, the n, and the force range of each (N).
     Cycles without head stresses (staged cycles, a study without columns) give NaN.
     """
     import pandas as pd
@@ -109,7 +109,7 @@ def unloading_stress_ratio(history):
     """n of each cycle's unloading, (sigma_c,peak - sigma_c,unloaded) / (sigma_s,peak - sigma_s,unloaded):
     the head stresses' decrements from the load peak to the end of the cycle (zero load), per cycle
     (a numpy array). What a cycle gives back is its elastic part, which the plate's seating does not
-    enter (docs/validation.md, n over the cycles)."""
+    enter (docs/validation/cycles.md, n over the cycles)."""
     return increment_stress_ratio(history["pile_stress_kPa"], history["soil_stress_kPa"],
                                   history["pile_stress_unloaded_kPa"], history["soil_stress_unloaded_kPa"])
 

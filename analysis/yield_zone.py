@@ -4,7 +4,7 @@ A check of physics before numerics: how far can the DEM ground under the plate b
 answer as the elastic twin (analysis/elastic_twin.py) does? Where the twin's own stress field,
 added to the geostatic one, is beyond the Mohr-Coulomb strength of the cohesionless ground, the
 DEM cannot answer elastically: the ground yields there, whatever the numerics. (The findings:
-docs/validation.md, "The columns: build state and single loading".)
+docs/validation/elastic_twin.md, "Where elasticity ends".)
 
 The model (SI inside; mm, N, kPa, deg only in the arguments and the output table):
 
@@ -22,7 +22,7 @@ The model (SI inside; mm, N, kPa, deg only in the arguments and the output table
 - the mobilised friction angle phi_mob = asin((sigma_1 - sigma_3)/(sigma_1 + sigma_3)) of the
   in-plane principal stresses, 90 deg where sigma_3 < 0 (a cohesionless ground carries no
   tension), against the Mohr-Coulomb friction angle without cohesion: phi_s of the sand, phi_a of
-  the aggregate (the quick biaxial calibration, docs/validation.md "Material calibration": the
+  the aggregate (the quick biaxial calibration, docs/validation/calibration.md "Material calibration": the
   sand's target 30 deg, 36.6 deg before the sand had one; the aggregate 35.4 deg);
 - the yield zone: the elements with phi_mob > phi, read as an area, per material, in the whole
   box and as a fraction of two reference regions: the "zone" below the plate down to depth D
@@ -53,7 +53,7 @@ from analysis import elastic_twin as et
 from gesc.config import load_config
 from gesc.units import MM, KPA, m_to_mm
 
-DEFAULT_AREA_FRACTION = 0.83          # the DEM ground's area fraction (docs/validation.md)
+DEFAULT_AREA_FRACTION = 0.83          # the DEM ground's area fraction (docs/validation/ground_state.md)
 DEFAULT_SAND_FRICTION_DEG = (30.0, 36.6)
 DEFAULT_AGGREGATE_FRICTION_DEG = 35.4
 DEFAULT_K0 = ("jaky", "1.0")

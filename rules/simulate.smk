@@ -142,7 +142,7 @@ rule simulate_case:
 
 # The rate band: every case loaded again at twice the model time per cycle (half the rate), from
 # the same built model. What the cycles accumulate approaches its slow-loading limit slowly
-# (docs/validation.md, "Step count and rate"): the two runs bound how much the rate moves it.
+# (docs/validation/rate.md, "Step count and rate"): the two runs bound how much the rate moves it.
 rule simulate_case_at_twice_the_time:
     input:
         config=lambda w: CASE_CONFIG[w.case],

@@ -46,7 +46,7 @@ def _study(tmp_path, cases=("A", "D"), seeds=(1,), cycles=3, missing=None):
             column = c != "A"
             (summary / "summary.json").write_text(json.dumps(
                 {"case": c, "seed": s, "r_mm": 12.5 if column else None, "l_mm": 250 if column else None,
-                 "w_dem_mm": f * (1.75 + d), "n_limit": 2.2, "re_mm": 13.0 + d if column else None,
+                 "w_dem_mm": f * (1.75 + d), "n_limit": 2.2, "cycle_model_time_s": 0.27, "re_mm": 13.0 + d if column else None,
                  "max_bulge_mm": 0.4 + d if column else None, "max_bulge_depth_mm": 60.0 if column else None}))
     pd.DataFrame({"case": list(cases), "w_mm": [0.1, 0.08][:len(cases)]}).to_csv(study / "elastic_twin.csv", index=False)
     return study
@@ -61,6 +61,7 @@ def test_a_finished_study_is_recorded_with_its_cycles_and_provenance(tmp_path):
     assert summaries.loc["D", "max_bulge_mm"] == 0.4 and summaries.loc["D", "max_bulge_depth_mm"] == 60.0
     meta = json.load(open(os.path.join(out, "provenance.json")))
     assert meta["variant"] == "paper_regime" and meta["cycle_model_time_s"] == 0.27
+    assert json.load(open(os.path.join(out, "step_search.json"))) == {"cycle_model_time_s": 0.27}
     assert meta["command"] == "make study VARIANT=paper_regime" and meta["commit"] and meta["date"]
 
 

@@ -118,7 +118,7 @@ def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
     are not run. Without one, the longest candidate is taken and ``converged`` is false.
 
     The settlement a cycle leaves behind is recorded, not judged: it approaches its slow-loading
-    limit far more slowly than the response carried by the contacts (docs/validation.md, "Step
+    limit far more slowly than the response carried by the contacts (docs/validation/rate.md, "Step
     count and rate"); the runs at twice the time (the rate band) measure it.
 
     Resumable: each candidate's result goes to ``out``/step_calibration_progress.json when it is

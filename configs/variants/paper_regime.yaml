@@ -27,3 +27,11 @@
 model_variant: paper_regime
 packing:
   deposit: frictional
+dem:
+  # one model time per cycle, the default study's and the screen's: 0.135 s. In this ground the
+  # search does not converge within its candidates (0.0675 to 1.08 s): the first peak still rises
+  # with the loading time and the plate's inertial number stays above the calibration's 1e-4,
+  # because the ground yields (docs/regime.md, "The rate"). At 0.135 s the variant's cycles take
+  # the default's steps; the rate band (A and D at 0.27 s) measures what the rate moves.
+  steps_per_cycle_source: model_time
+  cycle_model_time_s: 0.135
