@@ -222,7 +222,9 @@ unit-cell: venv
 # 35-38 min a case's ten cycles.
 RES_SEED ?= 1
 RES_CASES ?= A B C D E F
-RES_CYCLE_S ?= 0.0675
+# (a variant's own model time per cycle where it sets one)
+RES_CYCLE_S ?= $(or $(if $(VARIANT),$(shell $(VPY) -c 'from gesc.config import read_yaml; \
+  print(read_yaml("configs/variants/$(VARIANT).yaml").get("dem", {}).get("cycle_model_time_s", ""))'),),0.0675)
 RES_DEFAULT_MATERIALS := results/quick/materials
 RES_MATERIALS ?= $(RES_DEFAULT_MATERIALS)
 # another scale's sand and count (RES_SCALE=smoke: a check of the target in minutes)

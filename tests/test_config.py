@@ -278,6 +278,7 @@ def test_a_variants_model_settings_are_given_to_the_scripts_and_the_workflows_ke
                                  "packing": {"deposit": "frictional", "seeds_used": [1, 2]}}) == [
         "dem.threads=2", "packing.deposit=frictional", "packing.seeds_used=[1, 2]"]
     where.main(["--sets", "configs/variants/paper_regime.yaml"])
-    assert capsys.readouterr().out.strip() == "--set packing.deposit=frictional"
+    assert capsys.readouterr().out.strip() == ("--set dem.cycle_model_time_s=0.135 --set dem.steps_per_cycle_source=model_time"
+                                               " --set packing.deposit=frictional")
     where.main(["configs/variants/paper_regime.yaml"])
     assert capsys.readouterr().out.strip() == os.path.join("results", "paper_regime", "quick")
