@@ -156,6 +156,36 @@ def checks_table(folder, **kw):
     return "\n".join(lines) + "\n"
 
 
+def states_table(folder, in_place=None):
+    """The sand's calibration samples, the calibrated sand tested on samples made as the ground is
+    (``in_place``: a calibration summary, e.g. the screen's in_place_<deposit> record) and the
+    study's deposits: area fraction and coordination (the samples' at 5 kPa), E_s, nu_s, phi_s."""
+    lines = ["| | preparation | area fraction | coordination | E_s, MPa | ν_s | φ_s, ° |", "|---|---|---|---|---|---|---|"]
+
+    def sample_row(label, summary):
+        it = summary["iterations"][summary["chosen_iteration"] - 1]
+        low = min(it["consolidated"], key=float)
+        state, macro = it["consolidated"][low], it["macro"]
+        lines.append("| %s | %s, at %s kPa | %s | %s | %s | %s | %s |" % (
+            label, summary["sample"].get("preparation"), significant(low), significant(state["area_fraction"]),
+            significant(state["coordination"]), significant(macro["youngs_modulus_MPa"]),
+            significant(macro["poisson_ratio"]), significant(macro["friction_angle_deg"])))
+    cal = os.path.join(folder, "calibration_sand.json")
+    if os.path.exists(cal):
+        with open(cal) as fh:
+            summary = json.load(fh)
+        sample_row("the calibration's samples (targets %s MPa, %s, %s°)" % tuple(
+            significant(summary["targets"][k]) for k in ("youngs_modulus_MPa", "poisson_ratio", "friction_angle_deg")),
+            summary)
+    if in_place:
+        sample_row("the calibrated sand on samples made as the ground", in_place)
+    ground = pd.read_csv(os.path.join(folder, "ground.csv"))
+    lines.append("| the ground (%d deposits, as deposited) | %s | %s | %s | – | – | – |" % (
+        len(ground), ", ".join(sorted(set(ground["deposit"].astype(str)))), spread(ground["area_fraction"]),
+        spread(ground["mean_coordination"])))
+    return "\n".join(lines) + "\n"
+
+
 def provenance_note(folder):
     prov = read_study(folder)[3]
     return ("`%s`, %s scale, seeds %s, %d cycles at %s s of model time per cycle; commit %s; %s; %s. Mean"

@@ -119,8 +119,17 @@ def step_search_table(folder):
 def deposit_course_tables(folder):
     """A published study's regime checks, its cases over the deposits and the settlement each cycle
     adds (analysis.deposit_course)."""
+    import pandas as pd
     from analysis import deposit_course as dc
-    return ("Checks:\n\n" + dc.checks_table(folder) + "\nThe cases:\n\n" + dc.case_table(folder)
+    scale = os.path.basename(os.path.normpath(folder))
+    deposits = sorted(set(pd.read_csv(os.path.join(folder, "ground.csv"))["deposit"].astype(str)))
+    # the screen's test of the calibrated sand on samples made as this ground is, where it has one
+    path = os.path.join(REPO, "docs", "data", "regime_screen_materials", scale, "in_place_%s.json" % deposits[0])
+    in_place = None
+    if os.path.exists(path):
+        with open(path) as fh:
+            in_place = json.load(fh)
+    return ("The samples and the ground:\n\n" + dc.states_table(folder, in_place) + "\nChecks:\n\n" + dc.checks_table(folder) + "\nThe cases:\n\n" + dc.case_table(folder)
             + "\nThe settlement each cycle adds at its peak (the first: the first peak), mm, mean over the deposits:\n\n"
             + dc.increment_table(folder) + "\n" + dc.provenance_note(folder))
 

@@ -7,7 +7,8 @@ tables are made from (analysis/doc_tables.py), so that no two pages disagree.
 writes, from a finished study's directory, ``table2.csv`` and ``table3.csv`` (as the study wrote
 them), ``cycles.csv`` (every case and seed: the settlement at each cycle's peak and at its end,
 n at the peak, in mm), ``summaries.csv`` (every case and seed: what its run summary reports, the
-largest bulge and its depth among it), ``elastic_twin.csv`` (the twin's settlements), ``step_search.json`` (the search of the model
+largest bulge and its depth among it), ``elastic_twin.csv`` (the twin's settlements), ``ground.csv`` (each deposit's area fraction and
+coordination), ``calibration_sand.json`` (the sand's calibration in brief), ``step_search.json`` (the search of the model
 time per cycle, where the study ran one) and
 ``provenance.json`` (the variant, scale, seeds, model time per cycle, the command, the commit,
 date and machine). A study that is not finished (a table or a run missing) is refused
@@ -89,6 +90,23 @@ def publish(study_dir, records="docs/data/study", command=None):
     cycles.to_csv(os.path.join(out, "cycles.csv"), index=False, float_format="%.6g")
     summaries.to_csv(os.path.join(out, "summaries.csv"), index=False, float_format="%.6g")
     pd.read_csv(twin).to_csv(os.path.join(out, "elastic_twin.csv"), index=False, float_format="%.6g")
+    # each deposit's state (the packing's record) and the sand's calibration in brief: the samples'
+    # state against the ground's
+    ground = []
+    for seed in cfg["seeds"]:
+        path = os.path.join(study_dir, "packing", "seed%d.txt.json" % seed)
+        if os.path.exists(path):
+            with open(path) as fh:
+                st = json.load(fh)
+            ground.append({"seed": seed, **{k: st.get(k) for k in ("deposit", "particles", "area_fraction",
+                                                                  "mean_coordination", "radius_multiplier")}})
+    pd.DataFrame(ground).to_csv(os.path.join(out, "ground.csv"), index=False, float_format="%.6g")
+    sand = os.path.join(study_dir, "materials", "sand.json")
+    if os.path.exists(sand):
+        from analysis.regime_screen import calibration_summary
+        with open(os.path.join(out, "calibration_sand.json"), "w") as fh:
+            json.dump(calibration_summary(sand), fh, indent=1, sort_keys=True)
+            fh.write("\n")
     # the search of the model time per cycle, where the study ran it (its table: analysis.rate_search)
     search = os.path.join(study_dir, "steps_per_cycle.json")
     if os.path.exists(search):

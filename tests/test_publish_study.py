@@ -49,6 +49,17 @@ def _study(tmp_path, cases=("A", "D"), seeds=(1,), cycles=3, missing=None):
                  "w_dem_mm": f * (1.75 + d), "n_limit": 2.2, "cycle_model_time_s": 0.27, "re_mm": 13.0 + d if column else None,
                  "max_bulge_mm": 0.4 + d if column else None, "max_bulge_depth_mm": 60.0 if column else None}))
     pd.DataFrame({"case": list(cases), "w_mm": [0.1, 0.08][:len(cases)]}).to_csv(study / "elastic_twin.csv", index=False)
+    (study / "packing").mkdir()
+    for s in seeds:
+        (study / "packing" / ("seed%d.txt.json" % s)).write_text(json.dumps(
+            {"deposit": "frictional", "particles": 3939, "area_fraction": 0.80 + 0.01 * s, "mean_coordination": 3.4}))
+    (study / "materials").mkdir()
+    (study / "materials" / "sand.json").write_text(json.dumps(
+        {"sample": {"preparation": "frictionless"}, "targets": {"youngs_modulus_MPa": 10.0, "poisson_ratio": 0.3,
+                                                                "friction_angle_deg": 30.0},
+         "converged": True, "chosen_iteration": 1, "micro": {},
+         "iterations": [{"micro": {}, "macro": {"youngs_modulus_MPa": 10.2, "poisson_ratio": 0.315, "friction_angle_deg": 29.6},
+                         "tests": {"5.0": {"consolidated": {"area_fraction": 0.83, "coordination": 3.92}}}}]}))
     return study
 
 
@@ -98,6 +109,11 @@ def test_the_course_over_the_deposits_gives_mean_range_and_the_checks(tmp_path):
     # the control's added settlement: first peak 1.05, then 0.5, then 0.25 mm: falling
     assert checks["A's settlement added per cycle: first peak; cycles 2-2; 3-3"] == ("1.05; 0.5; 0.25", True)
     assert "make study X" in deposit_course.provenance_note(out)
+    states = deposit_course.states_table(out).splitlines()
+    assert "| frictionless, at 5 kPa | 0.83 | 3.92 | 10.2 | 0.315 | 29.6 |" in states[2]
+    assert states[3] == "| the ground (2 deposits, as deposited) | frictional | 0.815 (0.81–0.82) | 3.4 | – | – | – |"
+    page = doc_tables.deposit_course_tables(out)            # the page's block: all four tables
+    assert all(x in page for x in ("The samples and the ground", "Checks:", "The cases:", "each cycle adds"))
 
 
 def test_the_pages_figures_are_made_from_a_record_and_a_build_dump(tmp_path):
