@@ -28,9 +28,7 @@ SUBPROCESS_TESTS = {"test_dry_run_of_the_shipped_workflow", "test_theory_runs_on
 _DEM_ALLOWED = "GESC_TEST_DEM_ALLOWED"     # "1" in a dem test, "0" in another, unset outside pytest
 
 
-def pytest_configure(config):
-    config.addinivalue_line("markers", "dem: runs YADE or Snakemake jobs (minutes); `-m 'not dem'` leaves them out")
-    config.addinivalue_line("markers", "subprocess: a Snakemake dry run or Debian's Python in a subprocess")
+# the marks dem and subprocess are registered in pyproject.toml (--strict-markers)
 
 
 @pytest.hookimpl(tryfirst=True)      # before -m deselects by mark
