@@ -64,14 +64,16 @@ def study_table(variant, scale):
     t3 = pd.read_csv(os.path.join(folder, "table3.csv")).set_index("case")
     with open(os.path.join(folder, "provenance.json")) as fh:
         meta = json.load(fh)
-    lines = ["| case | r, mm | l, mm | w DEM, mm | less than A, % | n DEM | n over A's reading | w theory, mm |"
-             " paper: w DEM, mm | paper: n |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| case | r, mm | l, mm | w DEM, mm | less than A, % | w at 2T, mm | n DEM | n over A's reading |"
+             " w theory, mm | w theory as printed, mm | paper: w DEM, mm | paper: n |", "|" + "---|" * 12]
     for case, r in t3.iterrows():
         n = t2.loc[case] if case in t2.index else {}
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s |" % " | ".join([
             case, significant(r.get("r_mm")), significant(r.get("l_mm")), significant(r.get("w_dem_mm"), 4),
-            significant(r.get("reduction_vs_A_pct")), significant(n.get("n_dem")), significant(n.get("n_dem_over_control")),
-            significant(r.get("w_theory_mm"), 4), significant(r.get("w_dem_paper_mm")), significant(n.get("n_paper"))))
+            significant(r.get("reduction_vs_A_pct")), significant(r.get("w_dem_2T_mm"), 4), significant(n.get("n_dem")),
+            significant(n.get("n_dem_over_control")), significant(r.get("w_theory_mm"), 4),
+            significant(r.get("w_theory_as_printed_mm"), 4), significant(r.get("w_dem_paper_mm")),
+            significant(n.get("n_paper"))]))
     return "\n".join(lines) + "\n\n`%s`, %d cycles at %s s of model time per cycle, seeds %s; commit %s; %s; %s.\n" % (
         meta["command"], meta["cycles"], significant(meta.get("cycle_model_time_s")), ", ".join(map(str, meta["seeds"])),
         meta["commit"], meta["date"], meta["machine"])
