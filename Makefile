@@ -19,7 +19,7 @@ SCALE_ARG := $(if $(SCALE),--config scale=$(SCALE),)
 CONFIGFILES ?=
 # a model variant (configs/variants/<name>.yaml laid over config.yaml; results/<name>/<scale>/)
 VARIANT ?=
-STUDY_COMMAND := make study$(if $(VARIANT), VARIANT=$(VARIANT),)$(if $(strip $(CONFIGFILES)), CONFIGFILES="$(strip $(CONFIGFILES))",)
+STUDY_COMMAND := make study$(if $(SCALE), SCALE=$(SCALE),)$(if $(VARIANT), VARIANT=$(VARIANT),)$(if $(strip $(CONFIGFILES)), CONFIGFILES="$(strip $(CONFIGFILES))",)
 override CONFIGFILES += $(if $(VARIANT),configs/variants/$(VARIANT).yaml,)
 SCALE_ARG += $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),)
 
@@ -71,7 +71,7 @@ publish: venv
 	$(VPY) -m analysis.publish_study --command '$(STUDY_COMMAND)' $$($(VPY) -m gesc.where $(if $(SCALE),--scale $(SCALE),) $(CONFIGFILES))
 	$(MAKE) docs
 
-# the tests that start no YADE and no subprocess (markers `dem` and `subprocess`: tests/conftest.py)
+# the tests that start no YADE and no subprocess (marks `dem` and `subprocess`: pyproject.toml, set by tests/conftest.py)
 .PHONY: test-fast
 test-fast: venv
 	$(VPY) -m pytest -m "not dem and not subprocess" tests
@@ -225,12 +225,20 @@ RES_CASES ?= A B C D E F
 # (a variant's own model time per cycle where it sets one)
 RES_CYCLE_S ?= $(or $(if $(VARIANT),$(shell $(VPY) -c 'from gesc.config import read_yaml; \
   print(read_yaml("configs/variants/$(VARIANT).yaml").get("dem", {}).get("cycle_model_time_s", ""))'),),0.0675)
+# a variant's settings are read by the venv's Python: it must exist before the targets are made
+ifneq ($(filter paper-resolution,$(MAKECMDGOALS)),)
+ifneq ($(VARIANT),)
+ifeq ($(wildcard $(VPY)),)
+$(error paper-resolution VARIANT=$(VARIANT): the venv is not installed yet; run `make venv` first)
+endif
+endif
+endif
 RES_DEFAULT_MATERIALS := results/quick/materials
 RES_MATERIALS ?= $(RES_DEFAULT_MATERIALS)
 # another scale's sand and count (RES_SCALE=smoke: a check of the target in minutes)
 RES_SCALE ?= paper
 # a model variant (VARIANT=paper_regime): its settings on every step, its results apart
-RES_SETS := $(if $(VARIANT),$(shell $(VPY) -m gesc.where --sets configs/variants/$(VARIANT).yaml),)
+RES_SETS = $(if $(VARIANT),$(shell $(VPY) -m gesc.where --sets configs/variants/$(VARIANT).yaml),)
 RES := results/$(if $(VARIANT),$(VARIANT)/,)$(RES_SCALE)_resolution/seed$(RES_SEED)
 RES_COMMON = --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) --packing $(RES)/packing.txt \
   $(RES_SETS)

@@ -56,7 +56,9 @@ def model_picture(state_dir, out):
     ax.add_patch(Rectangle((st["plate_x_mm"] - w / 2, surface), w, 12, color=PLATE))
     ax.annotate("", xy=(st["plate_x_mm"], surface + 12), xytext=(st["plate_x_mm"], surface + 52),
                 arrowprops=dict(arrowstyle="-|>", color="crimson", lw=2))
-    ax.text(st["plate_x_mm"] + 8, surface + 36, "cyclic load 0–1.5 kN/m, 1 Hz", color="crimson", fontsize=9)
+    from gesc.config import load_config
+    peak_kN = load_config(scale=st["scale"])["load"]["peak_load_N"] / 1000.0
+    ax.text(st["plate_x_mm"] + 8, surface + 36, "cyclic load 0–%g kN per metre" % peak_kN, color="crimson", fontsize=9)
     ax.plot([0, 0, st["width_mm"], st["width_mm"]], [surface + 60, 0, 0, surface + 60], color="black", lw=1.5)
     ax.axhline(top, color="grey", lw=0.6, ls=":")
     ax.text(st["width_mm"] + 6, top, "cushion\n(%g mm)" % st["cushion_thickness_mm"], va="bottom", fontsize=8)

@@ -62,6 +62,7 @@ def study_table(variant, scale):
     folder = os.path.join(REPO, "docs", "data", "study", variant, scale)
     t2 = pd.read_csv(os.path.join(folder, "table2.csv")).set_index("case")
     t3 = pd.read_csv(os.path.join(folder, "table3.csv")).set_index("case")
+    from analysis.deposit_course import model_time_text
     with open(os.path.join(folder, "provenance.json")) as fh:
         meta = json.load(fh)
     lines = ["| case | r, mm | l, mm | w DEM, mm | less than A, % | w at 2T, mm | n DEM | n over A's reading |"
@@ -75,7 +76,7 @@ def study_table(variant, scale):
             significant(r.get("w_theory_as_printed_mm"), 4), significant(r.get("w_dem_paper_mm")),
             significant(n.get("n_paper"))]))
     return "\n".join(lines) + "\n\n`%s`, %d cycles at %s s of model time per cycle, seeds %s; commit %s; %s; %s.\n" % (
-        meta["command"], meta["cycles"], significant(meta.get("cycle_model_time_s")), ", ".join(map(str, meta["seeds"])),
+        meta["command"], meta["cycles"], model_time_text(meta.get("cycle_model_time_s")), ", ".join(map(str, meta["seeds"])),
         meta["commit"], meta["date"], meta["machine"])
 
 
@@ -109,13 +110,16 @@ def screen_materials_table(scale="quick"):
 def step_search_table(folder):
     """A published study's search of the model time per cycle (analysis.rate_search), and the time
     its runs were loaded at."""
+    from analysis.deposit_course import model_time_text
     from analysis.rate_search import search_table
     with open(os.path.join(folder, "step_search.json")) as fh:
-        found = json.load(fh)
+        record = json.load(fh)
     with open(os.path.join(folder, "provenance.json")) as fh:
         prov = json.load(fh)
-    return "\n".join(search_table(found)) + "\n\nThe study's runs: T = %s s per cycle. %s" % (
-        significant(prov.get("cycle_model_time_s")), provenance_line([prov]))
+    return "\n".join(search_table(record["search"])) + "\n\nThe search was made on %s; the study's runs %s: T = %s s per cycle.\n" % (
+        record["date"], "took their time from it" if record["used_by_the_runs"] else "did not take their time from it",
+        model_time_text(prov.get("cycle_model_time_s")))
+
 
 
 def deposit_course_tables(folder):

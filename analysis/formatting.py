@@ -1,5 +1,5 @@
-"""How the pages print a number: to a few significant digits, so that 0.1074 and 0.0884 mm stay
-apart where two decimals would print both as 0.1 (one helper for every table a reader compares)."""
+"""How the pages print a number: to a few significant digits, so that 0.1216 and 0.1199 mm stay
+apart where two decimals print both as 0.12 (one helper for every table a reader compares)."""
 
 
 def significant(value, digits=3, missing="–"):

@@ -15,21 +15,24 @@ date and machine). A study that is not finished (a table or a run missing) is re
 by name, so that no half-study is recorded.
 """
 import argparse
+import datetime
 import json
 import os
+import shutil
 import sys
 
 import pandas as pd
 
 from analysis.dem_io import IncompleteRun, read_history
 from analysis.provenance import provenance
+from analysis.regime_screen import calibration_summary
 
 CYCLE_COLUMNS = ["settlement_peak_mm", "settlement_residual_mm", "stress_ratio"]
 # what each case's run summary (analysis/<case>/seed<k>/summary.json) gives the summary
 SUMMARY_COLUMNS = ["case", "seed", "r_mm", "l_mm", "w_dem_mm", "w_first_peak_mm", "accumulated_mm", "w_residual_mm",
                    "n_limit", "encasement_load_share", "re_mm", "max_bulge_mm", "max_bulge_depth_mm",
                    "w_dem_2T_mm", "accumulated_2T_mm", "w_1500_band_lo_mm", "w_1500_band_hi_mm",
-                   "loading_inertial_number", "cycle_model_time_s", "steps_per_cycle", "wall_s"]
+                   "loading_inertial_number", "cycle_model_time_s", "steps_per_cycle", "steps_per_cycle_source", "wall_s"]
 
 
 def study_identity(study_dir):
@@ -83,8 +86,19 @@ def publish(study_dir, records="docs/data/study", command=None):
     twin = os.path.join(study_dir, "elastic_twin.csv")
     if not os.path.exists(twin):
         raise SystemExit("publish_study: %s is missing: finish the study first" % twin)
+    ground = []
+    for seed in cfg["seeds"]:
+        path = os.path.join(study_dir, "packing", "seed%d.txt.json" % seed)
+        if not os.path.exists(path):
+            raise SystemExit("publish_study: %s is missing: finish the study first" % path)
+        with open(path) as fh:
+            st = json.load(fh)
+        ground.append({"seed": seed, **{k: st.get(k) for k in ("deposit", "particles", "area_fraction",
+                                                              "mean_coordination", "radius_multiplier")}})
     out = os.path.join(records, variant, scale)
-    os.makedirs(out, exist_ok=True)
+    if os.path.isdir(out):                  # the record is the study's whole: nothing of an earlier one stays
+        shutil.rmtree(out)
+    os.makedirs(out)
     for name in ("table2.csv", "table3.csv"):
         pd.read_csv(os.path.join(study_dir, name)).to_csv(os.path.join(out, name), index=False, float_format="%.6g")
     cycles.to_csv(os.path.join(out, "cycles.csv"), index=False, float_format="%.6g")
@@ -92,28 +106,22 @@ def publish(study_dir, records="docs/data/study", command=None):
     pd.read_csv(twin).to_csv(os.path.join(out, "elastic_twin.csv"), index=False, float_format="%.6g")
     # each deposit's state (the packing's record) and the sand's calibration in brief: the samples'
     # state against the ground's
-    ground = []
-    for seed in cfg["seeds"]:
-        path = os.path.join(study_dir, "packing", "seed%d.txt.json" % seed)
-        if os.path.exists(path):
-            with open(path) as fh:
-                st = json.load(fh)
-            ground.append({"seed": seed, **{k: st.get(k) for k in ("deposit", "particles", "area_fraction",
-                                                                  "mean_coordination", "radius_multiplier")}})
     pd.DataFrame(ground).to_csv(os.path.join(out, "ground.csv"), index=False, float_format="%.6g")
     sand = os.path.join(study_dir, "materials", "sand.json")
     if os.path.exists(sand):
-        from analysis.regime_screen import calibration_summary
         with open(os.path.join(out, "calibration_sand.json"), "w") as fh:
             json.dump(calibration_summary(sand), fh, indent=1, sort_keys=True)
             fh.write("\n")
-    # the search of the model time per cycle, where the study ran it (its table: analysis.rate_search)
+    # the search of the model time per cycle, where the study ran one (its table: analysis.rate_search),
+    # with the day it was made and whether the runs took their time from it
     search = os.path.join(study_dir, "steps_per_cycle.json")
     if os.path.exists(search):
         with open(search) as fh:
             found = json.load(fh)
+        used = bool(summaries["steps_per_cycle_source"].astype(str).str.startswith("steps-per-cycle search").all())
+        made = datetime.date.fromtimestamp(os.path.getmtime(search)).isoformat()
         with open(os.path.join(out, "step_search.json"), "w") as fh:
-            json.dump(found, fh, indent=1, sort_keys=True)
+            json.dump({"search": found, "used_by_the_runs": used, "date": made}, fh, indent=1, sort_keys=True)
             fh.write("\n")
     # the model time per cycle the runs were loaded at (the search's or the config's)
     times = sorted({round(float(t), 9) for t in summaries["cycle_model_time_s"].dropna()})

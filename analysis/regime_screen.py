@@ -290,11 +290,11 @@ def publish_materials(results, records, prov):
         made_by = prov
         if os.path.exists(target):
             old = _read_json(target)
-            if {k: v for k, v in old.items() if k not in prov} == summary:
-                continue
-            # the same calibration, recorded before its fingerprint was: it keeps its provenance
-            if {k: v for k, v in old.items() if k not in prov and k != "fingerprint"} == \
-                    {k: v for k, v in summary.items() if k != "fingerprint"}:
+            content = {k: v for k, v in old.items() if k not in prov and k != "fingerprint"}
+            if content == {k: v for k, v in summary.items() if k != "fingerprint"}:
+                if "fingerprint" in old or "fingerprint" not in summary:
+                    continue                # the same calibration, recorded (a record keeps its fingerprint)
+                # the same calibration, recorded before its fingerprint was: it keeps its provenance
                 made_by = {k: old[k] for k in prov if k in old}
         _write_json(target, dict(summary, **made_by))
         written.append(target)

@@ -155,7 +155,9 @@ def packing_inputs(eff):
 # of their fingerprints (rules/common.smk), and changing one reruns the loading runs only.
 LOADING_RUN_KEYS = {
     "load": ("cycles",),
-    "dem": ("steps_per_cycle", "steps_per_cycle_source", "cycle_model_time_s", "stress_band_mm",
+    # (dem.rate_band: which cases the workflow also loads at 2T; the workflow's case configs drop it,
+    # the jobs run from config.yaml by hand carry it, and no job reads it)
+    "dem": ("steps_per_cycle", "steps_per_cycle_source", "cycle_model_time_s", "rate_band", "stress_band_mm",
             "fine_record_cycles", "vtk",
             "checkpoint_every_cycles", "loading_protocol", "staged_loading"),
 }

@@ -10,6 +10,7 @@ job run outside the workflow, e.g. the paper's resolution of a variant).
 """
 import argparse
 import json
+import shlex
 
 from gesc.config import deep_merge, load_config, read_yaml, results_dir
 
@@ -19,14 +20,16 @@ WORKFLOW_KEYS = ("model_variant", "dem.rate_band")
 
 
 def model_settings(over, prefix=""):
-    """The leaves of a config overlay as ``KEY=VALUE`` (dotted key, JSON value), the workflow's keys left out."""
+    """The leaves of a config overlay as ``KEY=VALUE`` (dotted key, compact JSON value), the
+    workflow's keys left out."""
     out = []
     for key, value in sorted(over.items()):
         dotted = prefix + key
         if isinstance(value, dict):
             out += model_settings(value, dotted + ".")
         elif dotted not in WORKFLOW_KEYS:
-            out.append("%s=%s" % (dotted, value if isinstance(value, str) else json.dumps(value)))
+            # JSON is YAML: the value reads back with its type (a string stays a string)
+            out.append("%s=%s" % (dotted, json.dumps(value, separators=(",", ":"))))
     return out
 
 
@@ -40,7 +43,7 @@ def main(argv=None):
     for path in a.configfiles:
         over = deep_merge(over, read_yaml(path))
     if a.sets:
-        print(" ".join("--set %s" % s for s in model_settings(over)))
+        print(" ".join("--set %s" % shlex.quote(s) for s in model_settings(over)))
         return
     print(results_dir(load_config(scale=a.scale, overrides=over)))
 

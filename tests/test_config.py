@@ -276,9 +276,16 @@ def test_a_variants_model_settings_are_given_to_the_scripts_and_the_workflows_ke
     from gesc import where
     assert where.model_settings({"model_variant": "x", "dem": {"rate_band": ["A"], "threads": 2},
                                  "packing": {"deposit": "frictional", "seeds_used": [1, 2]}}) == [
-        "dem.threads=2", "packing.deposit=frictional", "packing.seeds_used=[1, 2]"]
+        "dem.threads=2", 'packing.deposit="frictional"', "packing.seeds_used=[1,2]"]
     where.main(["--sets", "configs/variants/paper_regime.yaml"])
-    assert capsys.readouterr().out.strip() == ("--set dem.cycle_model_time_s=0.135 --set dem.steps_per_cycle_source=model_time"
-                                               " --set packing.deposit=frictional")
+    args = capsys.readouterr().out.strip()
+    assert args == ("--set dem.cycle_model_time_s=0.135 --set 'dem.steps_per_cycle_source=\"model_time\"'"
+                    " --set 'packing.deposit=\"frictional\"'")
+    # read back as the scripts read --set: the values keep their types
+    from gesc.config import parse_settings
+    import shlex
+    settings = [a for a in shlex.split(args) if a != "--set"]
+    assert parse_settings(settings) == {"dem": {"cycle_model_time_s": 0.135, "steps_per_cycle_source": "model_time"},
+                                           "packing": {"deposit": "frictional"}}
     where.main(["configs/variants/paper_regime.yaml"])
     assert capsys.readouterr().out.strip() == os.path.join("results", "paper_regime", "quick")

@@ -72,7 +72,8 @@ def test_a_finished_study_is_recorded_with_its_cycles_and_provenance(tmp_path):
     assert summaries.loc["D", "max_bulge_mm"] == 0.4 and summaries.loc["D", "max_bulge_depth_mm"] == 60.0
     meta = json.load(open(os.path.join(out, "provenance.json")))
     assert meta["variant"] == "paper_regime" and meta["cycle_model_time_s"] == 0.27
-    assert json.load(open(os.path.join(out, "step_search.json"))) == {"cycle_model_time_s": 0.27}
+    search = json.load(open(os.path.join(out, "step_search.json")))
+    assert search["search"] == {"cycle_model_time_s": 0.27} and search["used_by_the_runs"] is False
     assert meta["command"] == "make study VARIANT=paper_regime" and meta["commit"] and meta["date"]
 
 
@@ -99,13 +100,15 @@ def test_the_course_over_the_deposits_gives_mean_range_and_the_checks(tmp_path):
     d = [x.strip() for x in next(r for r in table.splitlines() if r.startswith("| D |")).split("|")[1:-1]]
     # w at cycle 3: 0.7 x 1.75 and 0.7 x 1.85, their mean and range; over the twin's 0.08 mm
     assert d[1] == "1.26 (1.225–1.295)" and d[2] == "15.8 (15.3–16.2)"
-    assert d[3] == d[4] == "-30"             # D 30 % below A in each deposit and cycle
+    assert d[3] == d[4] == "30"              # D 30 % less than A in each deposit and cycle
     assert d[7] == "0.7"                       # n over the control's reading in the same deposit
     assert d[9:12] == ["0.45 (0.4–0.5)", "60", "0.55 (0.5–0.6)"]
     checks = {what.split(" (")[0]: (fig, ok) for what, fig, ok in deposit_course.checks(out)}
     assert checks["A after cycle 3 over its elastic twin"] == ("18", True)         # (1.75 + 1.85) / 2 / 0.1
-    assert checks["D against A after cycle 3"] == ("-30 %", True)
-    assert checks["D against A grows from cycle 1 to 3"][1] is False             # -30 % throughout: it does not
+    assert checks["D less than A after cycle 3, mean over the deposits"] == ("30 %", True)
+    grows = checks["D's reduction against A grows from cycle 1 to 3, in every deposit"]
+    assert grows == ("30 → 30 %; 30 → 30 % (0 of 2)", False)                        # 30 % throughout: it does not
+    assert checks["settlement after cycle 3: E > F > D"] == ("the study lacks E, F", None)
     # the control's added settlement: first peak 1.05, then 0.5, then 0.25 mm: falling
     assert checks["A's settlement added per cycle: first peak; cycles 2-2; 3-3"] == ("1.05; 0.5; 0.25", True)
     assert "make study X" in deposit_course.provenance_note(out)
