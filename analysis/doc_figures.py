@@ -103,6 +103,9 @@ def course_figure(folder, out):
         ax.set_xlim(0.5, last + 1.7)
         ax.grid(alpha=0.3)
     ax_w.set_yscale("log")
+    from matplotlib.ticker import FormatStrFormatter
+    ax_w.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+    ax_w.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
     ax_w.legend(ncol=3, fontsize=8)
     fig.suptitle("%s, %s scale: mean of %d deposit%s (band: their range); commit %s, %s"
                  % (prov["variant"], prov["scale"], len(prov["seeds"]), "s" if len(prov["seeds"]) > 1 else "",

@@ -124,7 +124,9 @@ def publish(study_dir, records="docs/data/study", command=None):
             json.dump({"search": found, "used_by_the_runs": used, "date": made}, fh, indent=1, sort_keys=True)
             fh.write("\n")
     # the model time per cycle the runs were loaded at (the search's or the config's)
-    times = sorted({round(float(t), 9) for t in summaries["cycle_model_time_s"].dropna()})
+    # (to three digits: a run's time per cycle is its whole steps times its own time step, within
+    # 0.05 % of the time asked for)
+    times = sorted({float("%.3g" % float(t)) for t in summaries["cycle_model_time_s"].dropna()})
     model_time = times[0] if len(times) == 1 else (times or None)
     meta = dict(provenance(), variant=variant, scale=scale, seeds=cfg["seeds"], cases=sorted(cfg["cases"]),
                 cycles=int(cycles["cycle"].max()), cycle_model_time_s=model_time,
