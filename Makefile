@@ -211,85 +211,16 @@ unit-cell: venv
 	  --surface-mm $$($(VPY) -c 'import json; print(json.load(open("$(CELL)/state_A/state.json"))["surface_mm"])') \
 	  --out $(CELL)/unit_cell.csv
 
-# The paper's resolution for ten cycles (docs/validation/resolution.md): the paper's 22,286 sand
-# discs under the quick calibration's micro-parameters (so that the resolution alone changes), one
-# deposit of RES_SEED, every case of RES_CASES built from it and cycled at RES_CYCLE_S of model time
-# per cycle, each build's state dumped; then the cases' cycles beside the control's
-# (analysis.cycles_table) and the ground by region (analysis.ground_state). A finished step is
-# skipped and a stopped loading resumes from its checkpoint (started afresh if the build or the
-# time per cycle changed since); `make -j2 paper-resolution` runs two cases side by side. On the
-# 2-core machine (2026-12-22, docs/validation/resolution.md): 45-70 min for the packing, 5-11 min a build,
-# 35-38 min a case's ten cycles.
-RES_SEED ?= 1
-RES_CASES ?= A B C D E F
-# (a variant's own model time per cycle where it sets one)
-RES_CYCLE_S ?= $(or $(if $(VARIANT),$(shell $(VPY) -c 'from gesc.config import read_yaml; \
-  print(read_yaml("configs/variants/$(VARIANT).yaml").get("dem", {}).get("cycle_model_time_s", ""))'),),0.0675)
-# a variant's settings are read by the venv's Python: it must exist before the targets are made
-ifneq ($(filter paper-resolution,$(MAKECMDGOALS)),)
-ifneq ($(VARIANT),)
-ifeq ($(wildcard $(VPY)),)
-$(error paper-resolution VARIANT=$(VARIANT): the venv is not installed yet; run `make venv` first)
-endif
-endif
-endif
-RES_DEFAULT_MATERIALS := results/quick/materials
-RES_MATERIALS ?= $(RES_DEFAULT_MATERIALS)
-# another scale's sand and count (RES_SCALE=smoke: a check of the target in minutes)
-RES_SCALE ?= paper
-# a model variant (VARIANT=paper_regime): its settings on every step, its results apart
-RES_SETS = $(if $(VARIANT),$(shell $(VPY) -m gesc.where --sets configs/variants/$(VARIANT).yaml),)
-RES := results/$(if $(VARIANT),$(VARIANT)/,)$(RES_SCALE)_resolution/seed$(RES_SEED)
-RES_COMMON = --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) --packing $(RES)/packing.txt \
-  $(RES_SETS)
-ifneq ($(filter paper-resolution,$(MAKECMDGOALS)),)
-ifeq ($(filter A,$(RES_CASES)),)
-$(error paper-resolution: RES_CASES = "$(RES_CASES)" must hold the control, A)
-endif
-endif
-.PHONY: paper-resolution FORCE
-paper-resolution: $(RES)/cycles_table.csv $(RES)/ground_state.csv
-# every step's output is written whole at its end (a temporary file renamed): keep them all
-.PRECIOUS: $(RES)/packing.txt $(RES)/build_%/built.json $(RES)/state_%/state.json $(RES)/cycles_%/run.json
-
-# what the steps depend on beyond their inputs, each a file rewritten only when its value changes
-$(RES)/materials.txt $(RES)/cycle_time.txt: FORCE
-	@mkdir -p $(RES)
-	@v='$(if $(findstring materials,$@),$(abspath $(RES_MATERIALS)),$(RES_CYCLE_S))'; \
-	  [ "$$(cat $@ 2>/dev/null)" = "$$v" ] || echo "$$v" > $@
-
-$(RES)/packing.txt: $(RES)/materials.txt | venv
-	@[ -f $(RES_MATERIALS)/sand.json -a -f $(RES_MATERIALS)/aggregate.json ] || \
-	  [ "$(RES_MATERIALS)" = "$(RES_DEFAULT_MATERIALS)" ] || \
-	  { echo "paper-resolution: RES_MATERIALS = $(RES_MATERIALS) holds no sand.json and aggregate.json"; exit 2; }
-	[ -f $(RES_MATERIALS)/sand.json -a -f $(RES_MATERIALS)/aggregate.json ] || \
-	  $(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) \
-	  $(RES_DEFAULT_MATERIALS)/sand.json $(RES_DEFAULT_MATERIALS)/aggregate.json --config scale=quick
-	yade -n -x -j1 yade_scripts/packing.py --scale $(RES_SCALE) --seed $(RES_SEED) --materials $(RES_MATERIALS) \
-	  $(RES_SETS) --out $@ > $(RES)/packing.log 2>&1
-
-$(RES)/build_%/built.json: $(RES)/packing.txt
-	yade -n -x -j1 yade_scripts/build_case.py $(RES_COMMON) --case $* --out $(RES)/build_$* \
-	  > $(RES)/build_$*.log 2>&1
-
-$(RES)/state_%/state.json: $(RES)/build_%/built.json
-	yade -n -x -j1 yade_scripts/build_state.py $(RES_COMMON) --case $* --from-built $(RES)/build_$*/built.yade.gz \
-	  --out $(RES)/state_$* > $(RES)/state_$*.log 2>&1
-
-# a checkpoint older than the build or the time per cycle is another run's: start afresh
-$(RES)/cycles_%/run.json: $(RES)/build_%/built.json $(RES)/cycle_time.txt
-	ck=$(RES)/cycles_$*/checkpoint.yade.gz; \
-	  if [ -e $$ck ] && { [ $< -nt $$ck ] || [ $(RES)/cycle_time.txt -nt $$ck ]; }; then rm -rf $(RES)/cycles_$*; fi
-	yade -n -x -j1 yade_scripts/load_case.py $(RES_COMMON) --case $* --from-built $(RES)/build_$*/built.yade.gz \
-	  --set dem.steps_per_cycle_source=model_time --set dem.cycle_model_time_s=$(RES_CYCLE_S) \
-	  --set dem.checkpoint_every_cycles=2 --cycles 10 --out $(RES)/cycles_$* --resume >> $(RES)/cycles_$*.log 2>&1
-
-$(RES)/cycles_table.csv: $(foreach c,$(RES_CASES),$(RES)/cycles_$(c)/run.json)
-	$(VPY) -m analysis.cycles_table --control $(RES)/cycles_A \
-	  $(foreach c,$(filter-out A,$(RES_CASES)),--run $(c) $(RES)/cycles_$(c)) --out $@
-
-$(RES)/ground_state.csv: $(foreach c,$(RES_CASES),$(RES)/state_$(c)/state.json)
-	$(VPY) -m analysis.ground_state $(foreach c,$(RES_CASES),$(RES)/state_$(c)) --out $@
+# The paper's resolution for ten cycles, one deposit, every case (rules/validation/resolution.smk,
+# docs/validation/resolution.md); `make paper-resolution VARIANT=paper_regime` for a variant.
+# RES_SEED, RES_CASES ("A D"), RES_SCALE (smoke: a check of the target in minutes), RES_MATERIALS and
+# RES_CYCLE_S (model time per cycle) as that file says; unset, its defaults.
+RES_CONFIG = $(foreach k,SEED CASES SCALE MATERIALS CYCLE_S,$(if $(RES_$(k)),res_$(shell echo $(k) | tr A-Z a-z)="$(RES_$(k))",))
+.PHONY: paper-resolution
+paper-resolution: venv
+	$(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) \
+	  $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),) --config scale=quick $(RES_CONFIG) \
+	  $(SNAKEMAKE_ARGS) paper_resolution
 
 # the SLURM profile run for real: a one-node SLURM from Debian's packages, started and stopped
 # here, runs the smoke study through profiles/slurm; its tables must equal a local run's

@@ -11,6 +11,8 @@
 #   rules/report.smk   Table 2, Table 3 (DEM against theory), Figs 6-8, the HTML report
 #   rules/screen.smk   the screen of the paper's unstated choices (configs/regime_screen.yaml):
 #                      target `regime_screen`, not part of `all`
+#   rules/validation/  the studies the validation pages cite, each a target not part of `all`:
+#                      `paper_resolution` (resolution.smk)
 #
 # Pick a scale with `--config scale=smoke|quick|paper` (default: config.yaml's `scale`).
 from snakemake.utils import min_version, validate
@@ -28,6 +30,8 @@ from gesc.config import (LOADING_RUN_KEYS, STEP_CALIBRATION_KEYS, packing_inputs
 
 # (`--config regime_screen=FILE`: the screen's spec, rules/screen.smk; not a key of the study)
 SCREEN_SPEC = config.pop("regime_screen", "configs/regime_screen.yaml")
+# (`--config res_seed=1 ...`: the validation studies' own settings, rules/validation/; not keys of the study)
+VALIDATION = {k: config.pop(k) for k in list(config) if k.startswith(("res_", "cell_", "long_", "bench_"))}
 STUDY = validate_config(config)
 validate(config, "schemas/config.schema.yaml")
 SCALE = STUDY["scale"]
@@ -42,6 +46,7 @@ include: "rules/theory.smk"
 include: "rules/elastic_twin.smk"
 include: "rules/report.smk"
 include: "rules/screen.smk"
+include: "rules/validation/resolution.smk"
 
 
 rule all:
