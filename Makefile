@@ -218,9 +218,8 @@ unit-cell: venv
 RES_CONFIG = $(foreach k,SEED CASES SCALE MATERIALS CYCLE_S,$(if $(RES_$(k)),res_$(shell echo $(k) | tr A-Z a-z)="$(RES_$(k))",))
 .PHONY: paper-resolution
 paper-resolution: venv
-	$(VENV)/bin/snakemake --profile profiles/default --cores $(CORES) \
-	  $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),) --config scale=quick $(RES_CONFIG) \
-	  $(SNAKEMAKE_ARGS) paper_resolution
+	$(VENV)/bin/snakemake paper_resolution --profile profiles/default --cores $(CORES) $(SNAKEMAKE_ARGS) \
+	  $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),) --config scale=quick $(RES_CONFIG)
 
 # the SLURM profile run for real: a one-node SLURM from Debian's packages, started and stopped
 # here, runs the smoke study through profiles/slurm; its tables must equal a local run's
