@@ -12,7 +12,8 @@
 #   rules/screen.smk   the screen of the paper's unstated choices (configs/regime_screen.yaml):
 #                      target `regime_screen`, not part of `all`
 #   rules/validation/  the studies the validation pages cite, each a target not part of `all`:
-#                      `paper_resolution` (resolution.smk)
+#                      `paper_resolution` (resolution.smk), `unit_cell`, `validate_extrapolation`,
+#                      `bench_dem` and `bench_steps` (bench.smk)
 #
 # Pick a scale with `--config scale=smoke|quick|paper` (default: config.yaml's `scale`).
 from snakemake.utils import min_version, validate
@@ -47,6 +48,9 @@ include: "rules/elastic_twin.smk"
 include: "rules/report.smk"
 include: "rules/screen.smk"
 include: "rules/validation/resolution.smk"
+include: "rules/validation/unit_cell.smk"
+include: "rules/validation/extrapolation.smk"
+include: "rules/validation/bench.smk"
 
 
 rule all:

@@ -379,3 +379,46 @@ def test_a_model_variant_is_a_whole_study_of_its_own(smoke_study):
     assert outputs and not outside, outside[:5]
     jobs, _ = _dry_run_jobs(smoke_study)
     assert not jobs, "the variant's dry run touched the default study: %s" % jobs
+
+
+def _dry_run_target(work, target, settings=(), configfiles=()):
+    """(exit status, jobs, output) of a dry run of ``target`` with ``--config`` settings."""
+    cmd = [snakemake_exe(), target, "-n", "-p", "--cores", "1"]
+    if configfiles:
+        cmd += ["--configfile", "config.yaml"] + list(configfiles)
+    res = run(cmd + ["--config", "scale=smoke"] + list(settings), cwd=work, timeout=300)
+    out = res.stdout + res.stderr
+    return res.returncode, set(re.findall(r"^(\w+)\s+\d+\s*$", out, flags=re.M)) - {"total"}, out
+
+
+def test_the_validation_studies_are_targets_of_the_workflow(smoke_study):
+    # each study the validation pages cite is a Snakemake target (rules/validation/), its settings
+    # given as --config keys; the study's own files are reused, nothing of the study reruns
+    res = ["res_materials=results/smoke/materials", "res_scale=smoke", "res_cases=A D"]
+    for target, settings, expected in [
+            ("paper_resolution", res, {"res_packing", "res_build", "res_built_state", "res_cycles",
+                                       "res_cycles_table", "res_ground_state", "paper_resolution"}),
+            ("unit_cell", [], {"cell_config", "cell_packing", "cell_build", "cell_state", "cell_single_loading",
+                               "cell_aggregate_as_sand", "unit_cell"}),
+            ("validate_extrapolation", ["long_cases=A"], {"long_packing", "long_build", "long_steps_per_cycle",
+                                                         "long_cycles", "long_extrapolation",
+                                                         "validate_extrapolation"}),
+            ("bench_dem", ["bench_scale=smoke"], {"bench_dem"})]:
+        rc, jobs, out = _dry_run_target(smoke_study, target, settings)
+        assert rc == 0, out[-3000:]
+        assert jobs == expected, (target, jobs)
+    # a variant's settings go to every step, and its runs apart from the default's
+    rc, jobs, out = _dry_run_target(smoke_study, "paper_resolution", res, ["configs/variants/paper_regime.yaml"])
+    assert rc == 0, out[-3000:]
+    outputs = [o for line in re.findall(r"^\s+output: (.+)$", out, flags=re.M) for o in line.split(", ")]
+    assert outputs and all(o.startswith("results/paper_regime/smoke_resolution/seed1/") for o in outputs), outputs[:5]
+    packing = [line for line in out.splitlines() if "yade_scripts/packing.py" in line]
+    assert packing and "packing.deposit=\"frictional\"" in packing[0], packing
+    # bad settings stop before any job, naming the setting
+    for target, settings, message in [
+            ("paper_resolution", res[:2] + ["res_cases=B D"], "res_cases = ['B', 'D'] must hold the control, A"),
+            ("paper_resolution", ["res_materials=results/none"], "res_materials = results/none holds no sand.json"),
+            ("unit_cell", ["cell_geometry=round"], "cell_geometry = round must be one of study, balaam_booker"),
+            ("validate_extrapolation", ["long_cases=A Z"], "long_cases holds Z, not a case of the config")]:
+        rc, _, out = _dry_run_target(smoke_study, target, settings)
+        assert rc != 0 and message in out, (target, out[-2000:])
