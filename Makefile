@@ -37,10 +37,10 @@ system-deps:
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
 	fi
 
-$(VENV)/.installed: requirements.txt
+$(VENV)/.installed: requirements.txt requirements-dev.txt
 	@[ -x $(VPY) ] || $(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q --upgrade pip
-	$(VPY) -m pip install -q -r requirements.txt
+	$(VPY) -m pip install -q -r requirements.txt -r requirements-dev.txt
 	@touch $@
 
 venv: system-deps $(VENV)/.installed
@@ -71,10 +71,11 @@ publish: venv
 	$(VPY) -m analysis.publish_study --command '$(STUDY_COMMAND)' $$($(VPY) -m gesc.where $(if $(SCALE),--scale $(SCALE),) $(CONFIGFILES))
 	$(MAKE) docs
 
-# the tests that start no YADE and no subprocess (marks `dem` and `subprocess`: pyproject.toml, set by tests/conftest.py)
+# the tests that start no YADE and no subprocess (marks `dem` and `subprocess`: pyproject.toml, set by
+# tests/conftest.py), across two processes (pytest-xdist)
 .PHONY: test-fast
 test-fast: venv
-	$(VPY) -m pytest -m "not dem and not subprocess" tests
+	$(VPY) -m pytest -n 2 -m "not dem and not subprocess" tests
 
 # docs/configuration.md, generated from the schema's descriptions, and the pages' tables, made from
 # the committed summaries under docs/data/ (tests/test_docs.py checks both are current)

@@ -50,13 +50,23 @@ def exit_on_config_error(main, *args):
         raise SystemExit(2)
 
 
+# libyaml's loader where PyYAML has it (ten times the pure-Python one's speed; the same documents)
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def read_yaml(path):
     with open(path) as fh:
-        return yaml.safe_load(fh)
+        return yaml.load(fh, Loader=_YAML_LOADER)
+
+
+_SCHEMA = {}
 
 
 def load_schema():
-    return read_yaml(SCHEMA_PATH)
+    """The config's schema (schemas/config.schema.yaml), read once per process; a copy each call."""
+    if SCHEMA_PATH not in _SCHEMA:
+        _SCHEMA[SCHEMA_PATH] = read_yaml(SCHEMA_PATH)
+    return copy.deepcopy(_SCHEMA[SCHEMA_PATH])
 
 
 def deep_merge(base, override):
