@@ -53,8 +53,13 @@ study: venv
 dry-run: venv
 	$(VENV)/bin/snakemake --profile profiles/default -n $(SCALE_ARG)
 
-test: venv
+test: venv lint
 	$(VPY) -m pytest tests
+
+# pyflakes, the statement errors and flake8-bugbear over the Python (pyproject.toml's [tool.ruff])
+.PHONY: lint
+lint: venv
+	$(VENV)/bin/ruff check .
 
 # the screen of the paper's unstated choices (configs/regime_screen.yaml, rules/screen.smk): every
 # level's single loadings, the cycles where the control yields; then its rows are recorded under

@@ -32,9 +32,9 @@ def _cycle_time(run, label):
     """The model time per cycle of a continuous run (s); a run without one is refused."""
     try:
         return float(model_time_per_cycle(run))
-    except (KeyError, TypeError):
+    except (KeyError, TypeError) as err:
         raise ValueError("%s: its run.json gives no model time per cycle (a staged run, or one recorded"
-                         " before it was kept): compare continuous runs at one rate" % label)
+                         " before it was kept): compare continuous runs at one rate" % label) from err
 
 
 def check_control(control_run, label="--control"):

@@ -79,7 +79,8 @@ def case_table(folder):
              "|" + "---|" * 13]
     for case in sorted(cycles["case"].unique()):
         c = course[course["case"] == case]
-        at = lambda k: c[c["cycle"] == k]
+        def at(k, c=c):
+            return c[c["cycle"] == k]
         s = summaries[summaries["case"] == case]
         w_last = at(last)["settlement_peak_mm"]
         paper = TABLE3.get(case)

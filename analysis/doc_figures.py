@@ -45,8 +45,8 @@ def model_picture(state_dir, out):
     top = st["height_mm"] - st["cushion_thickness_mm"]
     fig, ax = plt.subplots(figsize=(8.0, 4.9))
     colours = [AGGREGATE if m == "aggregate" else (CUSHION if y > top else SAND)
-               for m, y in zip(discs["material"], discs["y_mm"])]
-    ax.add_collection(PatchCollection([Circle((x, y), r) for x, y, r in zip(discs["x_mm"], discs["y_mm"], discs["r_mm"])],
+               for m, y in zip(discs["material"], discs["y_mm"], strict=True)]
+    ax.add_collection(PatchCollection([Circle((x, y), r) for x, y, r in zip(discs["x_mm"], discs["y_mm"], discs["r_mm"], strict=True)],
                                       facecolor=colours, edgecolor="none"))
     r, length = st.get("column_radius_mm"), st.get("column_length_mm")
     if r:

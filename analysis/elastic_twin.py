@@ -265,7 +265,7 @@ def graded_lines(breaks, element_size):
         raise ValueError("element size h = %r m: must be positive" % element_size)
     b = np.unique(np.round(np.asarray(breaks, dtype=float), 9))
     lines = [b[:1]]
-    for lo, hi in zip(b[:-1], b[1:]):
+    for lo, hi in zip(b[:-1], b[1:], strict=True):
         k = max(1, int(math.ceil((hi - lo) / element_size - 1e-9)))
         lines.append(np.linspace(lo, hi, k + 1)[1:])
     return np.concatenate(lines)
@@ -480,7 +480,7 @@ def strip_stress_ratios(model, layers_mm, column_x_mm, soil_x_mm, element_size):
     depth = m_to_mm(model.height) - ye
     depths = sorted(float(z) for z in layers_mm)
     out = []
-    for top, bottom in zip(depths[:-1], depths[1:]):
+    for top, bottom in zip(depths[:-1], depths[1:], strict=True):
         layer = (depth > top) & (depth < bottom)
         col = layer & (xe > column_x_mm[0]) & (xe < column_x_mm[1])
         soil = layer & (xe > soil_x_mm[0]) & (xe < soil_x_mm[1])

@@ -55,7 +55,8 @@ def figure(history, rows, path, title):
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(history["cycle"], history["settlement_peak_mm"], color="k", lw=1.2, label="DEM, all cycles")
     n = np.logspace(0, np.log10(rows[0]["target_cycles"]), 200)
-    for r, colour in zip(rows, ("C0", "C1", "C2", "C3", "C4")):
+    for k, r in enumerate(rows):
+        colour = "C%d" % k
         ax.plot(n, r["power_law_w1_mm"] * n ** r["power_law_b"], color=colour, ls="--",
                 label="power law, fitted to cycles 2-%d" % r["fit_cycles"])
         ax.plot(n, r["log_law_a_mm"] + r["log_law_c_mm"] * np.log(n), color=colour, ls=":",

@@ -205,7 +205,7 @@ def head_band_profile(contacts, info, band_mm, bin_mm):
     top = info["height_mm"] - info["cushion_thickness_mm"]
     edges = np.arange(0.0, info["width_mm"] + 0.5 * bin_mm, bin_mm)
     rows = []
-    for x0, x1 in zip(edges[:-1], edges[1:]):
+    for x0, x1 in zip(edges[:-1], edges[1:], strict=True):
         box = [(x0, x1, top - band_mm, top)]
         _, syy = love_weber_stress(contacts, box, (x1 - x0) * band_mm, info["out_of_plane_thickness_mm"])
         c = contacts[contacts["kind"] == "disc"]
@@ -246,7 +246,7 @@ def depth_profile(discs, contacts, info, layer_mm, depth_mm):
         boxes = []
         # the layer's parts beside the columns (cut out) and away from their depth (the full width)
         cuts = sorted({y0, y1} | {y for y in (col_bottom, col_top) if xs and y0 < y < y1})
-        for lo, hi in zip(cuts[:-1], cuts[1:]):
+        for lo, hi in zip(cuts[:-1], cuts[1:], strict=True):
             if xs and lo >= col_bottom - 1e-9 and hi <= col_top + 1e-9:
                 boxes += _complement(xs, edge, x0, x1, lo, hi)
             else:
@@ -281,7 +281,7 @@ def main(argv=None):
         return 2
     if args.profile:
         table = pd.concat([head_band_profile(c, i, *args.profile).assign(case=i["case"], run=d)
-                           for (_, c, i), d in zip(states, args.runs)], ignore_index=True)
+                           for (_, c, i), d in zip(states, args.runs, strict=True)], ignore_index=True)
         wide = table.pivot_table(index="x_mm", columns="run", values="sigma_v_kPa")
         if args.out:
             table.to_csv(args.out, index=False, float_format="%.6g")
@@ -294,7 +294,7 @@ def main(argv=None):
                              % (layer, depth))
             return 2
         table = pd.concat([depth_profile(d, c, i, layer, depth).assign(run=r)
-                           for (d, c, i), r in zip(states, args.runs)], ignore_index=True)
+                           for (d, c, i), r in zip(states, args.runs, strict=True)], ignore_index=True)
         if args.out:
             table.to_csv(args.out, index=False, float_format="%.6g")
         print(table.to_markdown(index=False, floatfmt=".3f") if _has_tabulate() else table.to_string(index=False))

@@ -46,7 +46,7 @@ def compare(run_dirs, labels, from_cycle, cycles=None):
     are compared).
     """
     rows = []
-    for run_dir, label in zip(run_dirs, labels):
+    for run_dir, label in zip(run_dirs, labels, strict=True):
         run, hist = read_run(run_dir), read_history(run_dir)
         if cycles is not None:
             if len(hist) < cycles:
@@ -81,13 +81,13 @@ def first_loading(run_dirs, labels, tolerance_N=0.5):
     (no levels) are left out. Forces match within ``tolerance_N``.
     """
     rises = {}
-    for run_dir, label in zip(run_dirs, labels):
+    for run_dir, label in zip(run_dirs, labels, strict=True):
         st = read_stages(run_dir, read_run(run_dir))
         if st is None:
             continue
         st = st[st["cycle"] == 1]
         peak_row = int(st["plate_force_N"].values.argmax())
-        rises[label] = list(zip(st["plate_force_N"].iloc[:peak_row + 1], st["settlement_mm"].iloc[:peak_row + 1]))
+        rises[label] = list(zip(st["plate_force_N"].iloc[:peak_row + 1], st["settlement_mm"].iloc[:peak_row + 1], strict=True))
     if not rises:
         return [], {}
     first = next(iter(rises.values()))

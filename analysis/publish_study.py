@@ -55,7 +55,7 @@ def cycles_table(study_dir, cfg):
                 h = read_history(run)
             except (IncompleteRun, OSError) as err:
                 raise SystemExit("publish_study: the run of case %s, seed %d is not finished (%s): finish the"
-                                 " study first" % (case, seed, err))
+                                 " study first" % (case, seed, err)) from err
             frames.append(pd.DataFrame({"case": case, "seed": seed, "cycle": h["cycle"],
                                         **{c: h[c] for c in CYCLE_COLUMNS if c in h}}))
     return pd.concat(frames, ignore_index=True)

@@ -173,7 +173,7 @@ def level_rows(screen, rows, control):
                 rec.update({"A10_over_twin": ac["w_peak_mm"][-1] / a["w_twin_mm"],
                             "A_increment_first_mm": ac["increments_mm"][0], "A_increment_last_mm": ac["increments_mm"][-1]})
             if ac is not None and dc is not None:
-                vs = [100 * (x / y - 1) for x, y in zip(dc["w_peak_mm"], ac["w_peak_mm"])]
+                vs = [100 * (x / y - 1) for x, y in zip(dc["w_peak_mm"], ac["w_peak_mm"], strict=True)]
                 rec.update({"D_against_A_first_pct": vs[0], "D_against_A_last_pct": vs[-1],
                             "n_D_first": dc["n"][0], "n_D_last": dc["n"][-1],
                             "n_D_over_A_last": dc["n"][-1] / ac["n"][-1],

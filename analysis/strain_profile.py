@@ -93,7 +93,7 @@ def check_layers(layers_mm, x_range_mm, info):
     elif depths[0] < 0 or depths[-1] >= deepest:
         problems.append("--layers %s: every depth must be in [0, %g) mm, the depth of the base below the surface"
                         % (list(layers_mm), deepest))
-    elif min(b - t for t, b in zip(depths[:-1], depths[1:])) < d:
+    elif min(b - t for t, b in zip(depths[:-1], depths[1:], strict=True)) < d:
         problems.append("--layers %s: every layer must be at least one mean sand diameter (%g mm) thick: each"
                         " boundary's displacement is read from the discs within that distance of it"
                         % (list(layers_mm), d))
@@ -139,7 +139,7 @@ def modulus_profile(before, after, layers_mm, x_range_mm=None):
 
     nan = float("nan")
     rows = []
-    for top, bottom in zip(depths[:-1], depths[1:]):
+    for top, bottom in zip(depths[:-1], depths[1:], strict=True):
         y0, y1 = g0.surface - bottom, g0.surface - top
         box = [(x0, x1, y0, y1)]
         u_top, u_bottom = u(top), u(bottom)

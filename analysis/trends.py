@@ -22,7 +22,7 @@ def _values(df, key):
 
 
 def _monotonic(values, decreasing, strict):
-    pairs = list(zip(values[:-1], values[1:]))
+    pairs = list(zip(values[:-1], values[1:], strict=True))
     if decreasing:
         return all(a > b if strict else a >= b for a, b in pairs)
     return all(a < b if strict else a <= b for a, b in pairs)

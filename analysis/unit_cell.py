@@ -115,7 +115,7 @@ def comparison(cfg, control, column, case, materials=None, in_place=None,
     continua = [(name, [continuum(m["materials"][k]) for k in ("sand", "aggregate")]) for name, m in sources]
     nus = [nu for _, nu in continua[-1][1]]
     for name, moduli in (in_place or {}).items():
-        continua.append((name, [(youngs_from_constrained(M, nu), nu) for M, nu in zip(moduli, nus)]))
+        continua.append((name, [(youngs_from_constrained(M, nu), nu) for M, nu in zip(moduli, nus, strict=True)]))
     n_load = column.get("stress_ratio_increment_peak", float("nan"))
     rows = []
     for name, ((Es, nus), (Ea, nua)) in continua:

@@ -27,7 +27,7 @@ def window_drifts(hold_steps, settlement_mm, window):
     """
     s = np.asarray(hold_steps, dtype=int)
     w = np.asarray(settlement_mm, dtype=float)
-    ends = {int(k): float(v) for k, v in zip(s, w)}
+    ends = {int(k): float(v) for k, v in zip(s, w, strict=True)}
     marks = [0] + [k for k in range(window, int(s.max()) + 1, window)]
     missing = [k for k in marks[1:] if k not in ends]
     if missing:

@@ -47,7 +47,7 @@ def exit_on_config_error(main, *args):
         return main(*args)
     except ConfigError as err:
         sys.stderr.write(str(err) + "\n")
-        raise SystemExit(2)
+        raise SystemExit(2) from None
 
 
 # libyaml's loader where PyYAML has it (ten times the pure-Python one's speed; the same documents)
@@ -327,7 +327,7 @@ def cross_field_errors(config, eff):
         problems.append("config key `dem.staged_loading.max_steps_per_level` = %d: must be at least"
                         " `dem.staged_loading.window_steps` = %d" % (st["max_steps_per_level"], st["window_steps"]))
     cands = eff["dem"]["step_calibration"]["candidates_s"]
-    if any(abs(b / a - 2.0) > 1e-6 for a, b in zip(cands, cands[1:])):
+    if any(abs(b / a - 2.0) > 1e-6 for a, b in zip(cands[:-1], cands[1:], strict=True)):
         problems.append("config key `dem.step_calibration.candidates_s` = %r: each model time must be twice the one"
                         " before (each candidate is judged against its double)" % (cands,))
     cal = eff["calibration"]

@@ -19,7 +19,7 @@ def solid_raster(x, y, r, x0, y0, width, height, h):
     grid = np.zeros((ny, nx), dtype=bool)
     xc = x0 + (np.arange(nx) + 0.5) * h
     yc = y0 + (np.arange(ny) + 0.5) * h
-    for xi, yi, ri in zip(np.asarray(x, float), np.asarray(y, float), np.asarray(r, float)):
+    for xi, yi, ri in zip(np.asarray(x, float), np.asarray(y, float), np.asarray(r, float), strict=True):
         i0, i1 = max(0, int((xi - ri - x0) / h)), min(nx, int((xi + ri - x0) / h) + 2)
         j0, j1 = max(0, int((yi - ri - y0) / h)), min(ny, int((yi + ri - y0) / h) + 2)
         if i0 >= i1 or j0 >= j1:

@@ -431,7 +431,7 @@ def _write_run(run_dir, peaks, steps, dt, format_version=3):
     (run_dir / "run.json").write_text(json.dumps({"complete": True, "cycles": len(peaks), "steps_per_cycle": steps,
                                                   "dt_s": dt, "format_version": format_version}))
     rows = [{c: 0.0 for c in HISTORY_COLUMNS} for _ in peaks]
-    for k, (r, w) in enumerate(zip(rows, peaks)):
+    for k, (r, w) in enumerate(zip(rows, peaks, strict=True)):
         r.update(cycle=k + 1, settlement_peak_mm=w)
     pd.DataFrame(rows, columns=HISTORY_COLUMNS).to_csv(run_dir / "history.csv", index=False)
 

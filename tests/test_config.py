@@ -198,7 +198,7 @@ def bad_config_dry_runs(request, tmp_path_factory):
 
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
         results = list(pool.map(dry_run, works.values()))
-    return {what: (works[what], res) for what, res in zip(works, results)}
+    return {what: (works[what], res) for what, res in zip(works, results, strict=True)}
 
 
 @pytest.mark.parametrize("what,key,value,named", DRY_RUN_BAD, ids=[b[0] for b in DRY_RUN_BAD])

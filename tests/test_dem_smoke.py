@@ -160,7 +160,7 @@ def test_kill_and_resume_matches(run_from_built_D, built_D, nominal_config, tmp_
     b = read_csv(os.path.join(out, "history.csv"))
     assert [r["cycle"] for r in b] == ["1", "2", "3"]
     # one thread: the cycles before the checkpoint repeat exactly
-    for ra, rb in zip(a[:2], b[:2]):
+    for ra, rb in zip(a[:2], b[:2], strict=True):
         assert ra["settlement_peak_mm"] == rb["settlement_peak_mm"]
     # after it, a resume is not bit-identical in YADE (contact order is rebuilt on load)
     wa, wb = float(a[2]["settlement_peak_mm"]), float(b[2]["settlement_peak_mm"])
@@ -201,7 +201,7 @@ def test_the_search_judges_each_time_against_its_double(steps_search_D):
     found = json.load(open(os.path.join(steps_search_D, "steps_per_cycle.json")))
     times = sorted(found["results"], key=float)
     assert len(times) >= 2
-    for short, long_ in zip(times, times[1:]):
+    for short, long_ in zip(times[:-1], times[1:], strict=True):
         a, b = found["results"][short], found["results"][long_]
         assert float(long_) == pytest.approx(2 * float(short))
         change = a["change_against_double"]
@@ -388,7 +388,7 @@ def test_a_relative_rest_tolerance_is_a_fraction_of_each_levels_own_settlement(b
     assert res.returncode == 0, res.stderr[-3000:]
     stages = read_csv(os.path.join(out, "stages.csv"))
     assert len(stages) == 4
-    for before, r in zip(stages, stages[1:]):        # a level begins where the one before it came to rest
+    for before, r in zip(stages[:-1], stages[1:], strict=True):        # a level begins where the one before it came to rest
         w0, w1 = float(before["settlement_mm"]), float(r["settlement_mm"])
         # the CSV keeps 9 significant digits (each value within 5e-9 of itself): a small step between
         # two large settlements is known to fraction * 5e-9 * (|w0| + |w1|), no better
@@ -597,7 +597,7 @@ def test_the_membrane_moves_resizes_and_re_materials_no_disc(built_D, smoke_pack
     assert set(discs["material"]) == {"sand", "aggregate"}
     packed = packed_radii_mm(smoke_packing)
     assert len(discs) == len(packed)
-    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed)) < 1e-5
+    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed, strict=True)) < 1e-5
     weight, inertia = ground_state.disc_mass_errors(discs, info)
     assert weight < 1e-5 and inertia < 1e-5
     springs = contacts[contacts["kind"] == "spring"]
@@ -625,7 +625,7 @@ def test_the_grain_encasement_moves_and_resizes_no_disc(smoke_packing, nominal_c
     assert info["column_build"] == "encased_grains"
     packed = packed_radii_mm(smoke_packing)
     assert len(discs) == len(packed)
-    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed)) < 1e-5
+    assert max(abs(a - b) for a, b in zip(sorted(discs["r_mm"]), packed, strict=True)) < 1e-5
 
 def test_a_zero_load_hold_continues_the_builds_drift_check(built_D, nominal_config, tmp_path):
     """creep_test.py --zero-load: no force on the plate, its weight alone, for windows of the build's
@@ -687,7 +687,7 @@ def test_hoop_ties_pull_the_column_in_as_its_sheet_would(tmp_path):
     heights = (0.0015, 0.00375, 0.00225)
     assert sum(heights) == pytest.approx(r["left_height_m"])
     k_total = sum(r["J_N_per_m"] * r["thickness_m"] * h / (2 * r["radius_m"] ** 2) * w ** 2 / (w ** 2 + (y - ry[j]) ** 2)
-                  for h, y, j in zip(heights, ly, (0, 0, 1)))
+                  for h, y, j in zip(heights, ly, (0, 0, 1), strict=True))
     rest, out_row, in_row = r["rows"]
     assert abs(rest["force_on_right_x_N"]) < 1e-9 * k_total
     assert out_row["force_on_right_x_N"] == pytest.approx(-k_total * out_row["moved_out_m"], rel=1e-6)

@@ -155,7 +155,7 @@ def test_mesh_lines_fall_on_every_boundary(cfg):
         assert min(abs(b - x) for x in lines_x) < 1e-9, "no mesh line at x = %.6g m" % b
     for b in ys:
         assert min(abs(b - y) for y in lines_y) < 1e-9, "no mesh line at y = %.6g m" % b
-    assert max(max(a - b for a, b in zip(ls[1:], ls[:-1])) for ls in (lines_x, lines_y)) <= h + 1e-12
+    assert max(max(a - b for a, b in zip(ls[1:], ls[:-1], strict=True)) for ls in (lines_x, lines_y)) <= h + 1e-12
     # the aggregate is exactly the columns' area
     cells = mesh.p[:, mesh.t]
     dx = cells[0].max(axis=0) - cells[0].min(axis=0)

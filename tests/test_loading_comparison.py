@@ -11,7 +11,7 @@ from gesc.dem_files import HISTORY_COLUMNS, STAGE_COLUMNS
 def fake_run(path, peaks, protocol="continuous", steps=1000, stages=None):
     path.mkdir()
     rows = [{c: 0.0 for c in HISTORY_COLUMNS} for _ in peaks]
-    for k, (r, w) in enumerate(zip(rows, peaks), start=1):
+    for k, (r, w) in enumerate(zip(rows, peaks, strict=True), start=1):
         r.update(cycle=k, settlement_peak_mm=w, settlement_residual_mm=w - 0.5)
     pd.DataFrame(rows, columns=HISTORY_COLUMNS).to_csv(path / "history.csv", index=False)
     run = {"complete": True, "cycles": len(peaks), "steps_per_cycle": steps, "loading_protocol": protocol}

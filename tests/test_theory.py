@@ -57,8 +57,9 @@ def test_rigid_disc_kernel_is_the_rigid_punch_solution():
 
 def _boussinesq_disc_by_quadrature(q, a, z, E, nu):
     # point-load settlement at depth z, radial offset rho: P(1+nu)/(2 pi E R) [2(1-nu) + z^2/R^2]
-    f = lambda rho: 2 * math.pi * rho * q * (1 + nu) / (2 * math.pi * E * math.hypot(rho, z)) * \
-        (2 * (1 - nu) + z ** 2 / (rho ** 2 + z ** 2))
+    def f(rho):
+        return 2 * math.pi * rho * q * (1 + nu) / (2 * math.pi * E * math.hypot(rho, z)) * \
+            (2 * (1 - nu) + z ** 2 / (rho ** 2 + z ** 2))
     return integrate.quad(f, 0, a, limit=200)[0]
 
 
@@ -101,8 +102,11 @@ def test_balaam_booker_plane_cell_solves_its_equations():
     # against the plane-strain equations solved here directly: unknowns eps_x in column and soil,
     # one sigma_x, the walls fixed, one vertical strain
     Ec, nuc, Es, nus, a = 30e6, 0.25, 10e6, 0.3, 0.26
-    lam = lambda E, nu: E * nu / ((1 + nu) * (1 - 2 * nu))
-    G = lambda E, nu: E / (2 * (1 + nu))
+    def lam(E, nu):
+        return E * nu / ((1 + nu) * (1 - 2 * nu))
+
+    def G(E, nu):
+        return E / (2 * (1 + nu))
     lc, gc, ls, gs = lam(Ec, nuc), G(Ec, nuc), lam(Es, nus), G(Es, nus)
     ey = -1e-3
     A = np.array([[lc + 2 * gc, -(ls + 2 * gs)], [a, 1 - a]])
@@ -209,7 +213,7 @@ def test_theory_runs_on_debian_numpy_too(paper_cli, tmp_path):
     assert res.returncode == 0, res.stderr
     res = run([DEBIAN_PYTHON, "-m", "theory", "paper", "--out", str(b)], cwd=REPO)
     assert res.returncode == 0, res.stderr
-    for ra, rb in zip(_read_csv(a / "paper_table3.csv"), _read_csv(b / "paper_table3.csv")):
+    for ra, rb in zip(_read_csv(a / "paper_table3.csv"), _read_csv(b / "paper_table3.csv"), strict=True):
         for k in COLUMNS[1:]:
             assert float(ra[k]) == pytest.approx(float(rb[k]), rel=1e-6, abs=1e-6)
 
@@ -248,7 +252,7 @@ def test_consistent_reading_gives_the_numbers_of_before(table):
         assert summary["m"][route] == pytest.approx(m, rel=1e-9), route
     for name, values in BEFORE.items():
         terms = summary["terms"][name]
-        for key, before in zip(BEFORE_KEYS, values):
+        for key, before in zip(BEFORE_KEYS, values, strict=True):
             assert terms[key] == pytest.approx(before, rel=1e-9), "%s %s: before %r, now %r" % (name, key, before, terms[key])
 
 

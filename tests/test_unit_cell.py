@@ -26,7 +26,8 @@ def test_the_cell_is_the_model_cut_to_one_spacing(scale):
     # the plate spans the cell but for less than the smallest grain, at the study's pressure
     gap = s - cell_eff["plate"]["width_mm"]
     assert 0 < gap <= 2 * eff["packing"]["sand_radius_min_mm"]
-    pressure = lambda c: c["load"]["peak_load_N"] / c["plate"]["width_mm"]
+    def pressure(c):
+        return c["load"]["peak_load_N"] / c["plate"]["width_mm"]
     assert pressure(cell_eff) == pytest.approx(pressure(eff), rel=1e-12)
     # the same density of discs: the count scaled by the width
     assert cell_eff["packing"]["particle_count"] == round(eff["packing"]["particle_count"] * s / eff["model"]["width_mm"])

@@ -122,7 +122,7 @@ def test_yield_zone_grows_with_the_force(fields):
     fractions = (0.1, 0.3, 1.0, 3.0, 30.0)
     rows = yz.yield_summary(f, 1500.0, 36.6, 35.4, "jaky", GAMMA, load_fractions=fractions)
     zone = [r["fraction_of_zone"] for r in rows]
-    assert all(a < b for a, b in zip(zone[:-1], zone[1:])), zone
+    assert all(a < b for a, b in zip(zone[:-1], zone[1:], strict=True)), zone
     assert zone[-1] > 3.0 * zone[2], zone             # a very large force: far more ground beyond Mohr-Coulomb
     # the onset of each element is where it goes beyond: elements with onset <= F are those yielded at F
     k0 = yz.element_k0(f, "jaky", 36.6, 35.4)

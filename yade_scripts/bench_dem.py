@@ -185,7 +185,7 @@ def main(argv):
                  "steps_per_s_each": bare_rates},
         "full": {"steps_per_s": full_rate, "dt_s": dt_tuned, "steps_per_s_each": full_rates},
         "repeats": a.repeats, "steps_per_run": cycles * spc,
-        "recorder_overhead_pct_each": [100.0 * (b / f_ - 1.0) for b, f_ in zip(bare_rates, full_rates)],
+        "recorder_overhead_pct_each": [100.0 * (b / f_ - 1.0) for b, f_ in zip(bare_rates, full_rates, strict=True)],
         "cpu_steps_per_s": {"bare": statistics.median(bare_cpu), "full": statistics.median(full_cpu),
                             "bare_each": bare_cpu, "full_each": full_cpu},
         "recorder_overhead_cpu_pct": 100.0 * (statistics.median(bare_cpu) / statistics.median(full_cpu) - 1.0),

@@ -257,7 +257,7 @@ def hold(s, goals, what, chunk=2000, creep_fraction=None):
         size = (s.height(), s.width())
         resting = creep_fraction is None or all(
             abs(now - before) <= creep_fraction * max(abs(now - first), 1e-12)
-            for now, before, first in zip(size, last, start))
+            for now, before, first in zip(size, last, start, strict=True))
         last = size
         if held and resting and utils.unbalancedForce() < CONSOLIDATION_UNBALANCED:
             return done

@@ -318,7 +318,7 @@ def membrane_springs(loops, cfg):
     pairs, touching = [], 0
     O.run(1, True)       # the contacts of the ground exist, so that a spring across one is counted
     for ids in loops:
-        for a, b in zip(ids[:-2], ids[2:]):
+        for a, b in zip(ids[:-2], ids[2:], strict=True):
             if O.interactions.has(a, b) and O.interactions[a, b].isReal:
                 touching += 1          # their contact stays: no spring replaces it
                 continue
@@ -558,7 +558,7 @@ def bond_chain(chains, cfg):
     """
     pairs = []
     for ids in chains:
-        for a, b in zip(ids[:-1], ids[1:]):
+        for a, b in zip(ids[:-1], ids[1:], strict=True):
             # touching neighbours may already be in contact (a frictional CohFrictPhys)
             if not (O.interactions.has(a, b) and O.interactions[a, b].isReal):
                 if O.interactions.has(a, b):

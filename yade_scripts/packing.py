@@ -115,7 +115,7 @@ def build_packing(cfg, seed):
                   % (sand["contact_friction_deg"], scale ** 2 * area_fraction(cfg), scale))
     grow = (1.0 / SHRINK) ** (1.0 / GROWTH_STAGES)
     t0 = time.time()
-    for stage in range(GROWTH_STAGES):
+    for _stage in range(GROWTH_STAGES):
         utils.growParticles(grow, updateMass=False, dynamicOnly=True)
         for i in ids:
             dem2d.set_disc_mass(O.bodies[i], sand["density_kg_m3"], t)

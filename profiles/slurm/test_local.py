@@ -213,7 +213,7 @@ def _same_history(a, b):
         return False
     k = a[0].index("settlement_peak_mm")
     previous = 0.0
-    for ra, rb in zip(a[1:], b[1:]):
+    for ra, rb in zip(a[1:], b[1:], strict=True):
         wa, wb = float(ra[k]), float(rb[k])
         if abs(wb - wa) > 0.1 * abs(wa - previous) + 1e-3:
             return False

@@ -43,7 +43,7 @@ def right_edge_force_x():
 
 rows = [{"moved_out_m": 0.0, "force_on_right_x_N": right_edge_force_x()}]
 for u in (2e-6, -2e-6):
-    for i, y in zip(right, RIGHT_Y):
+    for i, y in zip(right, RIGHT_Y, strict=True):
         O.bodies[i].state.pos = (R_COL + u, y, 0)
     O.step()
     rows.append({"moved_out_m": u, "force_on_right_x_N": right_edge_force_x()})
