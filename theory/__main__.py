@@ -31,9 +31,6 @@ PAPER_COLUMNS = ["case", "r_mm", "re_mm", "l_mm", "n", "w_paper_mm", "w_numeric_
 
 
 def _load_config(path):
-    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    if here not in sys.path:
-        sys.path.insert(0, here)
     from gesc.config import load_config
     return load_config(path)
 
