@@ -55,7 +55,12 @@ dry-run: venv
 	$(VENV)/bin/snakemake --profile profiles/default -n $(SCALE_ARG)
 
 test: venv lint
-	$(VPY) -m pytest tests
+	$(VPY) -m pytest -p no:randomly tests
+
+# the suite in a random order (pytest-randomly; SEED=n repeats an order, its seed printed at the start)
+.PHONY: test-random
+test-random: venv
+	$(VPY) -m pytest $(if $(SEED),--randomly-seed=$(SEED),) tests
 
 # pyflakes, the statement errors and flake8-bugbear over the Python (pyproject.toml's [tool.ruff])
 .PHONY: lint
@@ -81,7 +86,7 @@ publish: venv
 # tests/conftest.py), across two processes (pytest-xdist)
 .PHONY: test-fast
 test-fast: venv
-	$(VPY) -m pytest -n 2 -m "not dem and not subprocess" tests
+	$(VPY) -m pytest -p no:randomly -n 2 -m "not dem and not subprocess" tests
 
 # docs/configuration.md, generated from the schema's descriptions, and the pages' tables, made from
 # the committed summaries under docs/data/ (tests/test_docs.py checks both are current)

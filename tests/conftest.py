@@ -13,18 +13,16 @@ sys.path.insert(0, REPO)
 DEBIAN_PYTHON = "/usr/bin/python3"
 
 # ----------------------------------------------------------------------------- the `dem` marker
-# `dem`: the test runs YADE or Snakemake jobs (not a dry run). Set here, not by hand: every test
-# of the modules below, and every test using a fixture below (directly or through another
-# fixture). `make test-fast` runs the others (`pytest -m "not dem"`). A test elsewhere that runs
-# YADE itself must use one of these fixtures or carry @pytest.mark.dem: run() below refuses a
-# yade or a Snakemake job in a test not marked dem, so a missing mark fails instead of slowing
-# the fast tests down.
-DEM_MODULES = {"test_dem_smoke.py", "test_workflow.py"}
+# `dem`: the test runs YADE or Snakemake jobs (not a dry run): a module's `pytestmark` or a test's
+# @pytest.mark.dem, and here every test using a fixture below (directly or through another
+# fixture). `make test-fast` runs the others (`pytest -m "not dem"`). run() below refuses a yade
+# or a Snakemake job in a test not marked dem, so a missing mark fails instead of slowing the fast
+# tests down.
 DEM_FIXTURES = {"smoke_packing", "smoke_biaxial", "smoke_study"}
 # `subprocess`: no YADE, but a Snakemake dry run or Debian's Python in a subprocess (seconds each):
-# in `make test`, not in `make test-fast` (-m "not dem and not subprocess")
+# in `make test`, not in `make test-fast` (-m "not dem and not subprocess"); @pytest.mark.subprocess,
+# and here every test using a fixture below
 SUBPROCESS_FIXTURES = {"bad_config_dry_runs"}
-SUBPROCESS_TESTS = {"test_dry_run_of_the_shipped_workflow", "test_theory_runs_on_debian_numpy_too"}
 _DEM_ALLOWED = "GESC_TEST_DEM_ALLOWED"     # "1" in a dem test, "0" in another, unset outside pytest
 
 
@@ -35,9 +33,9 @@ _DEM_ALLOWED = "GESC_TEST_DEM_ALLOWED"     # "1" in a dem test, "0" in another, 
 def pytest_collection_modifyitems(config, items):
     for item in items:
         fixtures = set(getattr(item, "fixturenames", ()))
-        if item.path.name in DEM_MODULES or DEM_FIXTURES & fixtures:
+        if DEM_FIXTURES & fixtures:
             item.add_marker(pytest.mark.dem)
-        elif SUBPROCESS_FIXTURES & fixtures or item.originalname in SUBPROCESS_TESTS:
+        elif SUBPROCESS_FIXTURES & fixtures:
             item.add_marker(pytest.mark.subprocess)
 
 

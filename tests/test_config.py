@@ -212,6 +212,7 @@ def test_snakemake_refuses_bad_config_before_any_job(bad_config_dry_runs, what, 
     assert not os.path.exists(os.path.join(work, "results", "theory")), "a job ran before the config was refused"
 
 
+@pytest.mark.subprocess
 def test_dry_run_of_the_shipped_workflow(tmp_path):
     work = copy_workflow(str(tmp_path))
     res = run([snakemake_exe(), "-n", "--cores", "1"], cwd=work, timeout=120)

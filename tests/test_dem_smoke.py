@@ -8,6 +8,9 @@ import pytest
 
 from tests.conftest import REPO, write_nominal_config, yade
 
+# every test here runs YADE (make test-fast leaves them out)
+pytestmark = pytest.mark.dem
+
 def script(job):
     """The entry script of one job on a case (yade_scripts/case_cli.py)."""
     return os.path.join(REPO, "yade_scripts", {"build": "build_case.py", "steps_per_cycle": "steps_per_cycle.py",

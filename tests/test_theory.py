@@ -204,6 +204,7 @@ def test_cli_paper_table3_end_to_end(paper_cli):
         assert word in res.stdout, res.stdout
 
 
+@pytest.mark.subprocess
 def test_theory_runs_on_debian_numpy_too(paper_cli, tmp_path):
     """The same CLI under Debian's Python (numpy 1.24, the YADE side) gives the same table."""
     assert os.path.exists(DEBIAN_PYTHON), "Debian's python3 is missing (installed by make)"

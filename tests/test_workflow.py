@@ -12,6 +12,9 @@ import yaml
 
 from tests.conftest import REPO, run, smoke_study_result, snakemake_exe
 
+# every test here runs the workflow's jobs (make test-fast leaves them out)
+pytestmark = pytest.mark.dem
+
 TABLE2 = "case,r_mm,l_mm,n_dem,n_dem_sd,n_paper,encasement_load_share,n_dem_over_control".split(",")
 TABLE3 = ("case,r_mm,re_mm,l_mm,w_dem_mm,w_theory_mm,err_pct,w_dem_paper_mm,w_theory_paper_mm,"
           "reduction_vs_A_pct").split(",")
