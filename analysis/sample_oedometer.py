@@ -6,7 +6,7 @@ Each JSON is written by ``yade_scripts/oedometer.py``. Per test: the material, t
 and start stresses, the consolidated state (area fraction, coordination, rattlers), the measured
 constrained modulus on loading (secant) and on unloading, and the constrained modulus the
 continuum gives from the calibration's biaxial E and nu (their plane-strain equivalents:
-:func:`analysis.elastic_twin.oedometric_modulus`), with the ratio of measured to calibrated.
+:func:`continuum.elastic_twin.oedometric_modulus`), with the ratio of measured to calibrated.
 Where a sand and an aggregate test share the preparation, start stress and increment, the table
 ends with the ratio of the aggregate's modulus to the sand's, measured and calibrated; two tests
 of one material there (another gradation, another config) are refused.
@@ -16,7 +16,7 @@ import csv
 import json
 import sys
 
-from analysis.elastic_twin import oedometric_modulus
+from continuum.materials import oedometric_modulus
 
 COLUMNS = ["material", "prepare_kPa", "start_kPa", "increment_kPa", "area_fraction", "coordination",
            "rattler_fraction", "M_loading_MPa", "M_unloading_MPa", "M_calibrated_MPa", "loading_over_calibrated",

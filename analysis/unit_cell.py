@@ -9,7 +9,7 @@ for a column strip of width 2r in a cell of width s, a = 2r/s, at one vertical s
 control's cell is an oedometer of the ground (smooth walls, a plate over the whole cell): its
 settlement gives the ground's constrained modulus in place, M_s = q H_eq / w, H_eq the depth below
 the plate. Balaam & Booker's cell has no cushion, no layer below the column and no self-weight;
-the cell's elastic twin (:mod:`analysis.elastic_twin` on the cell's config, each set of moduli)
+the cell's elastic twin (:mod:`continuum.elastic_twin` on the cell's config, each set of moduli)
 is the elastic answer for the cell's own geometry (the cushion between plate and heads, the sand
 below the toe), and the DEM's n of the load alone (the head stresses' increments from rest to
 the peak, ``stress_ratio_increment_peak``) is the reading both references give.
@@ -20,7 +20,8 @@ import math
 
 import pandas as pd
 
-from analysis import elastic_twin as et
+from continuum import elastic_twin as et
+from continuum import materials as cm
 from analysis.dem_io import read_single_loading, read_single_loading_tenths
 from gesc.calibration import with_measured_macro
 from gesc.config import load_config
@@ -31,14 +32,14 @@ from theory.design_methods import balaam_booker_plane_cell
 
 def in_place_constrained_modulus_MPa(cfg, settlement_mm, surface_mm):
     """M (MPa) of a cell as an oedometer: q H / w, q the plate pressure, H the plate's depth of
-    ground (the inverse of analysis.elastic_twin.oedometric_settlement)."""
+    ground (the inverse of continuum.elastic_twin.oedometric_settlement)."""
     q = cfg["load"]["peak_load_N"] / (cfg["plate"]["width_mm"] * cfg["model"]["out_of_plane_thickness_mm"])  # N/mm2
     return q * surface_mm / settlement_mm
 
 
 def youngs_from_constrained(M, nu):
     """E = M (1 + nu)(1 - 2 nu) / (1 - nu), units of M: the inverse of
-    analysis.elastic_twin.oedometric_modulus."""
+    continuum.elastic_twin.oedometric_modulus."""
     return M * (1 + nu) * (1 - 2 * nu) / (1 - nu)
 
 
@@ -98,7 +99,7 @@ def comparison(cfg, control, column, case, materials=None, in_place=None,
 
     The config's and the calibration's E and nu are a biaxial test's in-plane (2D) values; they
     enter Balaam & Booker's plane-strain cell as the elastic twin's continuum does
-    (analysis.elastic_twin.continuum_moduli: their plane-strain equivalents, columns ``*_ps``).
+    (continuum.elastic_twin.continuum_moduli: their plane-strain equivalents, columns ``*_ps``).
     Each row also has the cell's elastic twin with the same moduli (``twin_*``,
     :func:`cell_twin`), and the DEM's n of the load alone (``dem_n_load``; ``control_n_load`` the
     control's reading in the same footprints) against both references.
@@ -110,7 +111,7 @@ def comparison(cfg, control, column, case, materials=None, in_place=None,
         sources.append(("calibrated", with_measured_macro(cfg, materials)))
     # each source as the continuum's (E MPa, nu) of the sand and the aggregate
     def continuum(material):
-        E, nu = et.continuum_moduli(material)
+        E, nu = cm.continuum_moduli(material)
         return E / MPA, nu
     continua = [(name, [continuum(m["materials"][k]) for k in ("sand", "aggregate")]) for name, m in sources]
     nus = [nu for _, nu in continua[-1][1]]
@@ -123,7 +124,7 @@ def comparison(cfg, control, column, case, materials=None, in_place=None,
         twin_ratio, twin_n = cell_twin(cfg, case, (Es, nus), (Ea, nua), element_size_mm)
         rows.append({
             "moduli": name, "E_s_ps_MPa": Es, "nu_s_ps": nus, "E_a_ps_MPa": Ea, "nu_a_ps": nua, "a": a,
-            "M_s_MPa": et.oedometric_modulus(Es, nus), "M_a_MPa": et.oedometric_modulus(Ea, nua),
+            "M_s_MPa": cm.oedometric_modulus(Es, nus), "M_a_MPa": cm.oedometric_modulus(Ea, nua),
             "bb_settlement_ratio": ratio, "bb_n": n,
             "dem_settlement_ratio": column["settlement_peak_mm"] / control["settlement_peak_mm"],
             "dem_n": column["stress_ratio_peak"], "n_error_pct": 100.0 * (column["stress_ratio_peak"] / n - 1.0),

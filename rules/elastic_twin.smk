@@ -1,4 +1,4 @@
-# The elastic twin of the DEM model (analysis/elastic_twin.py): the same box, plate, cushion and
+# The elastic twin of the DEM model (continuum.elastic_twin.py): the same box, plate, cushion and
 # columns as a plane-strain linear-elastic finite-element model (scikit-fem, Q1), per case the
 # plate settlement under the peak load and the stress concentration ratio n in the DEM's
 # footprints. About half a minute on one core (6 cases at h = 2.5 mm, 0.6 GB); it needs no DEM run.
@@ -26,5 +26,5 @@ rule elastic_twin:
         mem_mb=1000,
         runtime=10,
     shell:
-        "{PYTHON} -m analysis.elastic_twin --config {input.config} --scale {SCALE} --out {output.csv}"
+        "{PYTHON} -m continuum.elastic_twin --config {input.config} --scale {SCALE} --out {output.csv}"
         " --h-mm {params.h_mm} > {log} 2>&1"

@@ -39,7 +39,7 @@ def test_the_cell_is_the_model_cut_to_one_spacing(scale):
 
 def test_the_comparison_reads_n_and_the_settlement_ratio():
     from analysis.unit_cell import comparison, youngs_from_constrained
-    from analysis.elastic_twin import oedometric_modulus
+    from continuum.materials import oedometric_modulus
     from theory.design_methods import balaam_booker_plane_cell
     cell = validate_config(unit_cell_config(load_config(scale="quick")))
     control = {"settlement_peak_mm": 0.10, "settlement_recovered_mm": 0.09, "stress_ratio_peak": 1.0}

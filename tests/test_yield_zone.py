@@ -1,4 +1,4 @@
-"""The yield zone of the elastic twin (analysis/yield_zone.py): closed forms, then the twin's own field.
+"""The yield zone of the elastic twin (continuum/yield_zone.py): closed forms, then the twin's own field.
 
 Stress states with known answers, the geostatic state alone (within the strength for K0 = 1 - sin
 phi, phi_mob = 0 for K0 = 1), equilibrium of the twin's stress per newton, growth of the zone
@@ -10,8 +10,9 @@ import math
 import numpy as np
 import pytest
 
-from analysis import yield_zone as yz
-from analysis import elastic_twin as et
+from continuum import strength as st
+from continuum import yield_zone as yz
+from continuum import elastic_twin as et
 from gesc.config import load_config
 from gesc.units import MM
 
@@ -31,22 +32,22 @@ def fields(cfg):
 
 def test_mobilised_friction_of_known_states():
     # sigma_1 = 3, sigma_3 = 1: sin phi = 2/4, phi = 30 deg; isotropic: 0; sigma_3 = 0: 90
-    phi = yz.mobilised_friction_angle([3.0, 5.0, 2.0, 1.0, 0.0], [1.0, 5.0, 0.0, -0.5, 0.0])
+    phi = st.mobilised_friction_angle([3.0, 5.0, 2.0, 1.0, 0.0], [1.0, 5.0, 0.0, -0.5, 0.0])
     assert phi == pytest.approx([30.0, 0.0, 90.0, 90.0, 90.0], abs=1e-12)
     # a rotated state: pure shear tau on a mean stress p gives sin phi = tau / p
-    s1, s3 = yz.in_plane_principal_stresses(2.0, 2.0, 1.0)
+    s1, s3 = st.in_plane_principal_stresses(2.0, 2.0, 1.0)
     assert (s1, s3) == pytest.approx((3.0, 1.0), abs=1e-12)
-    s1, s3 = yz.in_plane_principal_stresses(1.0, 4.0, 2.0)
+    s1, s3 = st.in_plane_principal_stresses(1.0, 4.0, 2.0)
     assert s1 + s3 == pytest.approx(5.0) and s1 - s3 == pytest.approx(5.0)
-    assert yz.mobilised_friction_angle(s1, s3) == pytest.approx(90.0)       # sigma_3 = 0
+    assert st.mobilised_friction_angle(s1, s3) == pytest.approx(90.0)       # sigma_3 = 0
 
 
 def test_mohr_coulomb_excess_is_positive_exactly_beyond_phi():
     rng = np.random.default_rng(1)
     sxx, syy, sxy = rng.uniform(-1, 5, 1000), rng.uniform(-1, 5, 1000), rng.uniform(-2, 2, 1000)
-    s1, s3 = yz.in_plane_principal_stresses(sxx, syy, sxy)
-    beyond = yz.mohr_coulomb_excess(s1, s3, 36.6) > 0
-    assert np.array_equal(beyond, yz.mobilised_friction_angle(s1, s3) > 36.6)
+    s1, s3 = st.in_plane_principal_stresses(sxx, syy, sxy)
+    beyond = st.mohr_coulomb_excess(s1, s3, 36.6) > 0
+    assert np.array_equal(beyond, st.mobilised_friction_angle(s1, s3) > 36.6)
     assert beyond[s3 < 0].all()
 
 
@@ -64,15 +65,15 @@ def test_onset_force_reads_the_share_of_the_area():
 
 
 def test_unit_weight_and_jaky():
-    assert yz.unit_weight(0.83, 2650.0, 9.81) == pytest.approx(21577.0, abs=1.0)
-    assert yz.jaky_k0(30.0) == pytest.approx(0.5, rel=1e-12)
+    assert st.unit_weight(0.83, 2650.0, 9.81) == pytest.approx(21577.0, abs=1.0)
+    assert st.jaky_k0(30.0) == pytest.approx(0.5, rel=1e-12)
     for bad in ((0.0, 2650.0, 9.81), (1.2, 2650.0, 9.81), (0.8, -1.0, 9.81)):
         with pytest.raises(ValueError):
-            yz.unit_weight(*bad)
+            st.unit_weight(*bad)
     with pytest.raises(ValueError):
-        yz.jaky_k0(90.0)
+        st.jaky_k0(90.0)
     with pytest.raises(ValueError):
-        yz.geostatic_stress([-0.1], GAMMA, 0.5)
+        st.geostatic_stress([-0.1], GAMMA, 0.5)
 
 
 @pytest.mark.parametrize("phi_s", [30.0, 36.6])

@@ -1,43 +1,12 @@
-"""The elastic twin of the DEM model: a plane-strain linear-elastic finite-element model of the same box.
+"""The elastic twin's model: its geometry, mesh and linear solve (SI: m, Pa, N).
 
-What the DEM would give if sand and aggregate were linear-elastic continua with the macro moduli
-of config.yaml (`materials.sand`, `materials.aggregate`; a biaxial test's in-plane values, as
-the calibration measures them, entering the plane-strain continuum as their plane-strain
-equivalents: :func:`continuum_moduli`): the plate settlement w under the peak
-load and the stress concentration ratio n at the column heads, per case. A reference for the
-DEM's first-peak numbers and for the theory's elastic assumptions (no plasticity, no encasement,
-no self-weight: the theory's assumption 2).
-
-The model (SI inside; mm, N, MPa only in config.yaml and the output table):
-
-- the box W x H (`model.width_mm`, `model.height_mm`), x from the left wall, y up from the base;
-- sand everywhere (E_s, nu_s), except the columns: strips of width 2r (plane strain) of
-  aggregate (E_a, nu_a), from the cushion's base y = H - l1 down by l, centred at
-  `columns.count_under_plate` positions `columns.spacing_mm` apart, the row centred under the plate;
-  no encasement (a geotextile carries hoop tension, which plane strain cannot represent);
-- smooth side walls (u_x = 0, u_y free), a rough fixed base (u = 0), a rigid rough plate of
-  width D centred on the top (u_x = 0, u_y = -w uniform under it), the rest of the top free;
-- Q1 quadrilaterals on a tensor-product mesh whose lines fall on every material boundary, the
-  plate's edges, the stress band and the footprints of n (non-uniform spacing, at most h);
-- linear: one solve at unit w, the plate's reaction integrated (the nodal reactions of the
-  plate's degrees of freedom) and the solution scaled to `load.peak_load_N` on the out-of-plane
-  thickness t = `model.out_of_plane_thickness_mm`;
-- n, matched to the DEM's measure (yade_scripts/loading.py `stress_geometry`,
-  yade_scripts/recorders.py `head_stresses`, read by analysis/stress_ratio.py): the mean sigma_yy
-  over the band of `dem.stress_band_mm` below the column heads y = H - l1 (an area average, as
-  the DEM's Love-Weber average is a volume average), over the footprints |x - x_c| <= r + 2 r_g
-  (r_g = `packing.encasement_radius_mm` of the scale), against the rest of the plate width; case
-  A in the widest column's footprints (:func:`stress_footprints`). ``--footprint column`` reads
-  over the bare columns |x - x_c| <= r instead: the theory's a = 2r/s, and a higher n, since the
-  DEM's footprint takes in 2 r_g of sand on each side of the FE column.
-
-    python -m analysis.elastic_twin --scale quick --out results/quick/elastic_twin.csv [--h-mm 2.5]
+The box, plate, cushion and columns of one case as a plane-strain linear-elastic continuum
+(:class:`TwinModel`, made from the config by :func:`twin_model`), meshed with Q1 quadrilaterals on a
+tensor-product grid whose lines fall on every material boundary (:func:`twin_mesh`), and solved at unit
+plate settlement (:func:`solve_unit_settlement`, :func:`solve_unit_field`). What the twin is for and
+how n is read: :mod:`continuum.elastic_twin`.
 """
-import argparse
-import csv
 import math
-import os
-import sys
 import time
 from dataclasses import dataclass
 
@@ -45,81 +14,8 @@ import numpy as np
 from skfem import Basis, BilinearForm, ElementQuad1, ElementVector, Functional, MeshQuad, asm, condense, solve
 from skfem.helpers import ddot, sym_grad, trace
 
-from gesc.biaxial import plane_strain_equivalent
-from gesc.calibration import with_measured_macro
-from gesc.config import load_config
-from gesc.units import MM, MPA, m_to_mm, mm_to_m
-
-DEFAULT_ELEMENT_SIZE_MM = 2.5
-CSV_COLUMNS = ("case", "column_radius_mm", "column_length_mm", "w_mm", "n", "w_over_control", "surface_layers")
-
-
-# ----------------------------------------------------------------------------- material laws
-def lame_parameters_plane_strain(youngs_modulus, poisson_ratio):
-    """Lamé constants (lambda, mu) in Pa of an isotropic linear-elastic solid, used in plane strain.
-
-    .. math:: \\lambda = \\frac{E \\nu}{(1+\\nu)(1-2\\nu)}, \\qquad \\mu = \\frac{E}{2(1+\\nu)}
-
-    E: Young's modulus (Pa, > 0); nu: Poisson's ratio (-, in [0, 0.5)). In plane strain
-    (eps_zz = 0) the 2D stiffness is sigma = lambda tr(eps) I + 2 mu eps with these 3D constants.
-    """
-    if not youngs_modulus > 0:
-        raise ValueError("Young's modulus E = %r Pa: must be positive" % youngs_modulus)
-    if not 0.0 <= poisson_ratio < 0.5:
-        raise ValueError("Poisson's ratio nu = %r: must lie in [0, 0.5)" % poisson_ratio)
-    lam = youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio))
-    mu = youngs_modulus / (2.0 * (1.0 + poisson_ratio))
-    return lam, mu
-
-
-def oedometric_modulus(youngs_modulus, poisson_ratio):
-    """Constrained (oedometric) modulus M = lambda + 2 mu (Pa): sigma_yy / eps_yy with no lateral strain.
-
-    .. math:: M = \\frac{E (1-\\nu)}{(1+\\nu)(1-2\\nu)}
-
-    E in Pa, nu in [0, 0.5).
-    """
-    lam, mu = lame_parameters_plane_strain(youngs_modulus, poisson_ratio)
-    return lam + 2.0 * mu
-
-
-def oedometric_settlement(pressure, height, youngs_modulus, poisson_ratio):
-    """Settlement w (m) of a layer of height H (m) under a uniform pressure q (Pa), no lateral strain.
-
-    .. math:: w = \\frac{q H (1+\\nu)(1-2\\nu)}{E (1-\\nu)}
-
-    The closed form of a box with smooth side walls and a fixed base loaded over its whole top
-    (1D compression; plane strain or 3D alike), without self-weight.
-    """
-    if not height > 0:
-        raise ValueError("layer height H = %r m: must be positive" % height)
-    return pressure * height / oedometric_modulus(youngs_modulus, poisson_ratio)
-
-
-def plate_settlement(plate_force, thickness, force_per_unit_settlement):
-    """Settlement w (m) of the plate under the force P (N) on the out-of-plane thickness t (m).
-
-    .. math:: w = \\frac{P / t}{k}
-
-    k: the plate force per unit thickness and unit settlement of the plane model (N/m per m, Pa),
-    the reaction of a solve at unit w (linear elasticity: w scales with the force).
-    """
-    if not thickness > 0 or not force_per_unit_settlement > 0:
-        raise ValueError("thickness t = %r m and plate stiffness k = %r Pa: both must be positive"
-                         % (thickness, force_per_unit_settlement))
-    return plate_force / thickness / force_per_unit_settlement
-
-
-def stress_concentration_ratio(sigma_column, sigma_soil):
-    """n = sigma_c / sigma_s (-): mean vertical stress on the column footprints over that on the soil.
-
-    Both stresses in Pa with the same sign convention (compression here is negative, as in the
-    FE solution; the ratio does not depend on it).
-    """
-    if sigma_soil == 0:
-        raise ValueError("the soil stress is zero: no stress concentration ratio")
-    return sigma_column / sigma_soil
-
+from continuum.materials import continuum_moduli, lame_parameters_plane_strain
+from gesc.units import m_to_mm, mm_to_m
 
 # ----------------------------------------------------------------------------- geometry
 @dataclass(frozen=True)
@@ -208,26 +104,6 @@ def stress_footprints(cfg, case, footprint="dem"):
     if footprint == "column":
         return column_centres(cfg), radius
     return column_centres(cfg), radius + 2.0 * mm_to_m(cfg["packing"]["encasement_radius_mm"])
-
-
-MODULI = ("biaxial", "plane_strain")
-
-
-def continuum_moduli(material, moduli="biaxial"):
-    """(E in Pa, nu) of a material (a ``materials.<name>`` dict) for the plane-strain continuum.
-
-    ``biaxial`` (the default): the config's E and nu are what a biaxial test of the disc assembly
-    measures (its in-plane E', nu', as PFC2D calibrations report them, and the targets of the
-    material calibration); a plane-strain continuum has the same in-plane response with
-    nu = nu'/(1 + nu'), E = E'(1 - nu^2) (gesc.biaxial.plane_strain_equivalent).
-    ``plane_strain``: the config's values taken as the continuum's own.
-    """
-    E, nu = material["youngs_modulus_MPa"], material["poisson_ratio"]
-    if moduli == "biaxial":
-        E, nu = plane_strain_equivalent(E, nu)
-    elif moduli != "plane_strain":
-        raise ValueError("moduli %r: must be one of %s" % (moduli, MODULI))
-    return E * MPA, nu
 
 
 def twin_model(cfg, case_name, footprint="dem", moduli="biaxial", surface_layers=()):
@@ -491,94 +367,3 @@ def strip_stress_ratios(model, layers_mm, column_x_mm, soil_x_mm, element_size):
         ss = syy[soil].sum() / area[soil].sum()
         out.append((top, bottom, float(sc / ss)))
     return out
-
-
-# ----------------------------------------------------------------------------- cases and study
-def case_result(cfg, case_name, element_size, footprint="dem", moduli="biaxial", surface_layers=()):
-    """One case at element size h (m): {case, column_radius_mm, column_length_mm, w_mm, n, seconds, elements}.
-
-    footprint: where n is read (:func:`stress_footprints`); w does not depend on it but for the
-    mesh lines the footprint adds. surface_layers: ((depth_mm, factor), ...) (:func:`twin_model`).
-    """
-    model = twin_model(cfg, case_name, footprint, moduli, surface_layers)
-    sol = solve_unit_settlement(model, element_size)
-    w = plate_settlement(cfg["load"]["peak_load_N"], model.thickness, sol.force_per_unit_settlement)
-    n = (stress_concentration_ratio(sol.sigma_column, sol.sigma_soil) if model.footprint_centres
-         else float("nan"))
-    case = cfg["cases"][case_name]
-    return {"case": case_name, "column_radius_mm": case["column_radius_mm"],
-            "column_length_mm": case["column_length_mm"], "w_mm": m_to_mm(w), "n": n,
-            "surface_layers": " ".join("%g:%g" % (m_to_mm(d), f) for d, f in model.surface_layers),
-            "seconds": sol.seconds, "elements": sol.elements}
-
-
-def study(cfg, element_size, footprint="dem", moduli="biaxial", surface_layers=()):
-    """Every case of ``cfg``, with w_over_control = w / w of the control (NaN without a control)."""
-    rows = [case_result(cfg, name, element_size, footprint, moduli, surface_layers) for name in cfg["cases"]]
-    controls = [r["w_mm"] for r in rows if r["column_radius_mm"] is None]
-    for r in rows:
-        r["w_over_control"] = r["w_mm"] / controls[0] if controls else float("nan")
-    return rows
-
-
-def write_table(rows, path):
-    """The study as CSV (CSV_COLUMNS); an empty cell for a missing radius/length."""
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    with open(path, "w", newline="") as fh:
-        out = csv.writer(fh)
-        out.writerow(CSV_COLUMNS)
-        for r in rows:
-            out.writerow(["" if r[k] is None else ("%.6g" % r[k] if isinstance(r[k], float) else r[k])
-                          for k in CSV_COLUMNS])
-    return path
-
-
-def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.elastic_twin", description=__doc__.split("\n")[0])
-    ap.add_argument("--config", default=None, help="config file (default: the repository's config.yaml)")
-    ap.add_argument("--scale", default=None, help="scale of the config (default: its `scale`)")
-    ap.add_argument("--out", required=True, help="CSV: " + ", ".join(CSV_COLUMNS))
-    ap.add_argument("--h-mm", type=float, default=DEFAULT_ELEMENT_SIZE_MM, help="target element size (mm)")
-    ap.add_argument("--footprint", choices=FOOTPRINTS, default="dem",
-                    help="where n's column stress is read: the DEM's r + 2 r_g (default) or the bare column r")
-    ap.add_argument("--moduli", choices=MODULI, default="biaxial",
-                    help="the config's E, nu: a biaxial test's in-plane values, converted to the plane-strain"
-                         " continuum's (default), or the continuum's own")
-    ap.add_argument("--surface-layer", type=float, nargs=2, action="append", default=[],
-                    metavar=("DEPTH_MM", "FACTOR"),
-                    help="a layer under the surface, down to DEPTH_MM, at FACTOR times the sand's modulus"
-                         " (repeatable; the layers stack from the surface down)")
-    ap.add_argument("--materials", default=None,
-                    help="a calibration directory: E and nu as its biaxial tests measured them"
-                         " (gesc.calibration.with_measured_macro), not the config's targets")
-    ap.add_argument("--strip-profile", nargs=5, default=None, metavar=("CASE", "XC0", "XC1", "XS0", "XS1"),
-                    help="print instead CASE's n layer by layer: sigma_yy over x in [XC0, XC1] mm against"
-                         " [XS0, XS1] mm, in the layers between the depths of --layers")
-    ap.add_argument("--layers", type=float, nargs="+", default=None, help="depths below the surface, mm")
-    a = ap.parse_args(argv)
-    cfg = load_config(a.config, scale=a.scale)
-    if a.materials:
-        cfg = with_measured_macro(cfg, a.materials)
-    try:
-        check_surface_layers([(mm_to_m(d), f) for d, f in a.surface_layer], mm_to_m(cfg["model"]["height_mm"]))
-    except ValueError:
-        ap.error("--surface-layer %s: each DEPTH_MM must lie in (0, %g) mm and be given once, each FACTOR > 0"
-                 % (a.surface_layer, cfg["model"]["height_mm"]))
-    if a.strip_profile:
-        case, strips = a.strip_profile[0], [float(x) for x in a.strip_profile[1:]]
-        if case not in cfg["cases"] or not a.layers or len(a.layers) < 2:
-            ap.error("--strip-profile needs a case of the config (%s) and --layers with two depths or more"
-                     % ", ".join(cfg["cases"]))
-        model = twin_model(cfg, case, a.footprint, a.moduli, a.surface_layer)
-        for top, bottom, n in strip_stress_ratios(model, a.layers, strips[:2], strips[2:], a.h_mm * MM):
-            sys.stdout.write("%s %g-%g mm: n = %.3f\n" % (case, top, bottom, n))
-        return
-    rows = study(cfg, a.h_mm * MM, a.footprint, a.moduli, a.surface_layer)
-    for r in rows:
-        sys.stdout.write("%-4s w = %.4f mm  n = %.3f  w/w_A = %.3f  (%d elements, %.1f s)\n"
-                         % (r["case"], r["w_mm"], r["n"], r["w_over_control"], r["elements"], r["seconds"]))
-    write_table(rows, a.out)
-
-
-if __name__ == "__main__":
-    main()

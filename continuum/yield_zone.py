@@ -1,14 +1,14 @@
 """Where the elastic twin's stresses exceed the ground's strength: the yield zone under the plate.
 
 A check of physics before numerics: how far can the DEM ground under the plate be expected to
-answer as the elastic twin (analysis/elastic_twin.py) does? Where the twin's own stress field,
+answer as the elastic twin (continuum/elastic_twin.py) does? Where the twin's own stress field,
 added to the geostatic one, is beyond the Mohr-Coulomb strength of the cohesionless ground, the
 DEM cannot answer elastically: the ground yields there, whatever the numerics. (The findings:
 docs/validation/elastic_twin.md, "Where elasticity ends".)
 
 The model (SI inside; mm, N, kPa, deg only in the arguments and the output table):
 
-- the twin of a case (analysis/elastic_twin.py: plane strain, no self-weight, rigid rough plate)
+- the twin of a case (continuum/elastic_twin.py: plane strain, no self-weight, rigid rough plate)
   solved once, its element-mean stress per newton of plate force on the thickness t, scaled
   linearly to the force F (linear elasticity);
 - the geostatic state of a ground of unit weight gamma = phi_A rho_g g (phi_A the area fraction
@@ -37,11 +37,10 @@ The model (SI inside; mm, N, kPa, deg only in the arguments and the output table
   the edges); the yield zone's area converges. Hence also the onset: the force at which 1 %
   (ONSET_AREA_FRACTION) of a material's area in the zone is beyond the strength (:func:`onset_force`).
 
-    python -m analysis.yield_zone --case A D --out results/quick/yield_zone.csv [--h-mm 2.5]
+    python -m continuum.yield_zone --case A D --out results/quick/yield_zone.csv [--h-mm 2.5]
 """
 import argparse
 import csv
-import math
 import os
 import sys
 import time
@@ -49,7 +48,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from analysis import elastic_twin as et
+from continuum import elastic_twin as et
+from continuum import materials as cm
+from continuum import twin as tw
+from continuum.strength import (geostatic_stress, in_plane_principal_stresses, jaky_k0, mobilised_friction_angle,
+                                 mohr_coulomb_excess, total_stress, unit_weight)
 from gesc.config import load_config
 from gesc.units import MM, KPA, m_to_mm
 
@@ -65,98 +68,6 @@ CSV_COLUMNS = ("case", "phi_s_deg", "phi_a_deg", "k0", "k0_sand", "k0_aggregate"
                "fraction_of_zone", "fraction_of_material_in_zone", "fraction_under_plate",
                "max_yield_depth_mm", "onset_load_fraction", "first_yield_load_fraction", "first_yield_x_mm",
                "first_yield_depth_mm", "w_peak_mm", "elements")
-
-
-# ----------------------------------------------------------------------------- the physics
-def unit_weight(area_fraction, grain_density, gravity):
-    """Unit weight gamma (N/m^3) of a granular ground: gamma = phi_A rho_g g.
-
-    phi_A: the solid (area) fraction of the plane packing (-, in (0, 1]); rho_g: the grain
-    density (kg/m^3); g: gravity (m/s^2). Dry ground, no pore fluid.
-    """
-    if not 0.0 < area_fraction <= 1.0:
-        raise ValueError("area fraction = %r: must lie in (0, 1]" % area_fraction)
-    if not grain_density > 0 or not gravity > 0:
-        raise ValueError("grain density %r kg/m^3 and gravity %r m/s^2: both must be positive"
-                         % (grain_density, gravity))
-    return area_fraction * grain_density * gravity
-
-
-def jaky_k0(friction_angle_deg):
-    """Earth pressure coefficient at rest K0 = 1 - sin(phi) (-), Jaky's, of a normally consolidated ground.
-
-    phi in degrees, in (0, 90).
-    """
-    if not 0.0 < friction_angle_deg < 90.0:
-        raise ValueError("friction angle phi = %r deg: must lie in (0, 90)" % friction_angle_deg)
-    return 1.0 - math.sin(math.radians(friction_angle_deg))
-
-
-def geostatic_stress(depth, gamma, k0):
-    """(sigma_h0, sigma_v0) in Pa, compression positive: the at-rest state at depth z (m) below a free top.
-
-    .. math:: \\sigma_{v0} = \\gamma z, \\qquad \\sigma_{h0} = K_0 \\sigma_{v0}
-
-    gamma: unit weight (N/m^3); K0 (-, >= 0; a scalar or one per point). No shear on horizontal
-    and vertical planes (a level ground, smooth walls).
-    """
-    depth = np.asarray(depth, dtype=float)
-    if np.any(depth < 0):
-        raise ValueError("depth below the top must be >= 0")
-    if np.any(np.asarray(k0) < 0):
-        raise ValueError("K0 = %r: must be >= 0" % (k0,))
-    sigma_v = gamma * depth
-    return k0 * sigma_v, sigma_v
-
-
-def total_stress(sigma_h0, sigma_v0, elastic_xx, elastic_yy, elastic_xy):
-    """(sigma_xx, sigma_yy, sigma_xy) in Pa, compression positive: the geostatic state plus the elastic increment.
-
-    sigma_h0, sigma_v0: the geostatic stresses (Pa, compression positive, x horizontal, y up);
-    elastic_*: the increment from the plate load (Pa, tension positive, as the FE solution gives
-    it), hence subtracted. Superposition: both are states of the same linear-elastic body.
-    """
-    return sigma_h0 - elastic_xx, sigma_v0 - elastic_yy, -np.asarray(elastic_xy)
-
-
-def in_plane_principal_stresses(sigma_xx, sigma_yy, sigma_xy):
-    """(sigma_1, sigma_3) in Pa: the major and minor principal stresses of a stress state in the x-y plane.
-
-    .. math:: \\sigma_{1,3} = \\frac{\\sigma_{xx}+\\sigma_{yy}}{2}
-              \\pm \\sqrt{\\left(\\frac{\\sigma_{xx}-\\sigma_{yy}}{2}\\right)^2 + \\sigma_{xy}^2}
-
-    Any sign convention (compression positive here); sigma_zz of plane strain left out.
-    """
-    centre = 0.5 * (np.asarray(sigma_xx) + np.asarray(sigma_yy))
-    radius = np.hypot(0.5 * (np.asarray(sigma_xx) - np.asarray(sigma_yy)), sigma_xy)
-    return centre + radius, centre - radius
-
-
-def mobilised_friction_angle(sigma_1, sigma_3):
-    """phi_mob (deg): the friction angle a cohesionless ground mobilises under (sigma_1, sigma_3).
-
-    .. math:: \\sin\\varphi_{mob} = \\frac{\\sigma_1 - \\sigma_3}{\\sigma_1 + \\sigma_3}
-
-    Compression positive, sigma_1 >= sigma_3 (Pa). 90 deg where sigma_3 < 0 (tension: beyond any
-    cohesionless strength) and where both vanish; 0 for an isotropic state.
-    """
-    s1, s3 = np.asarray(sigma_1, dtype=float), np.asarray(sigma_3, dtype=float)
-    total = s1 + s3
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.where(total > 0, (s1 - s3) / np.where(total > 0, total, 1.0), 1.0)
-    ratio = np.where(s3 < 0, 1.0, np.clip(ratio, 0.0, 1.0))
-    return np.degrees(np.arcsin(ratio))
-
-
-def mohr_coulomb_excess(sigma_1, sigma_3, friction_angle_deg):
-    """f (Pa): the Mohr-Coulomb yield function without cohesion, > 0 beyond the strength.
-
-    .. math:: f = (\\sigma_1 - \\sigma_3) - (\\sigma_1 + \\sigma_3) \\sin\\varphi
-
-    Compression positive (Pa); phi in deg (a scalar or one per point). f > 0 exactly where
-    phi_mob > phi, and wherever sigma_3 < 0.
-    """
-    return (sigma_1 - sigma_3) - (sigma_1 + sigma_3) * np.sin(np.radians(friction_angle_deg))
 
 
 # ----------------------------------------------------------------------------- the twin's stresses
@@ -195,21 +106,21 @@ def stress_field(model, element_size, case=""):
     ``plate_settlement``), and every stress scales with it.
     """
     t0 = time.perf_counter()
-    field = et.solve_unit_field(model, element_size)
+    field = tw.solve_unit_field(model, element_size)
     basis = field.basis
     ub = basis.interpolate(field.u)
-    area = et.element_area.elemental(basis)
-    per_newton = et.plate_settlement(1.0, model.thickness, field.force_per_unit_settlement)
+    area = tw.element_area.elemental(basis)
+    per_newton = cm.plate_settlement(1.0, model.thickness, field.force_per_unit_settlement)
     mean = [f.elemental(basis, u=ub, lam=field.lam, mu=field.mu) / area * per_newton
-            for f in (et.stress_xx, et.stress_yy, et.stress_xy)]
-    x, y = et.element_centroids(field.mesh)
+            for f in (tw.stress_xx, tw.stress_yy, tw.stress_xy)]
+    x, y = tw.element_centroids(field.mesh)
     return StressField(case, x, model.height - y, area, field.column, mean[0], mean[1], mean[2],
                        model.plate_centre, model.plate_width, per_newton, time.perf_counter() - t0)
 
 
 def case_stress_field(cfg, case_name, element_size):
     """The :class:`StressField` of case ``case_name`` of an effective config (gesc.config.load_config)."""
-    return stress_field(et.twin_model(cfg, case_name), element_size, case_name)
+    return stress_field(tw.twin_model(cfg, case_name), element_size, case_name)
 
 
 def material_k0(k0, friction_angle_deg):
@@ -402,7 +313,7 @@ def write_table(rows, path):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.yield_zone", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m continuum.yield_zone", description=__doc__.split("\n")[0])
     ap.add_argument("--config", default=None, help="config file (default: the repository's config.yaml)")
     ap.add_argument("--scale", default=None, help="scale of the config (default: its `scale`; the twin is "
                     "continuum, the same at every scale)")
@@ -431,7 +342,7 @@ def main(argv=None):
     if unknown:
         ap.error("unknown case(s) %s; the config's: %s" % (", ".join(unknown), ", ".join(cfg["cases"])))
     rows, seconds = study(cfg, a.case, a.h_mm * MM, a.phi_s, a.phi_a, a.k0, a.load_fractions, a.area_fraction)
-    gamma, model = rows[0]["unit_weight_N_m3"], et.twin_model(cfg, a.case[0])
+    gamma, model = rows[0]["unit_weight_N_m3"], tw.twin_model(cfg, a.case[0])
     sys.stdout.write("gamma = %.0f N/m^3 (sigma_v0 = %.2f kPa at z = D); plate pressure at the peak %.2f kPa\n"
                      % (gamma, gamma * model.plate_width / KPA,
                         cfg["load"]["peak_load_N"] / (model.plate_width * model.thickness) / KPA))
