@@ -126,7 +126,9 @@ dem:                         # numerical settings of the YADE model (reasons: do
     max_steps_per_level: 64000 # a level not at rest by then ends anyway (counted)
   step_calibration:          # the search of the model time per cycle (steps_per_cycle_source: calibration):
     candidates_s: [0.0675, 0.135, 0.27, 0.54, 1.08]  # one cycle each, in order, each twice the one before;
-    tolerance: 0.05          # the first whose first peak and n are within 5 % of its double's (and I <= calibration's)
+    tolerance: 0.05          # the first whose first peak and n are within 5 % of its double's,
+    inertial_number_limit: 1.0e-3  # ... the plate's peak inertial number quasi-static (I < 1e-3: GDR MiDi 2004, da Cruz et al. 2005),
+    min_margin: 1.5          # ... each by a margin of 1.5 at least (its value at most 2/3 of its limit: no choice on a hair)
   settle_steps: 4000         # minimum equilibration steps after building, before loading
   settle_unbalanced_force: 0.01  # ... and until YADE's unbalanced force ratio is below this
   settle_max_factor: 8       # ... or until settle_steps times this

@@ -21,6 +21,10 @@ with open(DEM_CONFIG) as _fh:
 # the runs' identity it is held at `true`, the value the records were first made under, so that
 # choosing the study's band cases reruns none of the screen
 _DEM_CONFIG_DATA["dem"]["rate_band"] = True
+# nor the search of the model time (the screen's runs take their times from the spec): its
+# criterion's keys added since the records were made are left out of the runs' identity
+for _key in ("inertial_number_limit", "min_margin"):
+    _DEM_CONFIG_DATA["dem"]["step_calibration"].pop(_key, None)
 
 wildcard_constraints:
     level="[A-Za-z0-9_.]+",

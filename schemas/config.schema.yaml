@@ -25,7 +25,7 @@ properties:
   calibration: {allOf: [{$ref: "#/$defs/calibration"}, {required: [micro_parameters, confining_stresses_kPa, reference_confining_kPa, sample_particles, sample_aspect_ratio, inertial_number, max_axial_strain, tolerance, max_iterations, search_bounds]}], description: "the biaxial material calibration that sets the sand's and the aggregate's micro-parameters (paper §2.2)"}
   columns: {allOf: [{$ref: "#/$defs/columns"}, {required: [count_under_plate, spacing_mm, build]}], description: "arrangement of the encased columns under the plate (Fig 1)"}
   dem: {description: "numerical settings of the YADE model: damping, time step, steps per cycle, loading protocol, settling, recorders", allOf: [{$ref: "#/$defs/dem"}, {required: [local_damping, timestep_safety, encasement_mass_scale, aggregate_mass_scale, steps_per_cycle, steps_per_cycle_source, cycle_model_time_s, loading_protocol, step_calibration, settle_steps, settle_unbalanced_force, settle_max_factor, zero_load_drift_limit_mm, zero_load_drift_max_windows, stress_band_mm, checkpoint_every_cycles, threads, fine_record_cycles, vtk]},
-       {properties: {step_calibration: {required: [candidates_s, tolerance]},
+       {properties: {step_calibration: {required: [candidates_s, tolerance, inertial_number_limit, min_margin]},
                      staged_loading: {required: [levels_per_half_cycle, ramp_steps, window_steps, rest_settlement_mm, rest_fraction, max_unbalanced_force, max_steps_per_level]}}}]}
   theory: {allOf: [{$ref: "#/$defs/theory"}, {required: [beta_R, xi_R, lambda, cyclic_ratio_m, numeric_segments, load_model, material_properties]}], description: "constants and choices of the analytical settlement model (paper §3-4)"}
   cases:
@@ -203,7 +203,7 @@ $defs:
           max_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "largest YADE unbalanced-force ratio at rest"}
           max_steps_per_level: {type: integer, minimum: 10, maximum: 100000000, description: "at least window_steps"}
       step_calibration:
-        description: "the search of the model time per cycle (steps_per_cycle_source: calibration): the shortest candidate whose first-peak settlement and n are within tolerance of twice its time, at an inertial number at most the calibration's"
+        description: "the search of the model time per cycle (steps_per_cycle_source: calibration): the shortest candidate whose first-peak settlement and n are within tolerance of twice its time, at a plate's peak inertial number at most inertial_number_limit, each by at least min_margin (gesc/rate_choice.py)"
         type: object
         additionalProperties: false
         properties:
@@ -213,6 +213,8 @@ $defs:
             minItems: 2
             items: {type: number, exclusiveMinimum: 0, maximum: 100}
           tolerance: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "largest relative change of the first peak and of n against twice the time"}
+          inertial_number_limit: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "largest peak inertial number of the plate's loading: the quasi-static bound of dense granular flow, about 1e-3 (GDR MiDi 2004; da Cruz et al. 2005)"}
+          min_margin: {type: number, minimum: 1, maximum: 100, description: "each criterion's limit over the candidate's value must be at least this (1: on the limit passes)"}
       settle_steps: {type: integer, minimum: 0, maximum: 10000000, description: "minimum steps of each settling stage of the build; a zero-load drift window is half of it"}
       settle_unbalanced_force: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a settling stage may end once YADE's unbalanced-force ratio is below this"}
       settle_max_factor: {type: integer, minimum: 1, maximum: 100, description: "a settle stops after this many times settle_steps"}

@@ -410,19 +410,33 @@ def test_the_bulge_between_two_state_dumps_reads_the_membranes_discs():
     assert profile["widening_mm"].max() == pytest.approx(0.2)   # 0.1 mm outward on each side
 
 
-def test_the_rate_search_table_marks_the_time_chosen_and_each_change():
+def test_the_rate_search_table_marks_the_time_chosen_and_each_criterion_margin():
     from analysis.rate_search import search_table
     found = {"case": "D", "cycle_model_time_s": 0.1, "steps_per_cycle": 3000, "dt_s": 3.3e-5, "converged": True,
-             "inertial_number_limit": 1e-4,
-             "results": {"0.1": {"steps": 3000, "peak_mm": 0.100, "stress_ratio": 1.60, "residual_mm": 0.010,
-                                 "inertial_number": 5e-5, "passes": True,
-                                 "change_against_double": {"peak": -0.02, "stress_ratio": 0.01}},
+             "tolerance": 0.05, "inertial_number_limit": 1e-3, "min_margin": 1.5,
+             "results": {"0.05": {"steps": 1500, "peak_mm": 0.097, "stress_ratio": 1.62, "residual_mm": 0.012,
+                                  "inertial_number": 1e-4},
+                         "0.1": {"steps": 3000, "peak_mm": 0.100, "stress_ratio": 1.60, "residual_mm": 0.010,
+                                 "inertial_number": 5e-5},
                          "0.2": {"steps": 6000, "peak_mm": 0.102, "stress_ratio": 1.58, "residual_mm": 0.008,
                                  "inertial_number": 2.5e-5}}}
     lines = search_table(found)
-    assert lines[2].startswith("| **0.1** | 3000 | 0.1000 | 1.600 |") and "-2.0 %" in lines[2] and "yes" in lines[2]
-    assert lines[3].startswith("| 0.2 | 6000 |") and lines[3].endswith("|  |  |  |")
-    assert "T = 0.1 s per cycle (3000 steps for D" in lines[-1]
+    # 0.05 against 0.1: the peak -3.0 % (margin 1.67), n +1.25 % (4), I 1e-4 (10): it passes and is chosen
+    first = lines[2].split(" | ")
+    assert first[0] == "| 0.05" and "-3.0 %" in first[6] and first[7] == "1.7" and first[9] == "4"
+    assert first[10] == "10" and lines[2].endswith("| yes |")
+    # 0.1 against 0.2: the peak -2 % (margin 2.5), n +1.3 %
+    assert lines[3].startswith("| **0.1** | 3000 | 0.1000 | 1.600 |") and "-2.0 %" in lines[3]
+    assert lines[4].startswith("| 0.2 | 6000 |") and lines[4].endswith("|  |  |  |  |  |  |  |")
+    assert "It chooses T = 0.05 s" in lines[-1] and "T = 0.1 s per cycle (3000 steps for D" in lines[-1]
+    # a margin under the minimum is bold, and the candidate does not pass
+    found["results"]["0.05"]["peak_mm"] = 0.0965       # -3.5 %: margin 1.43
+    lines = search_table(found)
+    assert "**1.4**" in lines[2] and lines[2].endswith("| no |") and "It chooses T = 0.1 s" in lines[-1]
+    # a search made under another criterion (no margins in its file) is judged by the config's
+    old = {k: v for k, v in found.items() if k not in ("tolerance", "inertial_number_limit", "min_margin")}
+    lines = search_table(old, {"tolerance": 0.05, "inertial_number_limit": 1e-5, "min_margin": 1.0})
+    assert "It chooses none of the candidates" in lines[-1]
 
 
 def _write_run(run_dir, peaks, steps, dt, format_version=3):

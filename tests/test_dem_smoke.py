@@ -209,8 +209,13 @@ def test_the_search_judges_each_time_against_its_double(steps_search_D):
         assert float(long_) == pytest.approx(2 * float(short))
         change = a["change_against_double"]
         assert change["peak"] == pytest.approx((a["peak_mm"] - b["peak_mm"]) / b["peak_mm"])
-        assert a["passes"] == (abs(change["peak"]) <= 0.05 and abs(change["stress_ratio"]) <= 0.05
-                               and a["inertial_number"] <= found["inertial_number_limit"])
+        # each criterion's margin is its limit over the value, and T passes where all are at least min_margin
+        m = a["margins"]
+        assert m["peak"] == pytest.approx(found["tolerance"] / abs(change["peak"]))
+        assert m["inertial_number"] == pytest.approx(found["inertial_number_limit"] / a["inertial_number"])
+        assert a["passes"] == (abs(change["peak"]) * found["min_margin"] <= found["tolerance"]
+                               and abs(change["stress_ratio"]) * found["min_margin"] <= found["tolerance"]
+                               and a["inertial_number"] * found["min_margin"] <= found["inertial_number_limit"])
     passed = [t for t in times if found["results"][t].get("passes")]
     assert found["converged"] == bool(passed)
     if passed:   # the first that passes is taken, and no longer time is run after its double

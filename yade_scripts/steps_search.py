@@ -15,7 +15,7 @@ from yade import *  # noqa: E402,F401,F403
 
 import dem2d  # noqa: E402
 from gesc.config import CANDIDATE_IGNORES, without_keys  # noqa: E402
-from gesc.convergence import relative_change  # noqa: E402
+from gesc.rate_choice import criterion_text, judge, time_key  # noqa: E402
 from gesc.units import MM  # noqa: E402
 from checkpoints import load_tmp, write_json  # noqa: E402
 from diagnostics import plate_inertial_number  # noqa: E402
@@ -47,11 +47,6 @@ def calibration_identity(cfg, scene):
     settings.update(without_keys({"load": cfg["load"], "dem": cfg["dem"]}, *CANDIDATE_IGNORES))
     return hashlib.sha256(json.dumps({"config": settings, "built_scene": json.loads(scene.to_json())},
                                      sort_keys=True, default=str).encode()).hexdigest()
-
-
-def time_key(T):
-    """The progress file's key of a candidate model time (s)."""
-    return "%.6g" % T
 
 
 def calibration_progress(out, identity, resume):
@@ -113,13 +108,11 @@ def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
     Candidates (``dem.step_calibration.candidates_s``, each twice the one before) run one cycle
     each, in increasing order, from the same built model. A time T passes when, against 2T, its
     first-peak settlement and first-peak stress ratio n are within ``dem.step_calibration.tolerance``
-    and its peak inertial number (:func:`first_cycle`) is at most the biaxial calibration's
-    (``calibration.inertial_number``). The first T that passes is taken; the longer candidates
-    are not run. Without one, the longest candidate is taken and ``converged`` is false.
-
-    The settlement a cycle leaves behind is recorded, not judged: it approaches its slow-loading
-    limit far more slowly than the response carried by the contacts (docs/validation/rate.md, "Step
-    count and rate"); the runs at twice the time (the rate band) measure it.
+    and its peak inertial number (:func:`first_cycle`) is at most
+    ``dem.step_calibration.inertial_number_limit`` (the quasi-static bound), each by a margin of at
+    least ``min_margin`` (:func:`gesc.rate_choice.judge`). The first T that passes is taken; the
+    longer candidates are not run. Without one, the longest candidate is taken and ``converged``
+    is false. The settlement a cycle leaves behind is recorded with its change, not judged.
 
     Resumable: each candidate's result goes to ``out``/step_calibration_progress.json when it is
     done; with ``resume`` the candidates done are read back, not run again. ``stop_after``: return
@@ -127,7 +120,7 @@ def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
     """
     sc = cfg["dem"]["step_calibration"]
     tol, cands = sc["tolerance"], sorted(sc["candidates_s"])
-    limit = cfg["calibration"]["inertial_number"]
+    limit, min_margin = sc["inertial_number_limit"], sc["min_margin"]
     if os.path.exists(os.path.join(out, STEPS_FILE)):    # an earlier answer is not this one's
         os.remove(os.path.join(out, STEPS_FILE))
     identity = calibration_identity(cfg, scene)
@@ -154,14 +147,13 @@ def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
         half = results.get(time_key(T / 2))
         if half is None:
             continue
-        change = {"peak": relative_change(half["peak_mm"], r["peak_mm"]),
-                  "stress_ratio": relative_change(half["stress_ratio"], r["stress_ratio"])}
-        half["change_against_double"] = change
-        half["passes"] = (all(c is not None and abs(c) <= tol for c in change.values())
-                          and half["inertial_number"] <= limit)
-        dem2d.log("step calibration: %g s against %g s: first peak %s, n %s, I %.2g (limit %.2g): %s"
-                  % (T / 2, T, percent(change["peak"]), percent(change["stress_ratio"]), half["inertial_number"],
-                     limit, "passes" if half["passes"] else "does not pass"))
+        half.update(judge(half, r, tol, limit, min_margin))
+        change, m = half["change_against_double"], half["margins"]
+        dem2d.log("step calibration: %g s against %g s: first peak %s (margin %s), n %s (margin %s), I %.2g"
+                  " (limit %.2g, margin %s; at least %g each): %s"
+                  % (T / 2, T, percent(change["peak"]), _margin(m["peak"]), percent(change["stress_ratio"]),
+                     _margin(m["stress_ratio"]), half["inertial_number"], limit, _margin(m["inertial_number"]),
+                     min_margin, "passes" if half["passes"] else "does not pass"))
         if half["passes"]:
             chosen = T / 2
             break
@@ -170,15 +162,17 @@ def search_steps_per_cycle(cfg, scene, out, resume=False, stop_after=None):
         chosen = cands[-1]
     return {"cycle_model_time_s": chosen, "steps_per_cycle": results[time_key(chosen)]["steps"],
             "converged": converged,
-            "criterion": "first-peak settlement and first-peak n within %g %% of twice the model time per cycle,"
-                         " and the peak inertial number of the plate's loading at most the calibration's %g"
-                         % (100 * tol, limit),
+            "criterion": criterion_text(tol, limit, min_margin), "tolerance": tol, "min_margin": min_margin,
             "case": scene.case, "results": results, "dt_s": O.dt, "inertial_number_limit": limit,
             "local_damping": O.engines[-1].damping}
 
 
 def percent(change):
     return "n/a" if change is None else "%+.1f %%" % (100 * change)
+
+
+def _margin(m):
+    return "n/a" if m is None else "%.2g" % m
 
 
 def steps_per_cycle(cfg, args):
