@@ -77,14 +77,17 @@ def study(cfg, element_size, footprint="dem", moduli="biaxial", surface_layers=(
 
 
 def write_table(rows, path):
-    """The study as CSV (CSV_COLUMNS); an empty cell for a missing radius/length."""
+    """The study as CSV (CSV_COLUMNS); an empty cell for a missing radius/length. Written whole (a
+    temporary file renamed): a reader never finds half a table."""
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    with open(path, "w", newline="") as fh:
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as fh:
         out = csv.writer(fh)
         out.writerow(CSV_COLUMNS)
         for r in rows:
             out.writerow(["" if r[k] is None else ("%.6g" % r[k] if isinstance(r[k], float) else r[k])
                           for k in CSV_COLUMNS])
+    os.replace(tmp, path)
     return path
 
 
