@@ -96,8 +96,9 @@ docs: venv
 	$(VPY) -m analysis.doc_tables
 
 # the pages' figures (docs/img/, committed): the default model's case D as built (the screen's
-# reference build of seed 1, made by Snakemake if missing), and each published study's course
-# over the cycles from its summary under docs/data/study/
+# reference build of seed 1, made by Snakemake if missing), each published study's course over
+# the cycles and D's bulge profile from its summary under docs/data/study/, and the screen's map
+# of the grounds from its records under docs/data/regime_screen/
 MODEL_STATE := results/screen/quick/reference/D/seed1/built_state
 .PHONY: docs-figures
 docs-figures: venv
@@ -106,7 +107,10 @@ docs-figures: venv
 	$(VPY) -m analysis.doc_figures model $(MODEL_STATE) --out docs/img/model.png
 	for d in docs/data/study/*/*/; do [ -f $$d/cycles.csv ] || continue; \
 	  v=$$(basename $$(dirname $$d)); s=$$(basename $$d); \
-	  $(VPY) -m analysis.doc_figures course $$d --out docs/img/course_$${v}_$${s}.png || exit 1; done
+	  $(VPY) -m analysis.doc_figures course $$d --out docs/img/course_$${v}_$${s}.png || exit 1; \
+	  [ ! -f $$d/bulges.csv ] || $(VPY) -m analysis.doc_figures bulge $$d --out docs/img/bulge_$${v}_$${s}.png || exit 1; done
+	for d in docs/data/regime_screen/*/; do \
+	  $(VPY) -m analysis.doc_figures ground-map $$d --out docs/img/ground_map_$$(basename $$d).png || exit 1; done
 
 # The validation studies are Snakemake targets (rules/validation/); each make target below only
 # calls Snakemake, its variables passed as that study's settings (`--config key=value`), unset ones

@@ -2,11 +2,16 @@
 
     python -m analysis.doc_figures model STATE_DIR --out docs/img/model.png
     python -m analysis.doc_figures course docs/data/study/<variant>/<scale> --out docs/img/course_<variant>_<scale>.png
+    python -m analysis.doc_figures bulge docs/data/study/<variant>/<scale> --out docs/img/bulge_<variant>_<scale>.png
+    python -m analysis.doc_figures ground-map docs/data/regime_screen/<scale> --out docs/img/ground_map_<scale>.png
 
 ``model``: a built case as the DEM holds it (a build_state.py dump: every disc, the box, the
 plate, the membrane along the columns); ``course``: a published study's settlement and n at each
 cycle's peak, per case, the mean over the deposits with their range, beside the paper's values
-after 1500 cycles. ``make docs-figures`` makes both.
+after 1500 cycles; ``bulge``: a published study's bulge profile of case D after the last cycle,
+each deposit and their mean, beside the paper's r_e - r; ``ground-map``: the screen's grounds, the
+control's settlement over its elastic twin against the ground's area fraction, each level and
+deposit. ``make docs-figures`` makes them all.
 """
 import argparse
 import json
@@ -114,6 +119,69 @@ def course_figure(folder, out):
     return save_small(fig, out)
 
 
+def bulge_figure(folder, out, case="D"):
+    """A published study's bulge profile of ``case`` after the last cycle (bulges.csv): the radial
+    bulge (half the widening: both sides' outward motion over two) against the depth below the
+    column's top, each deposit and their mean; the paper's r_e - r of the case (Table 3) beside it."""
+    bulges = pd.read_csv(os.path.join(folder, "bulges.csv"))
+    with open(os.path.join(folder, "provenance.json")) as fh:
+        prov = json.load(fh)
+    b = bulges[bulges["case"] == case]
+    if b.empty:
+        raise SystemExit("doc_figures bulge: %s holds no profile of case %s" % (folder, case))
+    fig, ax = plt.subplots(figsize=(5.6, 4.8))
+    for k, (seed, s) in enumerate(b.groupby("seed")):
+        ax.plot(s["widening_mm"] / 2, s["depth_mm"], "-", lw=0.9, color="0.6", label="each deposit" if k == 0 else None)
+    mean = b.groupby("depth_mm")["widening_mm"].mean() / 2
+    ax.plot(mean.values, mean.index, "-o", ms=3, color=CASE_COLOURS.get(case, "k"), lw=1.6, label="mean")
+    r, re = TABLE3[case][0], TABLE3[case][1]
+    ax.axvline(re - r, color="C3", ls="--", lw=1.2, label="paper: r_e - r = %.2f mm" % (re - r))
+    ax.axvline(0.0, color="k", lw=0.6)
+    ax.invert_yaxis()
+    ax.set_xlabel("radial bulge after cycle %d, mm" % int(b["cycle"].max()))
+    ax.set_ylabel("depth below the column's top, mm")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("case %s, %s, %s scale, %d deposits\ncommit %s, %s" % (
+        case, prov["variant"], prov["scale"], b["seed"].nunique(), prov["commit"], prov["date"]), fontsize=9)
+    fig.tight_layout()
+    return save_small(fig, out)
+
+
+def ground_map(folder, out):
+    """The screen's grounds (docs/data/regime_screen/<scale>/<level>/A_seed<k>_single.json): the
+    control's settlement at the peak of one slow loading over its elastic twin's, against the
+    ground's area fraction; one marker per level and deposit, the dense ground's and the paper's
+    (its settlements over the same twin, 100-150) for reference."""
+    import glob
+    rows = []
+    for path in sorted(glob.glob(os.path.join(folder, "*", "A_seed*_single.json"))):
+        with open(path) as fh:
+            r = json.load(fh)
+        rows.append({"level": r["level"], "seed": r["seed"], "area_fraction": r["area_fraction"],
+                     "over_twin": r["w_peak_mm"] / r["w_twin_mm"]})
+    if not rows:
+        raise SystemExit("doc_figures ground-map: no control's record under %s" % folder)
+    df = pd.DataFrame(rows)
+    fig, ax = plt.subplots(figsize=(8.4, 4.6))
+    markers = "osD^v<>ph*"
+    for k, (level, g) in enumerate(df.groupby("level", sort=True)):
+        ax.plot(g["area_fraction"], g["over_twin"], ls="none", marker=markers[k % len(markers)], ms=6,
+                color="C%d" % (k % 10), label="%s (%d)" % (level, len(g)))
+    ax.axhspan(100, 150, color="C3", alpha=0.12, lw=0)
+    ax.text(df["area_fraction"].min(), 122, "the paper's settlements over the same twin, after 1500 cycles",
+            fontsize=8, color="C3", va="center")
+    ax.set_yscale("log")
+    ax.set_xlabel("the ground's area fraction")
+    ax.set_ylabel("A's settlement at the peak over its elastic twin's")
+    ax.grid(alpha=0.3, which="both")
+    ax.set_ylim(top=300)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="level (deposits)", title_fontsize=7)
+    ax.set_title("one slow loading of the control per level and deposit (the screen)", fontsize=9)
+    fig.tight_layout()
+    return save_small(fig, out)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m analysis.doc_figures", description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="figure", required=True)
@@ -123,13 +191,25 @@ def main(argv=None):
     p = sub.add_parser("course", help="a published study's settlement and n over the cycles")
     p.add_argument("folder", help="docs/data/study/<variant>/<scale>")
     p.add_argument("--out", required=True)
+    p = sub.add_parser("bulge", help="a published study's bulge profile of a column case")
+    p.add_argument("folder", help="docs/data/study/<variant>/<scale>")
+    p.add_argument("--case", default="D")
+    p.add_argument("--out", required=True)
+    p = sub.add_parser("ground-map", help="the screen's grounds: the control over its twin against the area fraction")
+    p.add_argument("folder", help="docs/data/regime_screen/<scale>")
+    p.add_argument("--out", required=True)
     a = ap.parse_args(argv)
-    for path in ([a.state_dir, os.path.join(a.state_dir, "state.json")] if a.figure == "model"
-                 else [os.path.join(a.folder, "cycles.csv")]):
+    needs = {"model": lambda: [a.state_dir, os.path.join(a.state_dir, "state.json")],
+             "course": lambda: [os.path.join(a.folder, "cycles.csv")],
+             "bulge": lambda: [os.path.join(a.folder, "bulges.csv")],
+             "ground-map": lambda: [a.folder]}[a.figure]()
+    for path in needs:
         if not os.path.exists(path):
             ap.error("%s does not exist" % path)
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    made = model_picture(a.state_dir, a.out) if a.figure == "model" else course_figure(a.folder, a.out)
+    made = {"model": lambda: model_picture(a.state_dir, a.out), "course": lambda: course_figure(a.folder, a.out),
+            "bulge": lambda: bulge_figure(a.folder, a.out, a.case),
+            "ground-map": lambda: ground_map(a.folder, a.out)}[a.figure]()
     print("wrote", made)
     return 0
 

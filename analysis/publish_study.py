@@ -7,7 +7,8 @@ tables are made from (analysis/doc_tables.py), so that no two pages disagree.
 writes, from a finished study's directory, ``table2.csv`` and ``table3.csv`` (as the study wrote
 them), ``cycles.csv`` (every case and seed: the settlement at each cycle's peak and at its end,
 n at the peak, in mm), ``summaries.csv`` (every case and seed: what its run summary reports, the
-largest bulge and its depth among it), ``elastic_twin.csv`` (the twin's settlements), ``ground.csv`` (each deposit's area fraction and
+largest bulge and its depth among it), ``bulges.csv`` (every column case and seed: the bulge profile
+after the last cycle, :func:`bulges_table`), ``elastic_twin.csv`` (the twin's settlements), ``ground.csv`` (each deposit's area fraction and
 coordination), ``calibration_sand.json`` (the sand's calibration in brief), ``step_search.json`` (the search of the model
 time per cycle, where the study ran one) and
 ``provenance.json`` (the variant, scale, seeds, model time per cycle, the command, the commit,
@@ -33,6 +34,26 @@ SUMMARY_COLUMNS = ["case", "seed", "r_mm", "l_mm", "w_dem_mm", "w_first_peak_mm"
                    "n_limit", "encasement_load_share", "re_mm", "max_bulge_mm", "max_bulge_depth_mm",
                    "w_dem_2T_mm", "accumulated_2T_mm", "w_1500_band_lo_mm", "w_1500_band_hi_mm",
                    "loading_inertial_number", "cycle_model_time_s", "steps_per_cycle", "steps_per_cycle_source", "wall_s"]
+
+
+BULGE_COLUMNS = ["depth_mm", "left_mm", "right_mm", "widening_mm", "n", "cycle"]
+
+
+def bulges_table(study_dir, cfg):
+    """Every column case's and seed's bulge profile after the last cycle (analysis/<case>/seed<k>/bulge.csv):
+    case, seed and its columns (mm, from the column's top; widening: both sides' outward motion)."""
+    frames = []
+    for case, c in sorted(cfg["cases"].items()):
+        if c["column_radius_mm"] is None:
+            continue
+        for seed in cfg["seeds"]:
+            path = os.path.join(study_dir, "analysis", case, "seed%d" % seed, "bulge.csv")
+            if not os.path.exists(path):
+                raise SystemExit("publish_study: %s is missing: finish the study first" % path)
+            b = pd.read_csv(path)
+            frames.append(b[BULGE_COLUMNS].assign(case=case, seed=seed))
+    cols = ["case", "seed"] + BULGE_COLUMNS
+    return pd.concat(frames, ignore_index=True)[cols] if frames else pd.DataFrame(columns=cols)
 
 
 def study_identity(study_dir):
@@ -83,6 +104,7 @@ def publish(study_dir, records="docs/data/study", command=None):
             raise SystemExit("publish_study: %s is missing: finish the study first" % os.path.join(study_dir, name))
     cycles = cycles_table(study_dir, cfg)
     summaries = summaries_table(study_dir, cfg)
+    bulges = bulges_table(study_dir, cfg)
     twin = os.path.join(study_dir, "elastic_twin.csv")
     if not os.path.exists(twin):
         raise SystemExit("publish_study: %s is missing: finish the study first" % twin)
@@ -103,6 +125,7 @@ def publish(study_dir, records="docs/data/study", command=None):
         pd.read_csv(os.path.join(study_dir, name)).to_csv(os.path.join(out, name), index=False, float_format="%.6g")
     cycles.to_csv(os.path.join(out, "cycles.csv"), index=False, float_format="%.6g")
     summaries.to_csv(os.path.join(out, "summaries.csv"), index=False, float_format="%.6g")
+    bulges.to_csv(os.path.join(out, "bulges.csv"), index=False, float_format="%.6g")
     pd.read_csv(twin).to_csv(os.path.join(out, "elastic_twin.csv"), index=False, float_format="%.6g")
     # each deposit's state (the packing's record) and the sand's calibration in brief: the samples'
     # state against the ground's
