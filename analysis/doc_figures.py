@@ -130,7 +130,7 @@ def bulge_figure(folder, out, case="D"):
     if b.empty:
         raise SystemExit("doc_figures bulge: %s holds no profile of case %s" % (folder, case))
     fig, ax = plt.subplots(figsize=(5.6, 4.8))
-    for k, (seed, s) in enumerate(b.groupby("seed")):
+    for k, (_seed, s) in enumerate(b.groupby("seed")):
         ax.plot(s["widening_mm"] / 2, s["depth_mm"], "-", lw=0.9, color="0.6", label="each deposit" if k == 0 else None)
     mean = b.groupby("depth_mm")["widening_mm"].mean() / 2
     ax.plot(mean.values, mean.index, "-o", ms=3, color=CASE_COLOURS.get(case, "k"), lw=1.6, label="mean")

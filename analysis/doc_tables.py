@@ -108,10 +108,10 @@ def screen_materials_table(scale="quick"):
 
 
 def step_search_table(folder):
-    """A published study's search of the model time per cycle (analysis.rate_search), and the time
+    """A published study's search of the model time per cycle (validation.rate_search), and the time
     its runs were loaded at."""
     from analysis.deposit_course import model_time_text
-    from analysis.rate_search import search_table
+    from validation.rate_search import search_table
     with open(os.path.join(folder, "step_search.json")) as fh:
         record = json.load(fh)
     with open(os.path.join(folder, "provenance.json")) as fh:

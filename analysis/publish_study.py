@@ -135,7 +135,7 @@ def publish(study_dir, records="docs/data/study", command=None):
         with open(os.path.join(out, "calibration_sand.json"), "w") as fh:
             json.dump(calibration_summary(sand), fh, indent=1, sort_keys=True)
             fh.write("\n")
-    # the search of the model time per cycle, where the study ran one (its table: analysis.rate_search),
+    # the search of the model time per cycle, where the study ran one (its table: validation.rate_search),
     # with the day it was made and whether the runs took their time from it
     search = os.path.join(study_dir, "steps_per_cycle.json")
     if os.path.exists(search):

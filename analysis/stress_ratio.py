@@ -86,7 +86,7 @@ def tangent_stress_ratio_by_tenth(rows):
     to the next (``single_loading.csv`` as a DataFrame: its ``start`` row at rest, the ``loading``
     rows at every tenth of the load, the ``unloading`` rows down from the peak), on the way up
     from rest and on the way down from the peak. A DataFrame of phase, load_fraction (at the end
-    of the tenth) and n_tangent; analysis.unit_cell's by-tenth n are the secants from rest and
+    of the tenth) and n_tangent; validation.unit_cell's by-tenth n are the secants from rest and
     from the peak of the same rows."""
     import pandas as pd
     if rows.iloc[0]["phase"] != "start":

@@ -1,6 +1,6 @@
 """The continuum's material laws: plane-strain elasticity of the sand and the aggregate (SI: Pa, m).
 
-The laws the elastic twin (:mod:`continuum.twin`) and the unit cell (analysis/unit_cell.py) share:
+The laws the elastic twin (:mod:`continuum.twin`) and the unit cell (validation/unit_cell.py) share:
 the Lamé constants in plane strain, the oedometric (constrained) modulus and settlement, the plate's
 settlement from the force per unit settlement, the stress concentration ratio n, and how the
 config's biaxial E and nu become the plane-strain continuum's (:func:`continuum_moduli`).

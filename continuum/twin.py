@@ -204,7 +204,7 @@ def surface_layer_factors(model, y):
     A layer of ``model.surface_layers`` spans from the depth of the one above it (the surface for
     the first) to its own depth; its elements, sand or aggregate, take E_s times its factor and
     nu_s. What it stands for: the grains under the plate are softer in place than the body of the
-    ground (analysis/strain_profile.py measures it), a layer the continuum otherwise lacks.
+    ground (validation/strain_profile.py measures it), a layer the continuum otherwise lacks.
     """
     depth = model.height - np.asarray(y, dtype=float)
     factor = np.full(depth.shape, np.nan)
@@ -347,7 +347,7 @@ def solve_unit_settlement(model, element_size):
 def strip_stress_ratios(model, layers_mm, column_x_mm, soil_x_mm, element_size):
     """[(top_mm, bottom_mm, n)]: the mean sigma_yy over x in ``column_x_mm`` against that over
     ``soil_x_mm`` (mm), element by element (centroids), in each layer between consecutive depths
-    (mm below the surface) of ``layers_mm``: n layer by layer, as analysis/strain_profile.py reads
+    (mm below the surface) of ``layers_mm``: n layer by layer, as validation/strain_profile.py reads
     the DEM's increments in the same strips (the twin has no self-weight)."""
     field = solve_unit_field(model, element_size)
     syy = stress_yy.elemental(field.basis, u=field.basis.interpolate(field.u), lam=field.lam, mu=field.mu)

@@ -1,5 +1,5 @@
 """How a DEM answer changes with a numerical setting: one definition for the step calibration
-(yade_scripts/steps_search.py) and the loading comparison (analysis/loading_comparison.py)."""
+(yade_scripts/steps_search.py) and the loading comparison (validation/loading_comparison.py)."""
 
 
 def accumulated_settlement(peaks, from_cycle):

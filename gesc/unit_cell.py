@@ -15,7 +15,7 @@ one vertical strain holds down the whole column.
 
 ``python -m gesc.unit_cell --config config.yaml --scale quick --out DIR/config.yaml`` writes the
 cell's config; the study's own entry scripts then run on it (``make unit-cell``), and
-``python -m analysis.unit_cell`` compares the cell's single loadings with
+``python -m validation.unit_cell`` compares the cell's single loadings with
 :func:`theory.design_methods.balaam_booker_plane_cell`.
 """
 import argparse

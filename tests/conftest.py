@@ -58,7 +58,7 @@ def copy_workflow(dest):
     """A minimal copy of the workflow (code, schema, config) in ``dest``."""
     for item in ("Snakefile", "config.yaml"):
         shutil.copy(os.path.join(REPO, item), dest)
-    for d in ("rules", "schemas", "configs", "gesc", "theory", "continuum", "profiles", "yade_scripts", "analysis", "report"):
+    for d in ("rules", "schemas", "configs", "gesc", "theory", "continuum", "validation", "profiles", "yade_scripts", "analysis", "report"):
         src = os.path.join(REPO, d)
         if os.path.isdir(src):
             shutil.copytree(src, os.path.join(dest, d), ignore=shutil.ignore_patterns("__pycache__"))

@@ -8,7 +8,7 @@ import pytest
 
 from analysis import bulge, settlement, stress_ratio
 from analysis.ensemble import ensemble
-from analysis.study_table import main as study_table_main, study_table
+from validation.study_table import main as study_table_main, study_table
 from analysis.tables import TABLE2_COLUMNS, TABLE3_COLUMNS, table2, table3
 from gesc.config import load_config
 
@@ -157,7 +157,7 @@ def _long_history(law, cycles=1500):
 
 
 def test_extrapolation_check_recovers_the_law_that_made_the_data():
-    from analysis.extrapolation_check import check
+    from validation.extrapolation_check import check
     rows = check(_long_history(lambda n: 0.5 * n ** 0.3), [20, 150], 1500)
     for r in rows:
         assert r["power_law_error_pct"] == pytest.approx(0.0, abs=1e-8) and r["measured_within_1sd"]
@@ -168,7 +168,7 @@ def test_extrapolation_check_recovers_the_law_that_made_the_data():
 
 
 def test_extrapolation_check_refuses_a_short_run():
-    from analysis.extrapolation_check import check
+    from validation.extrapolation_check import check
     with pytest.raises(ValueError, match="fewer than the target"):
         check(_long_history(lambda n: 0.5 * n ** 0.3, cycles=100), [20], 1500)
     with pytest.raises(ValueError, match="fit length 2"):
@@ -237,7 +237,7 @@ def test_a_reversed_trend_is_reported_as_not_holding():
 
 
 def test_creep_power_law_recovers_the_exponent_and_refuses_no_creep():
-    from analysis.creep import creep_power_law, creep_rate_per_decade
+    from validation.creep import creep_power_law, creep_rate_per_decade
     s = np.arange(500, 200001, 500, dtype=float)
     w = 2.0 + 0.003 * (s - 500.0) ** 0.35
     a, b, dw = creep_power_law(s, w)
@@ -251,7 +251,7 @@ def test_creep_power_law_recovers_the_exponent_and_refuses_no_creep():
 
 
 def test_settlement_profile_splits_the_ground_under_the_plate_by_layer_and_zone():
-    from analysis.creep import settlement_profile
+    from validation.creep import settlement_profile
     geometry = {"surface_y_mm": 330.0, "plate_x_mm": 300.0, "plate_width_mm": 290.0,
                 "column_x_mm": [250.0, 350.0], "column_half_width_mm": 14.3}
     field = pd.DataFrame({
@@ -275,7 +275,7 @@ def test_settlement_profile_splits_the_ground_under_the_plate_by_layer_and_zone(
 
 def test_creep_cli_of_a_ground_that_stopped_reports_no_fit_but_the_profile(tmp_path, capsys):
     import json
-    from analysis.creep import main
+    from validation.creep import main
     pd.DataFrame({"hold_steps": [500, 1000, 1500, 2000], "settlement_mm": [1.9] * 4}).to_csv(
         tmp_path / "creep.csv", index=False)
     pd.DataFrame({"id": [1, 2], "material": ["sand", "sand"], "x_mm": [300.0, 310.0], "y_mm": [320.0, 200.0],
@@ -411,7 +411,7 @@ def test_the_bulge_between_two_state_dumps_reads_the_membranes_discs():
 
 
 def test_the_rate_search_table_marks_the_time_chosen_and_each_criterion_margin():
-    from analysis.rate_search import search_table
+    from validation.rate_search import search_table
     found = {"case": "D", "cycle_model_time_s": 0.1, "steps_per_cycle": 3000, "dt_s": 3.3e-5, "converged": True,
              "tolerance": 0.05, "inertial_number_limit": 1e-3, "min_margin": 1.5,
              "results": {"0.05": {"steps": 1500, "peak_mm": 0.097, "stress_ratio": 1.62, "residual_mm": 0.012,
@@ -486,7 +486,7 @@ def _single(path, w, n, ramp=0.27, recovered=None, drift_mm=2e-5):
 
 
 def test_the_resolution_table_compares_the_column_with_the_control(tmp_path):
-    from analysis.resolution import resolution_table
+    from validation.resolution import resolution_table
     runs = [("coarse", _single(tmp_path / "a1", 0.12, 1.2), _single(tmp_path / "d1", 0.09, 1.8)),
             ("fine", _single(tmp_path / "a2", 0.10, 1.0), _single(tmp_path / "d2", 0.08, 2.5, drift_mm=-3e-6))]
     t = resolution_table(runs).set_index("resolution")
@@ -510,7 +510,7 @@ def test_the_upper_part_of_the_load_leaves_out_a_surface_that_gives_way_first(tm
     case, which settles less on every tenth above them; the table reads both, and the tenths of
     the unloading are not read as the loading's."""
     from analysis.dem_io import read_single_loading_tenths
-    from analysis.resolution import resolution_table, settlement_over_upper_load
+    from validation.resolution import resolution_table, settlement_over_upper_load
 
     def with_tenths(path, first, per_tenth, w):
         d = _single(path, w, 1.5)

@@ -246,7 +246,7 @@ def oedometer_record(material, E_MPa, nu, M_load, M_unload, prepare=0.5, start=1
 
 
 def test_the_oedometer_table_sets_the_measured_modulus_against_the_calibrated_one():
-    from analysis import sample_oedometer as so
+    from validation import sample_oedometer as so
     # E = 10 MPa, nu = 0.25: M = 10 (0.75)/(1.25 x 0.5) = 12 MPa
     sand = so.row(oedometer_record("sand", 10.0, 0.25, 9.0, 12.0))
     assert sand["M_calibrated_MPa"] == pytest.approx(12.0)

@@ -1,11 +1,11 @@
-"""analysis/cycles_table.py on synthetic runs with known stresses: n at the peak and on unloading, over the control's."""
+"""validation/cycles_table.py on synthetic runs with known stresses: n at the peak and on unloading, over the control's."""
 import json
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from analysis import cycles_table as ct
+from validation import cycles_table as ct
 from gesc.dem_files import HISTORY_COLUMNS
 
 

@@ -638,7 +638,7 @@ def test_the_grain_encasement_moves_and_resizes_no_disc(smoke_packing, nominal_c
 def test_a_zero_load_hold_continues_the_builds_drift_check(built_D, nominal_config, tmp_path):
     """creep_test.py --zero-load: no force on the plate, its weight alone, for windows of the build's
     drift check; the built D stays within the build's drift limit in every window, and the table of
-    analysis.zero_load_drift reads it (a loaded hold would settle by tenths of a millimetre)."""
+    validation.zero_load_drift reads it (a loaded hold would settle by tenths of a millimetre)."""
     out = str(tmp_path / "hold")
     res = yade(script("creep_test"), "--config", nominal_config, "--scale", "smoke", "--case", "D",
                "--from-built", built_D, "--steps-per-cycle", "1000", "--zero-load", "--hold-steps", "3000",
@@ -649,7 +649,7 @@ def test_a_zero_load_hold_continues_the_builds_drift_check(built_D, nominal_conf
     import pandas as pd
     rows = pd.read_csv(os.path.join(out, "creep.csv"))
     assert (rows["plate_force_N"].abs() < 1e-9).all()
-    from analysis.zero_load_drift import drift_table
+    from validation.zero_load_drift import drift_table
     row = drift_table([out], 1000).iloc[0]
     assert row["windows"] == 3
     from gesc.config import load_config

@@ -1,10 +1,10 @@
-"""analysis/loading_comparison.py on synthetic runs: peaks, accumulation, costs, refusals."""
+"""validation/loading_comparison.py on synthetic runs: peaks, accumulation, costs, refusals."""
 import json
 
 import pandas as pd
 import pytest
 
-from analysis import loading_comparison as lc
+from validation import loading_comparison as lc
 from gesc.dem_files import HISTORY_COLUMNS, STAGE_COLUMNS
 
 

@@ -48,6 +48,10 @@ def _study(tmp_path, cases=("A", "D"), seeds=(1,), cycles=3, missing=None):
                 {"case": c, "seed": s, "r_mm": 12.5 if column else None, "l_mm": 250 if column else None,
                  "w_dem_mm": f * (1.75 + d), "n_limit": 2.2, "cycle_model_time_s": 0.27, "re_mm": 13.0 + d if column else None,
                  "max_bulge_mm": 0.4 + d if column else None, "max_bulge_depth_mm": 60.0 if column else None}))
+            if column:
+                pd.DataFrame({"depth_mm": [5.0, 15.0], "left_mm": [0.1, 0.05], "right_mm": [0.2, 0.05],
+                              "widening_mm": [0.3 + d, 0.1], "n": [10, 9], "cycle": [cycles, cycles]}
+                             ).to_csv(summary / "bulge.csv", index=False)
     pd.DataFrame({"case": list(cases), "w_mm": [0.1, 0.08][:len(cases)]}).to_csv(study / "elastic_twin.csv", index=False)
     (study / "packing").mkdir()
     for s in seeds:
@@ -70,6 +74,9 @@ def test_a_finished_study_is_recorded_with_its_cycles_and_provenance(tmp_path):
     assert len(cycles) == 6 and list(cycles[cycles["case"] == "D"]["settlement_peak_mm"]) == [0.7, 1.05, 1.225]
     summaries = pd.read_csv(os.path.join(out, "summaries.csv")).set_index("case")
     assert summaries.loc["D", "max_bulge_mm"] == 0.4 and summaries.loc["D", "max_bulge_depth_mm"] == 60.0
+    bulges = pd.read_csv(os.path.join(out, "bulges.csv"))
+    assert list(bulges.columns[:2]) == ["case", "seed"] and list(bulges["case"]) == ["D", "D"]
+    assert list(bulges["widening_mm"]) == [0.3, 0.1]
     meta = json.load(open(os.path.join(out, "provenance.json")))
     assert meta["variant"] == "paper_regime" and meta["cycle_model_time_s"] == 0.27
     search = json.load(open(os.path.join(out, "step_search.json")))
@@ -124,6 +131,17 @@ def test_the_pages_figures_are_made_from_a_record_and_a_build_dump(tmp_path):
     out = publish(str(_study(tmp_path, seeds=(1, 2))), str(tmp_path / "records"))
     png = doc_figures.course_figure(out, str(tmp_path / "course.png"))
     assert open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+    assert doc_figures.main(["bulge", out, "--out", str(tmp_path / "bulge.png")]) == 0
+    with pytest.raises(SystemExit, match="no profile of case B"):        # a case the record has no profile of
+        doc_figures.main(["bulge", out, "--case", "B", "--out", str(tmp_path / "b.png")])
+    # the map of the grounds from screen records: the control's peak over its twin per level and deposit
+    records = tmp_path / "screen"
+    for level, af, w in (("dense", 0.82, 0.12), ("loose", 0.80, 2.5)):
+        (records / level).mkdir(parents=True)
+        (records / level / "A_seed1_single.json").write_text(json.dumps(
+            {"level": level, "seed": 1, "area_fraction": af, "w_peak_mm": w, "w_twin_mm": 0.1}))
+    assert doc_figures.main(["ground-map", str(records), "--out", str(tmp_path / "map.png")]) == 0
+    assert (tmp_path / "map.png").stat().st_size > 1000
     state = tmp_path / "state"
     state.mkdir()
     (state / "state.json").write_text(json.dumps(

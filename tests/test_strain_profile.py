@@ -1,11 +1,11 @@
-"""The ground's stiffness layer by layer (analysis/strain_profile.py) on two states of known answer."""
+"""The ground's stiffness layer by layer (validation/strain_profile.py) on two states of known answer."""
 import json
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from analysis import strain_profile as sp
+from validation import strain_profile as sp
 
 from test_ground_state import F, R, lattice_state
 

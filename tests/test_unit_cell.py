@@ -1,4 +1,4 @@
-"""The unit cell's config (gesc.unit_cell) and its comparison with Balaam & Booker (analysis.unit_cell)."""
+"""The unit cell's config (gesc.unit_cell) and its comparison with Balaam & Booker (validation.unit_cell)."""
 import math
 
 import pandas as pd
@@ -38,7 +38,7 @@ def test_the_cell_is_the_model_cut_to_one_spacing(scale):
 
 
 def test_the_comparison_reads_n_and_the_settlement_ratio():
-    from analysis.unit_cell import comparison, youngs_from_constrained
+    from validation.unit_cell import comparison, youngs_from_constrained
     from continuum.materials import oedometric_modulus
     from theory.design_methods import balaam_booker_plane_cell
     cell = validate_config(unit_cell_config(load_config(scale="quick")))
@@ -67,7 +67,7 @@ def test_the_cell_twin_is_balaam_and_booker_for_their_cell():
     """Without a cushion and with the column on the base, the elastic twin of the cell is Balaam &
     Booker's cell: the same settlement ratio and, read in the bare column, the same n; the cell's
     own cushion lowers the twin's n. The comparison's load-alone n is read against both."""
-    from analysis.unit_cell import cell_twin, comparison
+    from validation.unit_cell import cell_twin, comparison
     from theory.design_methods import balaam_booker_plane_cell
     raw = unit_cell_config(load_config(scale="quick"))
     cell = validate_config(raw)
@@ -108,7 +108,7 @@ def test_balaam_and_bookers_cell_has_no_cushion_and_columns_on_the_base(scale):
 
 
 def test_n_of_the_load_at_every_tenth_is_read_from_the_rest_row(tmp_path):
-    from analysis.unit_cell import load_stress_ratio_by_tenth
+    from validation.unit_cell import load_stress_ratio_by_tenth
     path = tmp_path / "single_loading.csv"
     rows = ["phase,load_fraction,pile_stress_kPa,soil_stress_kPa,plate_contacts", "start,0.0,1.0,0.5,4"]
     rows += ["loading,%.1f,%g,%g,%d" % (k / 10, 1.0 + 3.0 * k, 0.5 + 1.0 * k, 5 + k) for k in range(1, 11)]
@@ -117,7 +117,7 @@ def test_n_of_the_load_at_every_tenth_is_read_from_the_rest_row(tmp_path):
     t = load_stress_ratio_by_tenth(pd.read_csv(path))
     assert list(t["load_fraction"]) == pytest.approx([k / 10 for k in range(1, 11)])
     assert list(t["n_load"]) == pytest.approx([3.0] * 10) and list(t["plate_contacts"]) == list(range(6, 16))
-    from analysis.unit_cell import unload_stress_ratio_by_tenth
+    from validation.unit_cell import unload_stress_ratio_by_tenth
     down = unload_stress_ratio_by_tenth(pd.read_csv(path))      # the peak (31, 10.5) to (9, 9): 22 / 1.5
     assert list(down["load_fraction"]) == [0.9] and down["n_unload"].iloc[0] == pytest.approx(22.0 / 1.5)
     path.write_text("\n".join(rows[:1] + rows[2:]) + "\n")     # no row at rest: an older loading

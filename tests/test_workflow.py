@@ -163,7 +163,7 @@ def test_creep_test_holds_the_peak_load_from_the_built_model(smoke_study):
     # the membrane's path discs are sand and aggregate discs (encased_membrane); a chain is its own
     assert {x["material"] for x in field} == ({"sand", "aggregate"} if "membrane_path" in counts
                                               else {"sand", "aggregate", "encasement"})
-    res = run([sys.executable, "-m", "analysis.creep", os.path.join(out, "creep.csv"), "--field",
+    res = run([sys.executable, "-m", "validation.creep", os.path.join(out, "creep.csv"), "--field",
                "--csv", os.path.join(out, "profile.csv")], cwd=smoke_study, timeout=120)
     assert res.returncode == 0, res.stderr[-3000:]
     profile = rows(os.path.join(out, "profile.csv"))

@@ -1,11 +1,11 @@
-"""The zero-load drift table (analysis.zero_load_drift) on holds of known drift."""
+"""The zero-load drift table (validation.zero_load_drift) on holds of known drift."""
 import json
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.zero_load_drift import drift_table, window_drifts
+from validation.zero_load_drift import drift_table, window_drifts
 
 
 def _hold(path, case, rate_mm_per_step, force=0.0, every=500, steps=6000):

@@ -5,7 +5,7 @@
 The force rises to its peak in half a cycle's steps, then is held for N steps. ``creep.csv``
 (``hold_steps, hold_time_s, plate_force_N, settlement_mm, unbalanced_force``) and
 ``creep_field.csv`` (each disc's displacement during the rise and during the hold);
-``python -m analysis.creep`` fits them.
+``python -m validation.creep`` fits them.
 """
 import os
 import sys

@@ -5,7 +5,7 @@
         [--prepare-kPa 1] [--start-kPa 2] [--increment-kPa 5] [--levels 5]
 
 The foundation's column and ground are loaded nearly as in an oedometer (the unit cell measures
-them so, analysis.unit_cell); the calibration measures E and nu in biaxial tests, and the
+them so, validation.unit_cell); the calibration measures E and nu in biaxial tests, and the
 continuum turns them into a constrained modulus M = E(1 - nu)/((1 + nu)(1 - 2 nu)). This test
 measures M of the same sample directly, so that the two readings can be set side by side:
 

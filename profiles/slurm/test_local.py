@@ -31,7 +31,7 @@ PARTITION = "local"
 # where srun inside a job looks for the configuration (a job's environment does not carry
 # SLURM_CONF through slurmd): a link to the temporary one while the test runs
 SYSTEM_CONF = "/etc/slurm/slurm.conf"
-WORKFLOW = ("Snakefile", "config.yaml", "rules", "schemas", "gesc", "theory", "continuum", "profiles", "yade_scripts", "analysis",
+WORKFLOW = ("Snakefile", "config.yaml", "rules", "schemas", "gesc", "theory", "continuum", "validation", "profiles", "yade_scripts", "analysis",
             "report")
 TABLES = ("table2.csv", "table3.csv")
 

@@ -1,7 +1,7 @@
 # The power-law extrapolation to 1500 cycles (docs/validation/cycles.md) checked on runs that
 # simulate all 1500 cycles: the scale `long` (the smoke model), each case built once, its own
 # search of the model time per cycle (the control's time step is 3x the column cases': the chain
-# discs) and its 1500 cycles from that build; analysis.extrapolation_check fits the first 10, 20, 50
+# discs) and its 1500 cycles from that build; validation.extrapolation_check fits the first 10, 20, 50
 # and 150 cycles and compares the extrapolated band with the simulated value at 1500. Target
 # `validate_extrapolation` (`make validate-extrapolation`), not part of `all`; a model variant's
 # settings go to every step (results/<variant>/long/).
@@ -95,7 +95,7 @@ rule long_extrapolation:
         check=f"{LONG}/extrapolation_{{case}}.json",
         figure=f"{LONG}/figures/extrapolation_{{case}}.png",
     shell:
-        "{PYTHON} -m analysis.extrapolation_check --run {LONG}/dem/{wildcards.case}/seed1 --fit-cycles 10 20 50 150"
+        "{PYTHON} -m validation.extrapolation_check --run {LONG}/dem/{wildcards.case}/seed1 --fit-cycles 10 20 50 150"
         " --target 1500 --out {output.check} --figure {output.figure}"
 
 

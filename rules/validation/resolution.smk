@@ -1,7 +1,7 @@
 # The paper's resolution for ten cycles (docs/validation/resolution.md): the paper's 22,286 sand
 # discs under the quick calibration's micro-parameters (so that the resolution alone changes), one
 # deposit, every case built from it and cycled at one model time per cycle, each build's state
-# dumped; then the cases' cycles beside the control's (analysis.cycles_table) and the ground by
+# dumped; then the cases' cycles beside the control's (validation.cycles_table) and the ground by
 # region (analysis.ground_state). Target `paper_resolution` (`make paper-resolution`), not part of
 # `all`. A stopped loading resumes from its checkpoint, started afresh if its build or its time per
 # cycle changed since. On the 2-core machine (2026-12-22): 45-70 min for the packing, 5-11 min a
@@ -137,7 +137,7 @@ rule res_cycles_table:
     params:
         runs=" ".join(f"--run {c} {RES}/cycles_{c}" for c in RES_CASES if c != "A"),
     shell:
-        "{PYTHON} -m analysis.cycles_table --control {RES}/cycles_A {params.runs} --out {output.table}"
+        "{PYTHON} -m validation.cycles_table --control {RES}/cycles_A {params.runs} --out {output.table}"
 
 
 rule res_ground_state:

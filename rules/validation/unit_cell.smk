@@ -1,7 +1,7 @@
 # The unit cell (docs/validation/unit_cell.md): one column in a cell of the spacing's width between
 # smooth walls (gesc/unit_cell.py), the control A and a column case loaded once, slowly, and the
 # cell filled with the aggregate (its micro-parameters given to the sand's deposit: M_a in place),
-# against Balaam & Booker's plane cell (analysis.unit_cell). Target `unit_cell` (`make unit-cell`),
+# against Balaam & Booker's plane cell (validation.unit_cell). Target `unit_cell` (`make unit-cell`),
 # not part of `all`.
 #
 # Its settings (`--config cell_KEY=VALUE`, the Makefile's CELL_KEY):
@@ -158,7 +158,7 @@ rule unit_cell:
     params:
         case=CELL_CASE,
     shell:
-        "{PYTHON} -m analysis.unit_cell --config {input.config} --case {params.case}"
+        "{PYTHON} -m validation.unit_cell --config {input.config} --case {params.case}"
         " --aggregate-cell {input.filled} --control {input.control} --column {input.column}"
         " --materials {CELL_MATERIALS}"
         " --surface-mm $({PYTHON} -c 'import json; print(json.load(open(\"{input.control_state}\"))[\"surface_mm\"])')"

@@ -136,7 +136,7 @@ def comparison(cfg, control, column, case, materials=None, in_place=None,
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.unit_cell", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m validation.unit_cell", description=__doc__.split("\n")[0])
     ap.add_argument("--config", required=True, help="the unit cell's config (python -m gesc.unit_cell)")
     ap.add_argument("--control", required=True, help="single_loading.json of case A in the cell")
     ap.add_argument("--column", required=True, help="single_loading.json of the column case in the cell")

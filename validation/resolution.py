@@ -1,6 +1,6 @@
 """Single loadings of the control and a column case at several resolutions, side by side.
 
-    python -m analysis.resolution --run LABEL CONTROL_DIR COLUMN_DIR [--run ...] [--upper-from 0.3] [--out FILE]
+    python -m validation.resolution --run LABEL CONTROL_DIR COLUMN_DIR [--run ...] [--upper-from 0.3] [--out FILE]
 
 Each DIR is a ``single_loading.py`` output (``single_loading.json``) of one built model; give the
 runs from the coarsest resolution to the finest. Per resolution: the time step and the ramp, the
@@ -87,7 +87,7 @@ def resolution_table(runs, upper_from=0.3):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.resolution", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m validation.resolution", description=__doc__.split("\n")[0])
     ap.add_argument("--run", nargs=3, action="append", required=True, metavar=("LABEL", "CONTROL_DIR", "COLUMN_DIR"),
                     help="one resolution: its label and the two single loadings' directories")
     ap.add_argument("--upper-from", type=float, default=0.3,

@@ -1,6 +1,6 @@
 """Creep under the held peak load (``yade_scripts/creep_test.py``): how the settlement goes on.
 
-    python -m analysis.creep results/.../creep.csv [--field [--bin-mm 10] [--csv FILE]]
+    python -m validation.creep results/.../creep.csv [--field [--bin-mm 10] [--csv FILE]]
 
 A ground in equilibrium under the plate stops settling; a creeping one does not, and then the
 settlement of a load cycle depends on how many steps the cycle lasts. The increments of
@@ -76,7 +76,7 @@ def settlement_profile(field, geometry, bin_mm=10.0):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.creep")
+    ap = argparse.ArgumentParser(prog="python -m validation.creep")
     ap.add_argument("creep_csv")
     ap.add_argument("--field", action="store_true",
                     help="also the settlement profile with depth (creep_field.csv and creep.json beside creep_csv)")

@@ -1,6 +1,6 @@
 """The search of the model time per cycle, as a Markdown table (docs/validation/rate.md, "Step count and rate").
 
-    python -m analysis.rate_search results/quick/steps_per_cycle.json
+    python -m validation.rate_search results/quick/steps_per_cycle.json
 
 One row per candidate T that ran: its count at the searched case's time step, the first-peak
 settlement and stress ratio n, what the cycle left behind, the plate's peak inertial number, the

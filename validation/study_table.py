@@ -1,6 +1,6 @@
 """The per-case table of a finished study, as Markdown (the README's quick-scale table).
 
-    python -m analysis.study_table results/quick
+    python -m validation.study_table results/quick
 
 Reads table3.csv and, for the first seed of each case, dem/<case>/seed<k>/run.json and
 analysis/<case>/seed<k>/summary.json; prints one row per case with what the
@@ -76,7 +76,7 @@ def study_table(results):
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) != 1:
-        sys.stderr.write("usage: python -m analysis.study_table results/<scale>\n")
+        sys.stderr.write("usage: python -m validation.study_table results/<scale>\n")
         return 2
     if not os.path.exists(os.path.join(argv[0], "table3.csv")) and not summarised_cases(argv[0]):
         sys.stderr.write("%s: no table3.csv and no case summary (analysis/<case>/seed<k>/summary.json);"

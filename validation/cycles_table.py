@@ -1,6 +1,6 @@
 """The cycles of several cases beside their control's: settlement against A and n, at the peak and on unloading.
 
-    python -m analysis.cycles_table --control A_DIR --run CASE DIR [--run CASE DIR ...] [--by-cycle CASE] [--out FILE]
+    python -m validation.cycles_table --control A_DIR --run CASE DIR [--run CASE DIR ...] [--by-cycle CASE] [--out FILE]
 
 Each DIR is a finished ``load_case.py`` run (``run.json``, ``history.csv``); all must be of one
 deposit (scale and seed), count of cycles and model time per cycle, which is checked. ``--control``
@@ -112,7 +112,7 @@ def cycles_table(control_dir, runs):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.cycles_table", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m validation.cycles_table", description=__doc__.split("\n")[0])
     ap.add_argument("--control", required=True, help="the pure-sand case's run directory")
     ap.add_argument("--run", nargs=2, action="append", default=[], metavar=("CASE", "DIR"),
                     help="a column case's run directory (repeat)")

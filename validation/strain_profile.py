@@ -1,11 +1,11 @@
 """The ground's stiffness in place, layer by layer: strain and stress increments between two states.
 
-    python -m analysis.strain_profile BEFORE_DIR AFTER_DIR --layers 0 20 60 120 200 300
+    python -m validation.strain_profile BEFORE_DIR AFTER_DIR --layers 0 20 60 120 200 300
         [--x-range X0_MM X1_MM] [--out TABLE.csv]
 
 BEFORE_DIR and AFTER_DIR are state dumps of one model (``build_state.py``: the built ground at
 rest; ``single_loading.py``'s ``at_peak/``: the same discs at the peak of the load). The plate's
-settlement gives one modulus for the whole depth (analysis.unit_cell: M = q H / w); this gives
+settlement gives one modulus for the whole depth (validation.unit_cell: M = q H / w); this gives
 it for each layer, so that a soft layer (the top grains under the plate, a yielding column head)
 is told from the body of the ground. Per layer between the depths (mm below the surface, the
 plate's underside) of ``--layers``, over the discs whose centres lie in it and in ``--x-range``

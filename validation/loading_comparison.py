@@ -1,6 +1,6 @@
 """Runs of one case under different loading settings, side by side: does the answer converge?
 
-    python -m analysis.loading_comparison RUN_DIR ... [--labels L ...] [--from-cycle 1] [--cycles N] [--csv FILE]
+    python -m validation.loading_comparison RUN_DIR ... [--labels L ...] [--from-cycle 1] [--cycles N] [--csv FILE]
 
 For each finished run: the peak settlement per cycle, the settlement accumulated from the peak
 of ``--from-cycle`` to the last peak, the residual settlement, the steps per cycle, and each
@@ -98,7 +98,7 @@ def first_loading(run_dirs, labels, tolerance_N=0.5):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.loading_comparison", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m validation.loading_comparison", description=__doc__.split("\n")[0])
     ap.add_argument("runs", nargs="+", help="finished run directories of one case, coarsest setting first")
     ap.add_argument("--labels", nargs="+", default=None, help="a name for each run (default: the directory)")
     ap.add_argument("--from-cycle", type=int, default=1, help="accumulation from this cycle's peak (default 1)")

@@ -7,7 +7,7 @@ check takes a run in which all cycles were simulated (``make validate-extrapolat
 smoke model, 1500 cycles), fits the law to its first ``fit_cycles`` cycles only, as the study
 does, and compares the extrapolation with what the run then measured.
 
-    python -m analysis.extrapolation_check --run results/long/dem/A/seed1 --fit-cycles 10 20 50 150 \
+    python -m validation.extrapolation_check --run results/long/dem/A/seed1 --fit-cycles 10 20 50 150 \
         --target 1500 --out results/long/extrapolation_A.json --figure results/long/figures/extrapolation_A.png
 """
 import argparse
@@ -73,7 +73,7 @@ def figure(history, rows, path, title):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.extrapolation_check")
+    ap = argparse.ArgumentParser(prog="python -m validation.extrapolation_check")
     ap.add_argument("--run", required=True, help="DEM run directory with history.csv")
     ap.add_argument("--fit-cycles", type=int, nargs="+", default=[10, 20, 50, 150])
     ap.add_argument("--target", type=int, default=None,

@@ -1,6 +1,6 @@
 """The zero-load drift of built models, continued: does a build stay at rest under the plate's weight?
 
-    python -m analysis.zero_load_drift DIR_A DIR_B ... [--control A] [--window 1000] [--out FILE]
+    python -m validation.zero_load_drift DIR_A DIR_B ... [--control A] [--window 1000] [--out FILE]
 
 Each DIR is a ``creep_test.py --zero-load`` run on a saved build (``creep.csv``, ``creep.json``):
 the plate's weight alone, at the loading's damping and frozen time step, for many of the build's
@@ -63,7 +63,7 @@ def drift_table(run_dirs, window, control="A", peak_mm=None):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m analysis.zero_load_drift", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m validation.zero_load_drift", description=__doc__.split("\n")[0])
     ap.add_argument("runs", nargs="+", help="creep_test.py --zero-load output directories (each names its case in creep.json)")
     ap.add_argument("--window", type=int, default=1000, help="steps per drift window (the build's: 1000)")
     ap.add_argument("--control", default="A")

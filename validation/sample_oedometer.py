@@ -1,6 +1,6 @@
 """The calibration samples in an oedometer against their biaxial calibration: a table.
 
-    python -m analysis.sample_oedometer OEDOMETER.json [...] [--out TABLE.csv]
+    python -m validation.sample_oedometer OEDOMETER.json [...] [--out TABLE.csv]
 
 Each JSON is written by ``yade_scripts/oedometer.py``. Per test: the material, the preparation
 and start stresses, the consolidated state (area fraction, coordination, rattlers), the measured
