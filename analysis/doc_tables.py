@@ -140,7 +140,14 @@ def deposit_course_tables(folder):
             + dc.increment_table(folder) + "\n" + dc.provenance_note(folder))
 
 
+def _readme_status(scale):
+    from analysis.readme_status import readme_status
+    return readme_status(scale)
+
+
 TABLES = {
+    # the README's status sentences, each number from a record (analysis/readme_status.py)
+    "readme_status_quick": lambda: _readme_status("quick"),
     "regime_screen_materials_quick": lambda: screen_materials_table("quick"),
     "regime_screen_quick": lambda: regime_screen_table("quick"),
     "regime_screen_cycles_quick": lambda: regime_screen_table("quick", "cycles"),
