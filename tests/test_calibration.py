@@ -120,7 +120,7 @@ def test_calibration_search_converges_on_a_model_material():
 
 def test_config_refuses_a_reference_outside_the_confining_stresses():
     cfg = load_config(None, "smoke")
-    from gesc.config import cross_field_errors
+    from gesc.config_checks import cross_field_errors
     cfg["calibration"]["reference_confining_kPa"] = 50.0
     problems = cross_field_errors(cfg, cfg)
     assert any("calibration.reference_confining_kPa" in p for p in problems)
