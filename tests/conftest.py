@@ -1,3 +1,4 @@
+import csv
 import os
 import shutil
 import signal
@@ -101,7 +102,7 @@ def write_nominal_config(directory):
 @pytest.fixture(scope="session")
 def smoke_packing(tmp_path_factory):
     """The smoke packing of seed 1 under the config's own contact law (packing.py from config.yaml with
-    micro_parameters: config), shared by the DEM tests of tests/test_dem_smoke.py."""
+    micro_parameters: config), shared by the DEM tests of tests/test_dem_*.py."""
     out = str(tmp_path_factory.mktemp("packing") / "seed1.txt")
     config = write_nominal_config(tmp_path_factory.mktemp("packing_config"))
     res = yade(os.path.join(REPO, "yade_scripts", "packing.py"), "--config", config, "--scale", "smoke", "--seed", "1",
@@ -164,3 +165,36 @@ def smoke_study_result(started, tmp_path_factory):
         rc = "stopped after %d s" % SMOKE_STUDY_TIMEOUT_S
     with open(log) as fh:
         return work, rc, fh.read()[-8000:]
+
+
+# ----------------------------------------------------------------------------- the DEM modules' shared runs
+# (tests/test_dem_smoke.py, test_dem_staged.py, test_dem_builds.py: each made once per session)
+def script(job):
+    """The entry script of one job on a case (yade_scripts/case_cli.py)."""
+    return os.path.join(REPO, "yade_scripts", {"build": "build_case.py", "steps_per_cycle": "steps_per_cycle.py",
+                                                "load": "load_case.py", "creep_test": "creep_test.py",
+                                                "single_loading": "single_loading.py",
+                                                "build_state": "build_state.py"}[job])
+
+@pytest.fixture(scope="session")
+def nominal_config(tmp_path_factory):
+    """config.yaml with the config's own contact values (no biaxial calibration needed).
+
+    These tests check the DEM model alone; the calibrated micro-parameters are checked end to end
+    in tests/test_workflow.py.
+    """
+    return write_nominal_config(tmp_path_factory.mktemp("config"))
+
+
+def read_csv(path):
+    with open(path) as fh:
+        return list(csv.DictReader(fh))
+
+
+@pytest.fixture(scope="session")
+def built_D(smoke_packing, nominal_config, tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("builtD"))
+    res = yade(script("build"), "--config", nominal_config, "--scale", "smoke", "--case", "D", "--packing", smoke_packing,
+               "--out", out)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return os.path.join(out, "built.yade.gz")
