@@ -198,3 +198,17 @@ def built_D(smoke_packing, nominal_config, tmp_path_factory):
                "--out", out)
     assert res.returncode == 0, res.stderr[-3000:]
     return os.path.join(out, "built.yade.gz")
+
+
+# ----------------------------------------------------------------------------- the smoke study
+# (tests/test_workflow.py and test_workflow_reruns.py)
+@pytest.fixture(scope="session")
+def smoke_study(smoke_study_started, tmp_path_factory):
+    """The whole smoke study (started in the background as the tests began: tests/conftest.py)."""
+    assert shutil.which("yade"), "yade is not installed (make test installs it)"
+    work, returncode, output = smoke_study_result(smoke_study_started, tmp_path_factory)
+    assert returncode == 0, output
+    res = run([snakemake_exe(), "--profile", "profiles/default", "--cores", "1", "--config", "scale=smoke",
+               "--report", "results/smoke/report.html"], cwd=work, timeout=600)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    return work
