@@ -255,7 +255,7 @@ def test_the_plate_is_placed_on_the_highest_disc_under_it_of_any_kind(smoke_pack
 
 
 def test_hoop_ties_pull_the_column_in_as_its_sheet_would(tmp_path):
-    """column.hoop_ties (tests/yade/hoop_tie_check.py): each left-edge disc tied to the right-edge disc
+    """membrane.hoop_ties (tests/yade/hoop_tie_check.py): each left-edge disc tied to the right-edge disc
     nearest in height, at zero force when made; the right edge moved out by u is pulled back by
     J t H u / (2 r^2) in all (the radial pressure J u / r^2 of the hoop tension over the edge's
     height H; each tie's share by its inclination), and moved in it is pushed out as much."""
@@ -328,7 +328,7 @@ def test_the_radius_expansion_grows_the_sand_to_the_stated_porosity(smoke_packin
 
 
 def test_the_membrane_path_crosses_the_gaps_of_a_loose_line_of_discs(tmp_path):
-    """column.grain_chain (tests/yade/grain_chain_gap_check.py): discs along a column's U, each
+    """membrane.grain_chain (tests/yade/grain_chain_gap_check.py): discs along a column's U, each
     0.6 radii from the next (nowhere in contact): the path goes through all of them in order, at a
     gap tolerance above 0.5 radii, where a search limited to half a radius finds none."""
     out = str(tmp_path / "chain.json")

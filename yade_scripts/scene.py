@@ -9,6 +9,7 @@ from yade import *  # noqa: F401,F403
 from yade import pack, utils
 
 import column as col
+import membrane as mb
 import dem2d
 from gesc.config import SWAPPED_BUILDS
 from gesc.units import MM
@@ -109,12 +110,12 @@ def build(cfg, case_name, packing_file, seed):
         sand = [i for i in sand if i not in set(aggregate)]
         band = 2 * dem2d.gradation_mean_radius(cfg, "sand")
         for k, xc in enumerate(xs):
-            loop, tol = col.grain_chain(xc, radius, y_lo, y_hi, sand + aggregate, band)
+            loop, tol = mb.grain_chain(xc, radius, y_lo, y_hi, sand + aggregate, band)
             chains += [(k, side, ids) for side, ids in loop]
             dem2d.log("build: column %d's membrane through %d of the ground's discs (gap tolerance %.2f of a radius)"
                       % (k, sum(len(ids) for _, ids in loop), tol))
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
-        pairs, touching = col.membrane_springs(loops, cfg)
+        pairs, touching = mb.membrane_springs(loops, cfg)
         membrane_gaps = touching
         apply_mass_scaling(cfg, [], aggregate)      # the path's discs are ground discs
         dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
@@ -122,7 +123,7 @@ def build(cfg, case_name, packing_file, seed):
         if cfg["columns"].get("hoop", "none") == "ties":
             # the ties are springs of the membrane from here on: in the stresses, the encasement's
             # share and the bond counts of run.json; the state dump writes them as kind tie
-            ties = col.hoop_ties(chains, radius, cfg)
+            ties = mb.hoop_ties(chains, radius, cfg)
             pairs += ties
             dem2d.log("build: %d hoop ties across the columns (the encasement's hoop tension in the plane)"
                       % len(ties))
@@ -133,7 +134,7 @@ def build(cfg, case_name, packing_file, seed):
         xs = col.column_centres(cfg)
         band = 2 * dem2d.gradation_mean_radius(cfg, "sand")     # narrower bands leave gaps in the contacts
         for k, xc in enumerate(xs):
-            loop, tol = col.grain_chain(xc, radius, y_lo, y_hi, sand, band)
+            loop, tol = mb.grain_chain(xc, radius, y_lo, y_hi, sand, band)
             for _, ids in loop:
                 for i in ids:
                     O.bodies[i].material = O.materials[mat["encasement"]]
@@ -148,7 +149,7 @@ def build(cfg, case_name, packing_file, seed):
         sand = [i for i in sand if i not in set(aggregate)]
         loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
         pairs = col.bond_chain(loops, cfg)
-        col.set_bond_stiffness(pairs, cfg)
+        mb.set_bond_stiffness(pairs, cfg)
         apply_mass_scaling(cfg, chains, aggregate)
         _stage("chain bonded", t_start)
     elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_in_place":

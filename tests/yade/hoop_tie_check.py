@@ -1,4 +1,4 @@
-"""The hoop ties across a column (column.hoop_ties) on five fixed discs of the model's law.
+"""The hoop ties across a column (membrane.hoop_ties) on five fixed discs of the model's law.
 
 Run by tests/test_dem_smoke.py (``yade -n -x tests/yade/hoop_tie_check.py OUT.json``). Three discs
 stand on a column's left edge (x = -r) and two on its right (x = +r), far apart; each left disc is
@@ -18,7 +18,7 @@ sys.path.insert(0, REPO)
 from yade import *  # noqa: E402,F401,F403
 from yade import utils  # noqa: E402
 
-import column as col  # noqa: E402
+import membrane as mb  # noqa: E402
 import dem2d  # noqa: E402
 
 R_DISC, R_COL, J_KN, T_MM = 1.0e-3, 0.0125, 30.0, 1000.0        # m, m, kN/m, mm
@@ -32,7 +32,7 @@ O.dt = 1e-8
 left = [O.bodies.append(utils.sphere((-R_COL, y, 0), R_DISC, material=mat, fixed=True)) for y in LEFT_Y]
 right = [O.bodies.append(utils.sphere((R_COL, y, 0), R_DISC, material=mat, fixed=True)) for y in RIGHT_Y]
 O.step()
-pairs = col.hoop_ties([(0, "left", left), (0, "right", right)], R_COL, CFG)
+pairs = mb.hoop_ties([(0, "left", left), (0, "right", right)], R_COL, CFG)
 O.step()
 
 
