@@ -290,3 +290,17 @@ def test_a_variants_model_settings_are_given_to_the_scripts_and_the_workflows_ke
                                            "packing": {"deposit": "frictional"}}
     where.main(["configs/variants/paper_regime.yaml"])
     assert capsys.readouterr().out.strip() == os.path.join("results", "paper_regime", "quick")
+
+
+def test_every_column_build_of_the_schema_is_one_function_of_the_table():
+    # yade_scripts/column_builds.py's BUILDS names every build the schema allows, one function each
+    # (read from the source: the module needs YADE)
+    import ast
+    tree = ast.parse(open(os.path.join(REPO, "yade_scripts", "column_builds.py")).read())
+    table = next(n.value for n in tree.body if isinstance(n, ast.Assign)
+                 and any(isinstance(t, ast.Name) and t.id == "BUILDS" for t in n.targets))
+    builds = {k.value: v.id for k, v in zip(table.keys, table.values, strict=True)}
+    functions = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+    schema = read_yaml(os.path.join(REPO, "schemas", "config.schema.yaml"))
+    assert set(builds) == set(schema["$defs"]["columns"]["properties"]["build"]["enum"])
+    assert all(name in functions for name in builds.values()), builds

@@ -9,8 +9,9 @@ from yade import *  # noqa: F401,F403
 from yade import pack, utils
 
 import column as col
-import membrane as mb
+import column_builds as cb
 import dem2d
+from column_builds import encasement_ids, mass_scaled_groups
 from gesc.config import SWAPPED_BUILDS
 from gesc.units import MM
 
@@ -65,7 +66,7 @@ def materials(cfg):
 def build(cfg, case_name, packing_file, seed):
     """Build and equilibrate the scene of one case; returns a :class:`Scene`."""
     t_start = time.time()
-    m, d, p = cfg["model"], cfg["dem"], cfg["packing"]
+    m, d = cfg["model"], cfg["dem"]
     mats = cfg["materials"]
     W, H, t = m["width_mm"] * MM, m["height_mm"] * MM, m["out_of_plane_thickness_mm"] * MM
     D, tp = cfg["plate"]["width_mm"] * MM, cfg["plate"]["thickness_mm"] * MM
@@ -87,114 +88,10 @@ def build(cfg, case_name, packing_file, seed):
     dem2d.make_box((-thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["side_wall"])
     dem2d.make_box((W + thick / 2, H, 0), (thick / 2, H + thick, half_z), mat["side_wall"])
 
-    case = cfg["cases"][case_name]
-    chains, pairs, aggregate, xs, radius, membrane_gaps, ties = [], [], [], [], None, 0, []
-    agg_mat = mat["aggregate"]
-    if case["column_radius_mm"] is not None and cfg["columns"]["build"] == "material_swap":
-        radius = case["column_radius_mm"] * MM
-        xs = col.column_centres(cfg)
-        agg_mat = swap_material(cfg)
-        aggregate = col.swap_material(xs, radius, *col.column_extent(cfg, case), sand,
-                                      agg_mat, mats["aggregate"]["density_kg_m3"], t)
-        sand = [i for i in sand if i not in set(aggregate)]
-        apply_mass_scaling(cfg, chains, aggregate)
-        dem2d.log("build: material-swap columns, %d sand discs given the aggregate's contact parameters"
-                  % len(aggregate))
-    elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_membrane":
-        radius = case["column_radius_mm"] * MM
-        y_lo, y_hi = col.column_extent(cfg, case)
-        xs = col.column_centres(cfg)
-        agg_mat = swap_material(cfg)
-        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, agg_mat,
-                                      mats["aggregate"]["density_kg_m3"], t)
-        sand = [i for i in sand if i not in set(aggregate)]
-        band = 2 * dem2d.gradation_mean_radius(cfg, "sand")
-        for k, xc in enumerate(xs):
-            loop, tol = mb.grain_chain(xc, radius, y_lo, y_hi, sand + aggregate, band)
-            chains += [(k, side, ids) for side, ids in loop]
-            dem2d.log("build: column %d's membrane through %d of the ground's discs (gap tolerance %.2f of a radius)"
-                      % (k, sum(len(ids) for _, ids in loop), tol))
-        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
-        pairs, touching = mb.membrane_springs(loops, cfg)
-        membrane_gaps = touching
-        apply_mass_scaling(cfg, [], aggregate)      # the path's discs are ground discs
-        dem2d.log("build: encased membrane, %d sand discs given the aggregate's contact parameters, %d membrane"
-                  " springs (%d pairs left without one: in contact)" % (len(aggregate), len(pairs), touching))
-        if cfg["columns"].get("hoop", "none") == "ties":
-            # the ties are springs of the membrane from here on: in the stresses, the encasement's
-            # share and the bond counts of run.json; the state dump writes them as kind tie
-            ties = mb.hoop_ties(chains, radius, cfg)
-            pairs += ties
-            dem2d.log("build: %d hoop ties across the columns (the encasement's hoop tension in the plane)"
-                      % len(ties))
-        _stage("membrane linked", t_start)
-    elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_grains":
-        radius = case["column_radius_mm"] * MM
-        y_lo, y_hi = col.column_extent(cfg, case)
-        xs = col.column_centres(cfg)
-        band = 2 * dem2d.gradation_mean_radius(cfg, "sand")     # narrower bands leave gaps in the contacts
-        for k, xc in enumerate(xs):
-            loop, tol = mb.grain_chain(xc, radius, y_lo, y_hi, sand, band)
-            for _, ids in loop:
-                for i in ids:
-                    O.bodies[i].material = O.materials[mat["encasement"]]
-                    dem2d.set_disc_mass(O.bodies[i], mats["encasement"]["density_kg_m3"], t)
-            chains += [(k, side, ids) for side, ids in loop]
-            dem2d.log("build: column %d's encasement: %d of the ground's discs (gap tolerance %.2f of a radius)"
-                      % (k, sum(len(ids) for _, ids in loop), tol))
-        in_chain = set(encasement_ids(chains))
-        sand = [i for i in sand if i not in in_chain]
-        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, swap_material(cfg),
-                                      mats["aggregate"]["density_kg_m3"], t)
-        sand = [i for i in sand if i not in set(aggregate)]
-        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
-        pairs = col.bond_chain(loops, cfg)
-        mb.set_bond_stiffness(pairs, cfg)
-        apply_mass_scaling(cfg, chains, aggregate)
-        _stage("chain bonded", t_start)
-    elif case["column_radius_mm"] is not None and cfg["columns"]["build"] == "encased_in_place":
-        radius = case["column_radius_mm"] * MM
-        rg = p["encasement_radius_mm"] * MM
-        y_lo, y_hi = col.column_extent(cfg, case)
-        xs = col.column_centres(cfg)
-        erased = resized = 0
-        for k, xc in enumerate(xs):
-            for band in col.chain_bands(xc, radius, y_lo, y_hi, rg):
-                gone, moved = col.make_way(*band, sand, 0.5 * p["sand_radius_min_mm"] * MM,
-                                           mats["sand"]["density_kg_m3"], t)
-                erased, resized = erased + len(gone), resized + len(moved)
-                sand = [i for i in sand if O.bodies[i] is not None]
-            loop = col.build_chain(xc, radius, y_lo, y_hi, rg, mat["encasement"], mats["encasement"]["density_kg_m3"],
-                                   t)
-            chains += [(k, side, ids) for side, ids in loop]
-        aggregate = col.swap_material(xs, radius, y_lo, y_hi, sand, swap_material(cfg),
-                                      mats["aggregate"]["density_kg_m3"], t)
-        sand = [i for i in sand if i not in set(aggregate)]
-        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
-        pairs = col.bond_chain(loops, cfg)
-        apply_mass_scaling(cfg, chains, aggregate)
-        dem2d.log("build: encased in place, %d sand discs given the aggregate's contact parameters; for the chains"
-                  " %d sand discs erased, %d made smaller" % (len(aggregate), erased, resized))
-        _stage("chain bonded", t_start)
-    elif case["column_radius_mm"] is not None:
-        radius = case["column_radius_mm"] * MM
-        rg = p["encasement_radius_mm"] * MM
-        y_lo, y_hi = col.column_extent(cfg, case)
-        xs = col.column_centres(cfg)
-        for k, xc in enumerate(xs):
-            col.clear_sand(xc - radius - 2 * rg, xc + radius + 2 * rg, y_lo - 2 * rg, y_hi, sand,
-                           0.5 * p["sand_radius_min_mm"] * MM, mats["sand"]["density_kg_m3"], t)
-            loop = col.build_chain(xc, radius, y_lo, y_hi, rg, mat["encasement"], mats["encasement"]["density_kg_m3"],
-                                   t)
-            chains += [(k, side, ids) for side, ids in loop]
-            aggregate += list(col.fill_aggregate(xc, radius, y_lo, y_hi, cfg, mat["aggregate"], seed * 1000 + k))
-        growth = col.grow_aggregate(aggregate, mats["aggregate"]["density_kg_m3"], t)
-        _stage("aggregate grown", t_start)
-        dem2d.log("build: aggregate radii at %.3f of the gradation (growth stops when jammed)" % growth)
-        loops = [sum((ids for kk, _, ids in chains if kk == k), []) for k in range(len(xs))]
-        pairs = col.bond_chain(loops, cfg)
-        apply_mass_scaling(cfg, chains, aggregate)
-        _stage("chain bonded", t_start)
+    # the columns, by columns.build (column_builds.BUILDS)
+    built = cb.build_columns(cfg, cfg["cases"][case_name], sand, mat, seed, t, t_start)
+    sand, aggregate, chains, pairs, agg_mat = built.sand, built.aggregate, built.chains, built.pairs, built.agg_mat
+    xs, radius, membrane_gaps, ties = built.xs, built.radius, built.membrane_gaps, built.ties
     sand = [i for i in sand if O.bodies[i] is not None]
     # columns.consolidation: frictionless: a swapped column (material_swap, encased_membrane) first
     # settles frictionless under its own contact law, as the calibration samples are compacted
@@ -207,14 +104,14 @@ def build(cfg, case_name, packing_file, seed):
                                   mats["aggregate"]["density_kg_m3"], t, d["aggregate_mass_scale"],
                                   m["gravity_m_per_s2"], springs=pairs)
         if grown:
-            _stage("column expanded", t_start)
+            cb.stage("column expanded", t_start)
     # the aggregate first settles into the bag frictionless (dense), then gets its friction
     settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
     if (aggregate and chains and cfg["columns"]["build"] == "encased") or consolidate:
-        _stage("settled, no friction", t_start)
+        cb.stage("settled, no friction", t_start)
         set_aggregate_friction(aggregate, math.radians(mats["aggregate"]["contact_friction_deg"]), agg_mat)
         settle(d["settle_steps"], d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
-    _stage("settled", t_start)
+    cb.stage("settled", t_start)
 
     # the rigid plate on the surface, free only vertically: on the highest disc under it, of any kind
     # (a column that reaches the surface, as in Balaam & Booker's cell, has its aggregate and chain there)
@@ -228,7 +125,7 @@ def build(cfg, case_name, packing_file, seed):
     pb.state.blockedDOFs = "xzXYZ"
     pb.state.mass = cfg["plate"]["mass_kg"]
     settle(max(200, d["settle_steps"] // 2), d["settle_unbalanced_force"], max_factor=d["settle_max_factor"])
-    _stage("plate placed", t_start)
+    cb.stage("plate placed", t_start)
 
     # zero-load drift: a column built with voids keeps sinking under the plate's weight alone
     window = max(1000, d["settle_steps"] // 2)
@@ -256,16 +153,6 @@ def build(cfg, case_name, packing_file, seed):
                  load_start_iter=None, load_start_time=None, loading_wall_s=0.0, resumed_from=[])
 
 
-def swap_material(cfg):
-    """The disc material of a material-swap column: the aggregate's micro-parameters, with its kn at
-    the sand's mean radius (the swapped discs are sand-sized: dem2d.mean_radius_stiffness)."""
-    m = cfg["materials"]["aggregate"]
-    return dem2d.make_granular_material(
-        "aggregate", m["density_kg_m3"], m["contact_friction_deg"], m["contact_normal_stiffness_N_per_m"],
-        m["contact_stiffness_ratio"], dem2d.gradation_mean_radius(cfg, "sand"), m["rolling_friction"],
-        m["rolling_stiffness_factor"])
-
-
 def set_aggregate_friction(aggregate, phi, mat_id):
     """Give the aggregate its friction angle, for new contacts and for the existing ones."""
     O.materials[mat_id].frictionAngle = phi
@@ -275,11 +162,6 @@ def set_aggregate_friction(aggregate, phi, mat_id):
             other = inter.id2 if inter.id1 in agg else inter.id1
             phi_o = O.bodies[other].material.frictionAngle
             inter.phys.tangensOfFrictionAngle = math.tan(min(phi, phi_o))
-
-
-def encasement_ids(chains):
-    """Ids of every encasement disc, from the (column, side, ids) chains of a scene."""
-    return [i for _, _, ids in chains for i in ids]
 
 
 def has_membrane(scene):
@@ -316,20 +198,6 @@ def membrane_pairs(scene):
     return [tuple(p) for p in scene.pairs] if has_membrane(scene) else []
 
 
-def mass_scaled_groups(cfg, encasement, aggregate):
-    """[(ids, factor)]: the encasement's and the aggregate's discs with their ``dem.*_mass_scale``."""
-    return [(encasement, cfg["dem"]["encasement_mass_scale"]),
-            (aggregate, cfg["dem"]["aggregate_mass_scale"])]
-
-
-def apply_mass_scaling(cfg, chains, aggregate):
-    """Scale the inertia of the chain and the aggregate, weight kept (dem2d.scale_inertia)."""
-    g = cfg["model"]["gravity_m_per_s2"]
-    for ids, factor in mass_scaled_groups(cfg, encasement_ids(chains), aggregate):
-        for i in ids:
-            dem2d.scale_inertia(O.bodies[i], factor, g)
-
-
 def restore_weight_compensation(cfg, scene):
     """Permanent forces are not part of a checkpoint: set them again after loading one."""
     g = cfg["model"]["gravity_m_per_s2"]
@@ -347,12 +215,6 @@ def settle(min_steps, limit=0.02, chunk=500, max_factor=8):
         done += chunk
     dem2d.log("build: settle %d steps, unbalanced force %.4f (limit %g)" % (done, utils.unbalancedForce(), limit))
     return done
-
-
-def _stage(what, t_start):
-    z, worst, vmax = dem2d.packing_state()
-    dem2d.log("build: %-16s step %7d  coordination %.2f  max overlap/r %.3f  max speed %.3g m/s  dt %.3g s"
-              "  (%.0f s)" % (what, O.iter, z, worst, vmax, O.dt, time.time() - t_start))
 
 
 def reference_radius(cfg):
