@@ -201,8 +201,8 @@ def states_table(folder, in_place=None):
     if in_place:
         sample_row("the calibrated sand on samples made as the ground", in_place)
     ground = pd.read_csv(os.path.join(folder, "ground.csv"))
-    lines.append("| the ground (%d deposits, as deposited) | %s | %s | %s | – | – | – |" % (
-        len(ground), ", ".join(sorted(set(ground["deposit"].astype(str)))), spread(ground["area_fraction"]),
+    lines.append("| the ground (%d deposit%s, as deposited) | %s | %s | %s | – | – | – |" % (
+        len(ground), "s" if len(ground) > 1 else "", ", ".join(sorted(set(ground["deposit"].astype(str)))), spread(ground["area_fraction"]),
         spread(ground["mean_coordination"])))
     return "\n".join(lines) + "\n"
 

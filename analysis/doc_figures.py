@@ -110,11 +110,17 @@ def course_figure(folder, out):
     ax_w.set_yscale("log")
     from matplotlib.ticker import FormatStrFormatter
     ax_w.yaxis.set_major_formatter(FormatStrFormatter("%g"))
-    ax_w.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
+    lo, hi = ax_w.get_ylim()
+    if hi / lo < 50:            # the minor ticks labelled only where the axis spans under 1.7 decades
+        ax_w.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
+    else:
+        from matplotlib.ticker import NullFormatter
+        ax_w.yaxis.set_minor_formatter(NullFormatter())
     ax_w.legend(ncol=3, fontsize=8)
-    fig.suptitle("%s, %s scale: mean of %d deposit%s (band: their range); commit %s, %s"
-                 % (prov["variant"], prov["scale"], len(prov["seeds"]), "s" if len(prov["seeds"]) > 1 else "",
-                    prov["commit"], prov["date"]), fontsize=10)
+    deposits = ("mean of %d deposits (band: their range)" % len(prov["seeds"]) if len(prov["seeds"]) > 1
+                else "one deposit")
+    fig.suptitle("%s, %s scale: %s; commit %s, %s" % (prov["variant"], prov["scale"], deposits, prov["commit"],
+                                                      prov["date"]), fontsize=10)
     fig.tight_layout()
     return save_small(fig, out)
 
@@ -142,8 +148,10 @@ def bulge_figure(folder, out, case="D"):
     ax.set_ylabel("depth below the column's top, mm")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
-    ax.set_title("case %s, %s, %s scale, %d deposits\ncommit %s, %s" % (
-        case, prov["variant"], prov["scale"], b["seed"].nunique(), prov["commit"], prov["date"]), fontsize=9)
+    n = b["seed"].nunique()
+    ax.set_title("case %s, %s, %s scale, %s\ncommit %s, %s" % (
+        case, prov["variant"], prov["scale"], "%d deposits" % n if n > 1 else "one deposit", prov["commit"],
+        prov["date"]), fontsize=9)
     fig.tight_layout()
     return save_small(fig, out)
 

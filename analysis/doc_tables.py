@@ -75,9 +75,37 @@ def study_table(variant, scale):
             significant(n.get("n_dem_over_control")), significant(r.get("w_theory_mm"), 4),
             significant(r.get("w_theory_as_printed_mm"), 4), significant(r.get("w_dem_paper_mm")),
             significant(n.get("n_paper"))]))
-    return "\n".join(lines) + "\n\n`%s`, %d cycles at %s s of model time per cycle, seeds %s; commit %s; %s; %s.\n" % (
-        meta["command"], meta["cycles"], model_time_text(meta.get("cycle_model_time_s")), ", ".join(map(str, meta["seeds"])),
+    return "\n".join(lines) + "\n\n`%s`, %d cycles at %s s of model time per cycle, seed%s %s; commit %s; %s; %s.\n" % (
+        meta["command"], meta["cycles"], model_time_text(meta.get("cycle_model_time_s")),
+        "s" if len(meta["seeds"]) > 1 else "", ", ".join(map(str, meta["seeds"])),
         meta["commit"], meta["date"], meta["machine"])
+
+
+def trends_table(folder):
+    """A published study's check of the paper's trends (its trends.csv, analysis.trends)."""
+    import pandas as pd
+    from analysis.trends import markdown
+    trends = pd.read_csv(os.path.join(folder, "trends.csv"))
+    trends["holds"] = trends["holds"].astype(str).str.lower() == "true"
+    return markdown(trends.to_dict("records"))
+
+
+def theory_table(folder):
+    """A published study's theory against its DEM (table3.csv): the consistent reading by the numerical
+    route and by the closed form, and the reading as printed, each with its m from the control."""
+    import pandas as pd
+    t3 = pd.read_csv(os.path.join(folder, "table3.csv"))
+    cols = t3[t3["r_mm"].notna()]
+    first = cols.iloc[0]
+    lines = ["| case | w DEM, mm | consistent, numerical (m %s): mm, error | consistent, closed form (m %s) |"
+             " as printed, closed form (m %s) |" % (significant(first["m"]), significant(first["m_closed"]),
+                                                     significant(first["m_as_printed"])), "|---|---|---|---|---|"]
+    for _, r in cols.iterrows():
+        lines.append("| %s | %s | %s, %+.1f %% | %s, %+.1f %% | %s, %+.1f %% |" % (
+            r["case"], significant(r["w_dem_mm"], 4), significant(r["w_theory_mm"], 4), r["err_pct"],
+            significant(r["w_theory_closed_mm"], 4), r["err_closed_pct"],
+            significant(r["w_theory_as_printed_mm"], 4), r["err_as_printed_pct"]))
+    return "\n".join(lines) + "\n"
 
 
 def screen_materials_table(scale="quick"):
@@ -158,6 +186,9 @@ for _folder in sorted(glob.glob(os.path.join(REPO, "docs", "data", "study", "*",
     TABLES["study_%s_%s" % (_variant, _scale)] = (lambda v=_variant, s=_scale: study_table(v, s))
     # its course over the deposits and the regime's checks (analysis.deposit_course), where the
     # summary carries the runs' summaries
+    if os.path.exists(os.path.join(_folder, "trends.csv")):
+        TABLES["trends_%s_%s" % (_variant, _scale)] = (lambda f=_folder: trends_table(f))
+    TABLES["theory_%s_%s" % (_variant, _scale)] = (lambda f=_folder: theory_table(f))
     if os.path.exists(os.path.join(_folder, "step_search.json")):
         TABLES["step_search_%s_%s" % (_variant, _scale)] = (lambda f=_folder: step_search_table(f))
     if os.path.exists(os.path.join(_folder, "summaries.csv")):

@@ -9,7 +9,7 @@ them), ``cycles.csv`` (every case and seed: the settlement at each cycle's peak 
 n at the peak, in mm), ``summaries.csv`` (every case and seed: what its run summary reports, the
 largest bulge and its depth among it), ``bulges.csv`` (every column case and seed: the bulge profile
 after the last cycle, :func:`bulges_table`), ``elastic_twin.csv`` (the twin's settlements), ``ground.csv`` (each deposit's area fraction and
-coordination), ``calibration_sand.json`` (the sand's calibration in brief), ``step_search.json`` (the search of the model
+coordination), ``trends.csv`` (the paper's trends checked, analysis.trends), ``calibration_sand.json`` (the sand's calibration in brief), ``step_search.json`` (the search of the model
 time per cycle, where the study ran one) and
 ``provenance.json`` (the variant, scale, seeds, model time per cycle, the command, the commit,
 date and machine). A study that is not finished (a table or a run missing) is refused
@@ -123,6 +123,9 @@ def publish(study_dir, records="docs/data/study", command=None):
     os.makedirs(out)
     for name in ("table2.csv", "table3.csv"):
         pd.read_csv(os.path.join(study_dir, name)).to_csv(os.path.join(out, name), index=False, float_format="%.6g")
+    # the paper's trends as the workflow checked them (analysis.trends), where the study wrote them
+    if os.path.exists(os.path.join(study_dir, "trends.csv")):
+        shutil.copy(os.path.join(study_dir, "trends.csv"), os.path.join(out, "trends.csv"))
     cycles.to_csv(os.path.join(out, "cycles.csv"), index=False, float_format="%.6g")
     summaries.to_csv(os.path.join(out, "summaries.csv"), index=False, float_format="%.6g")
     bulges.to_csv(os.path.join(out, "bulges.csv"), index=False, float_format="%.6g")
