@@ -151,13 +151,13 @@ paper-resolution: venv
 
 # the SLURM profile run for real: a one-node SLURM from Debian's packages, started and stopped
 # here, runs the smoke study through profiles/slurm; its tables must equal a local run's
-# (profiles/slurm/test_local.py; KILL=1 also cancels a running job and checks its resume)
+# (tests/slurm/slurm_check.py; KILL=1 also cancels a running job and checks its resume)
 SLURM_PACKAGES := slurmctld slurmd slurm-client munge
 .PHONY: test-slurm
 test-slurm: venv
 	$(MAKE) --no-print-directory system-deps APT_PACKAGES="$(SLURM_PACKAGES)"
 	$(VPY) -m pip install -q -r requirements-slurm.txt
-	time $(VPY) profiles/slurm/test_local.py $(if $(KILL),--kill-and-resume,)
+	time $(VPY) tests/slurm/slurm_check.py $(if $(KILL),--kill-and-resume,)
 
 # wall time of each stage of the study (Snakemake's benchmark files)
 bench: venv

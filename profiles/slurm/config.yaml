@@ -11,7 +11,7 @@
 # Each rule's runtime (minutes) comes from the study's own benchmarks at each scale
 # (rules/common.smk JOB_MINUTES), and its memory likewise (JOB_MEM_MB: the quick jobs peak at 0.28 GB).
 # `make test-slurm` runs the smoke study through this profile on a one-node SLURM and checks its
-# tables against a local run (profiles/slurm/test_local.py: no accounting, squeue, no account).
+# tables against a local run (tests/slurm/slurm_check.py: no accounting, squeue, no account).
 executor: slurm
 jobs: 100
 latency-wait: 60

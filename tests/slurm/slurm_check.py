@@ -12,7 +12,7 @@ With ``--kill-and-resume`` it also cancels the first ``simulate_case`` job once 
 checkpoint (``scancel``), reruns the workflow, and checks that the resumed run's history equals
 the uninterrupted local run's.
 
-    .venv/bin/python profiles/slurm/test_local.py [--keep] [--kill-and-resume]
+    .venv/bin/python tests/slurm/slurm_check.py [--keep] [--kill-and-resume]
 """
 import argparse
 import csv
@@ -222,7 +222,7 @@ def _same_history(a, b):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="profiles/slurm/test_local.py", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="tests/slurm/slurm_check.py", description=__doc__.split("\n")[0])
     ap.add_argument("--keep", action="store_true", help="keep the temporary directory")
     ap.add_argument("--kill-and-resume", action="store_true", help="also cancel a running job and resume it")
     a = ap.parse_args(argv)
