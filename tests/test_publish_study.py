@@ -154,3 +154,43 @@ def test_the_pages_figures_are_made_from_a_record_and_a_build_dump(tmp_path):
         doc_figures.main(["model", str(tmp_path / "nowhere"), "--out", str(tmp_path / "m.png")])
     assert doc_figures.main(["model", str(state), "--out", str(tmp_path / "m.png")]) == 0
     assert (tmp_path / "m.png").stat().st_size > 1000
+
+
+def test_the_readme_status_is_made_from_the_records(tmp_path, monkeypatch):
+    # the README's sentences (analysis/readme_status.py) take every number from a record: here a
+    # variant's record as publish writes it, the same as the default's with its theory's error,
+    # the screen's control against its twin and the sand tested in the variant's ground
+    import shutil
+    from analysis import readme_status as rs
+    data = tmp_path / "data"
+    variant = publish(str(_study(tmp_path, seeds=(1, 2))), str(data / "study"))
+    default = data / "study" / "dense_elastic" / "quick"
+    shutil.copytree(variant, default)
+    t3 = pd.read_csv(default / "table3.csv")
+    t3["err_pct"] = [float("nan"), -7.5]
+    t3.to_csv(default / "table3.csv", index=False)
+    for seed, w in ((1, 0.12), (2, 0.14)):
+        path = data / "regime_screen" / "quick" / "reference" / ("A_seed%d_single.json" % seed)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps({"w_peak_mm": w, "w_twin_mm": 0.1}))
+    (data / "regime_screen_materials" / "quick").mkdir(parents=True)
+    (data / "regime_screen_materials" / "quick" / "in_place_frictional.json").write_text(json.dumps(
+        {"chosen_iteration": 1, "iterations": [{"macro": {"youngs_modulus_MPa": 3.11}}]}))
+    monkeypatch.setattr(rs, "DATA", str(data))
+    text = rs.readme_status("quick")
+    lines = text.splitlines()
+    assert len(lines) == 8 and all(line.startswith("- ") for line in lines)
+    assert "settles 1.3 times the elastic twin of the same box (2 deposits" in lines[0]    # (1.2 + 1.4) / 2
+    assert "settles 25 % less than the control" in lines[1]                               # table3: D 25 %
+    assert "ratio n is 2.2," in lines[2]                                                  # table2: D 2.2
+    assert "settlements are 116 times" in lines[3]                                        # 9.29 / 0.08 mm
+    assert "within 7.5 % of" in lines[4]
+    # the variant's control after its last cycle (1.75 + 0.05 mm on average) over its twin's 0.1 mm;
+    # D 30 % less than A in each deposit (FACTOR 0.7); E_s in place against the calibration's 10.2 MPa
+    assert "settles 18 times its twin after 3 cycles, in the mean over 2 deposits" in lines[5]
+    assert "settle 30 % less than the control in the mean over 2 deposits" in lines[6]
+    assert "E_s 3.1 MPa in place, against the 10.2 MPa" in lines[7]
+    # a missing record is named, not passed over
+    shutil.rmtree(default)
+    with pytest.raises(KeyError, match="dense_elastic"):
+        rs.readme_status("quick")
