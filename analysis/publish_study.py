@@ -96,9 +96,27 @@ def summaries_table(study_dir, cfg):
     return pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
 
 
+def seeds_run_beyond_the_config(study_dir, cfg):
+    """Seeds not in the study's config for which every case has a finished run (run.json). The
+    config under results/<variant>/<scale>/config/ is rewritten by any workflow started there, with
+    the config files it was given: where it no longer names seeds the study ran, a record made from
+    it would silently leave them out."""
+    import glob
+    found = {int(os.path.basename(d)[4:]) for d in glob.glob(os.path.join(study_dir, "dem", "*", "seed*"))
+             if os.path.basename(d)[4:].isdigit()}
+    return sorted(s for s in found - set(cfg["seeds"])
+                  if all(os.path.exists(os.path.join(study_dir, "dem", c, "seed%d" % s, "run.json")) for c in cfg["cases"]))
+
+
 def publish(study_dir, records="docs/data/study", command=None):
     """Write the summary of ``study_dir``; returns the directory written."""
     variant, scale, cfg = study_identity(study_dir)
+    extra = seeds_run_beyond_the_config(study_dir, cfg)
+    if extra:
+        raise SystemExit("publish_study: %s holds finished runs of seeds %s that its config (seeds %s) does not name:"
+                         " the config was rewritten by a workflow started with other config files; run `make"
+                         " publish` with the study's own (e.g. CONFIGFILES=configs/three_deposits.yaml)"
+                         % (study_dir, extra, cfg["seeds"]))
     for name in ("table2.csv", "table3.csv"):
         if not os.path.exists(os.path.join(study_dir, name)):
             raise SystemExit("publish_study: %s is missing: finish the study first" % os.path.join(study_dir, name))

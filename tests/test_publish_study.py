@@ -90,6 +90,17 @@ def test_an_unfinished_study_is_refused_naming_the_missing_run(tmp_path):
     assert not (tmp_path / "records").exists()          # nothing half-written
 
 
+def test_a_config_that_no_longer_names_every_seed_run_is_refused(tmp_path):
+    # a workflow started with other config files rewrites config/dem.json (here: seeds 1 and 2 run,
+    # the config says seed 1): the record would lose seed 2 without a word
+    study = _study(tmp_path, seeds=(1, 2))
+    cfg = json.loads((study / "config" / "dem.json").read_text())
+    (study / "config" / "dem.json").write_text(json.dumps(dict(cfg, seeds=[1])))
+    with pytest.raises(SystemExit, match=r"seeds \[2\] that its config \(seeds \[1\]\)"):
+        publish(str(study), str(tmp_path / "records"))
+    assert not (tmp_path / "records").exists()
+
+
 def test_the_page_table_of_a_study_is_made_from_its_record(tmp_path, monkeypatch):
     records = tmp_path / "repo" / "docs" / "data" / "study"
     publish(str(_study(tmp_path)), str(records))
