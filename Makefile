@@ -23,7 +23,7 @@ STUDY_COMMAND := make study$(if $(SCALE), SCALE=$(SCALE),)$(if $(VARIANT), VARIA
 override CONFIGFILES += $(if $(VARIANT),configs/variants/$(VARIANT).yaml,)
 SCALE_ARG += $(if $(strip $(CONFIGFILES)),--configfile config.yaml $(CONFIGFILES),)
 
-.PHONY: study test system-deps venv dry-run bench-dem bench-steps bench clean-results validate-extrapolation unit-cell \
+.PHONY: study test system-deps venv dry-run bench-dem bench-steps bench-threads bench clean-results validate-extrapolation unit-cell \
   paper-resolution
 
 system-deps:
@@ -130,6 +130,12 @@ bench-dem: venv
 bench-steps: venv
 	$(SNAKEMAKE) bench_steps $(CONFIGFILE_ARG) --config $(call settings,BENCH,SCALE MATERIALS BUILD_THREADS)
 
+# YADE's speed-up at 1 and 2 threads on the quick study's build of D and the paper-resolution
+# study's (VARIANT=paper_regime for that variant's; BENCH_THREADS_STEPS, RES_SEED)
+.PHONY: bench-threads
+bench-threads: venv
+	$(SNAKEMAKE) bench_threads $(CONFIGFILE_ARG) --config scale=quick $(call settings,BENCH,THREADS_STEPS) $(call settings,RES,SEED)
+
 # the power-law extrapolation to 1500 cycles checked on runs that simulate all 1500 cycles
 # (scale `long`; LONG_CASES, rules/validation/extrapolation.smk)
 validate-extrapolation: venv
@@ -150,14 +156,15 @@ paper-resolution: venv
 	$(SNAKEMAKE) paper_resolution $(CONFIGFILE_ARG) --config scale=quick $(call settings,RES,SEED CASES SCALE MATERIALS CYCLE_S)
 
 # the SLURM profile run for real: a one-node SLURM from Debian's packages, started and stopped
-# here, runs the smoke study through profiles/slurm; its tables must equal a local run's
-# (tests/slurm/slurm_check.py; KILL=1 also cancels a running job and checks its resume)
+# here, runs the smoke study through profiles/slurm; its tables must equal a local run's,
+# and one loading run as a chain of one-minute jobs (profiles/slurm/chain_case.sh) must equal the
+# uninterrupted run (tests/slurm/slurm_check.py; KILL=1 also cancels a running job and checks its resume)
 SLURM_PACKAGES := slurmctld slurmd slurm-client munge
 .PHONY: test-slurm
 test-slurm: venv
 	$(MAKE) --no-print-directory system-deps APT_PACKAGES="$(SLURM_PACKAGES)"
 	$(VPY) -m pip install -q -r requirements-slurm.txt
-	time $(VPY) tests/slurm/slurm_check.py $(if $(KILL),--kill-and-resume,)
+	time $(VPY) tests/slurm/slurm_check.py --chain $(if $(KILL),--kill-and-resume,)
 
 # wall time of each stage of the study (Snakemake's benchmark files)
 bench: venv

@@ -173,7 +173,14 @@ def _readme_status(scale):
     return readme_status(scale)
 
 
+def _bench_threads():
+    from validation.bench_threads import record_table
+    return record_table()
+
+
 TABLES = {
+    # YADE's speed-up at 1 and 2 threads (validation.bench_threads, docs/data/bench/threads.json)
+    "bench_threads": _bench_threads,
     # the README's status sentences, each number from a record (analysis/readme_status.py)
     "readme_status_quick": lambda: _readme_status("quick"),
     "regime_screen_materials_quick": lambda: screen_materials_table("quick"),

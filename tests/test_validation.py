@@ -224,3 +224,27 @@ def test_the_upper_part_of_the_load_leaves_out_a_surface_that_gives_way_first(tm
     assert read_single_loading_tenths(bare) is None and settlement_over_upper_load(None, 0.3) is None
     assert resolution_table([("bare", bare, column)]).iloc[0]["upper_column_against_control_pct"] is None
     assert resolution_table([("bare", bare, column)]).iloc[0]["w_tenth_control_mm"] is None
+
+
+def _thread_run(scale, threads, rate, spc=10000):
+    return {"scale": scale, "threads": threads, "steps_per_s": rate, "steps_per_cycle": spc,
+            "particles": 100, "interactions": 150}
+
+
+def test_bench_threads_amdahl_projection():
+    """A two-thread speed-up of 1.5 means p = 2/3 by Amdahl's law, 16 threads at most 2.67x."""
+    from validation.bench_threads import amdahl_fraction, amdahl_speedup, summarise
+    assert amdahl_fraction(1.5) == pytest.approx(2.0 / 3.0)
+    assert amdahl_speedup(2.0 / 3.0, 2) == pytest.approx(1.5)
+    assert amdahl_speedup(2.0 / 3.0, 16) == pytest.approx(1.0 / (1.0 / 3.0 + 2.0 / 48.0))
+    (row,) = summarise([_thread_run("paper", 1, 40.0), _thread_run("paper", 2, 60.0)], cores=16)
+    assert row["speedup_2"] == pytest.approx(1.5)
+    assert row["s_per_cycle_1"] == pytest.approx(250.0)
+    assert row["h_1500_cycles_1"] == pytest.approx(1500 * 250.0 / 3600.0)
+    assert row["h_1500_cycles_cores"] == pytest.approx(row["h_1500_cycles_1"] / row["speedup_cores"])
+
+
+def test_bench_threads_needs_both_thread_counts():
+    from validation.bench_threads import summarise
+    with pytest.raises(ValueError, match="quick scene needs a run at 1 and at 2 threads"):
+        summarise([_thread_run("quick", 1, 200.0)])

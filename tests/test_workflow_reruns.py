@@ -247,7 +247,8 @@ def test_the_validation_studies_are_targets_of_the_workflow(smoke_study):
             ("validate_extrapolation", ["long_cases=A"], {"long_packing", "long_build", "long_steps_per_cycle",
                                                          "long_cycles", "long_extrapolation",
                                                          "validate_extrapolation"}),
-            ("bench_dem", ["bench_scale=smoke"], {"bench_dem"})]:
+            ("bench_dem", ["bench_scale=smoke"], {"bench_dem"}),
+            ("bench_threads", res, {"res_packing", "res_build", "bench_threads"})]:
         rc, jobs, out = _dry_run_target(smoke_study, target, settings)
         assert rc == 0, out[-3000:]
         assert jobs == expected, (target, jobs)

@@ -10,6 +10,7 @@
 #   bench_materials  the micro-parameters (the scale's calibration where there is one, else the
 #                    quick study's)
 #   bench_build_threads  threads of the build (1; the benchmark itself runs one thread)
+#   bench_threads_steps  steps of each run of `bench_threads` (1500; three runs a thread count)
 BENCH_SCALE = str(VALIDATION.get("bench_scale", "paper"))
 BENCH = f"results/{BENCH_SCALE}"
 BENCH_BUILD_THREADS = int(VALIDATION.get("bench_build_threads", 1))
@@ -98,3 +99,40 @@ else:
   rule bench_steps:
       input:
           f"{RESULTS}/steps_per_cycle.json",
+
+
+# YADE's OpenMP speed-up (target `bench_threads`, `make bench-threads`): the loading's step rate of
+# case D at one and at two threads, on the study's quick build and on the paper-resolution study's
+# build (rules/validation/resolution.smk: made there if missing, hours), one after the other in one
+# job that holds both cores, so that no other job shares them; then the four side by side with the
+# parallel fraction they imply and its projection to more cores (validation/bench_threads.py).
+BENCH_THREADS = (1, 2)
+BENCH_THREADS_STEPS = int(VALIDATION.get("bench_threads_steps", 1500))
+if BENCH_THREADS_STEPS < 1:
+    raise ValueError(f"bench_threads_steps = {BENCH_THREADS_STEPS} must be at least 1")
+
+
+rule bench_threads:
+    input:
+        quick=f"{RESULTS}/dem/D/seed1/built.yade.gz",
+        paper=f"{RES}/build_D/built.yade.gz",
+        quick_config=lambda w: CASE_CONFIG["D"],
+    output:
+        report=f"{os.path.dirname(RESULTS)}/bench_threads.json",
+        table=f"{os.path.dirname(RESULTS)}/bench_threads.md",
+    params:
+        work=f"{os.path.dirname(RESULTS)}/bench_threads",
+        threads=" ".join(str(t) for t in BENCH_THREADS),
+    log:
+        f"{os.path.dirname(RESULTS)}/logs/bench_threads.log",
+    threads: max(BENCH_THREADS)
+    shell:
+        "mkdir -p {params.work} && : > {log} && for t in {params.threads}; do"
+        " {YADE} -j$t yade_scripts/bench_threads.py --config {input.quick_config} --from-built {input.quick}"
+        " --materials {RESULTS}/materials --steps {BENCH_THREADS_STEPS}"
+        " --out {params.work}/quick_j$t.json >> {log} 2>&1 &&"
+        " {YADE} -j$t yade_scripts/bench_threads.py --scale {RES_SCALE} --from-built {input.paper}"
+        " --materials {RES_MATERIALS}{RES_SETS} --steps {BENCH_THREADS_STEPS}"
+        " --out {params.work}/{RES_SCALE}_j$t.json >> {log} 2>&1; done"
+        " && {PYTHON} -m validation.bench_threads {params.work}/*.json --out-json {output.report}"
+        " --out-md {output.table} >> {log} 2>&1"

@@ -12,7 +12,13 @@ With ``--kill-and-resume`` it also cancels the first ``simulate_case`` job once 
 checkpoint (``scancel``), reruns the workflow, and checks that the resumed run's history equals
 the uninterrupted local run's.
 
-    .venv/bin/python tests/slurm/slurm_check.py [--keep] [--kill-and-resume]
+With ``--chain`` it also runs case D's loading for CHAIN_CYCLES cycles as a chain of SLURM jobs
+(``profiles/slurm/chain_case.sh``) with a one-minute wall-time limit, so that SLURM stops each job
+at its limit and the next continues from the checkpoint; beside it the same loading runs
+uninterrupted here. It checks that more than one job ran, that every job but the last ended at its
+wall time (TIMEOUT), that the run is complete, and that its history is the uninterrupted one's.
+
+    .venv/bin/python tests/slurm/slurm_check.py [--keep] [--kill-and-resume] [--chain | --only-chain]
 """
 import argparse
 import csv
@@ -31,9 +37,13 @@ PARTITION = "local"
 # where srun inside a job looks for the configuration (a job's environment does not carry
 # SLURM_CONF through slurmd): a link to the temporary one while the test runs
 SYSTEM_CONF = "/etc/slurm/slurm.conf"
-WORKFLOW = ("Snakefile", "config.yaml", "rules", "schemas", "gesc", "theory", "continuum", "validation", "profiles", "yade_scripts", "analysis",
+WORKFLOW = ("Snakefile", "config.yaml", "configs", "rules", "schemas", "gesc", "theory", "continuum", "validation", "profiles",
+            "yade_scripts", "analysis",
             "report")
 TABLES = ("table2.csv", "table3.csv")
+# the chain: about 3 s a cycle at the smoke scale, so three or four jobs of one minute each
+CHAIN_CYCLES = 60
+CHAIN_CHECKPOINT_EVERY = 2
 
 
 def log(msg):
@@ -205,6 +215,50 @@ def kill_and_resume(work, env, reference):
     return ok
 
 
+def chain(local, env):
+    """Case D's loading as a chain of one-minute SLURM jobs against the same loading uninterrupted."""
+    smoke = os.path.join(local, "results", "smoke")
+    args = ["--config", os.path.join(smoke, "config", "case_D.json"), "--case", "D", "--seed", "1",
+            "--from-built", os.path.join(smoke, "dem", "D", "seed1", "built.yade.gz"),
+            "--steps-file", os.path.join(smoke, "steps_per_cycle.json"), "--materials", os.path.join(smoke, "materials"),
+            "--cycles", str(CHAIN_CYCLES), "--set", "dem.checkpoint_every_cycles=%d" % CHAIN_CHECKPOINT_EVERY]
+    whole_dir, chain_dir = os.path.join(local, "chain_whole"), os.path.join(local, "chain_slurm")
+    output = os.path.join(local, "chain_slurm.out")
+    t0 = time.time()
+    with open(os.path.join(local, "chain_whole.log"), "w") as fh:
+        whole = subprocess.Popen(["yade", "-n", "-x", "-j1", "yade_scripts/load_case.py"] + args + ["--out", whole_dir],
+                                 cwd=local, stdout=fh, stderr=subprocess.STDOUT)
+    first = subprocess.run(["sbatch", "--parsable", "--time=1", "--cpus-per-task=1", "--partition=%s" % PARTITION,
+                            "--job-name=gesc-chain", "--output=%s" % output, "profiles/slurm/chain_case.sh"] + args +
+                           ["--out", chain_dir], cwd=local, env=env, capture_output=True, text=True, check=True).stdout.strip()
+    log("chain: first job %s submitted (%d cycles, a checkpoint every %d, one-minute limit)" % (
+        first, CHAIN_CYCLES, CHAIN_CHECKPOINT_EVERY))
+    for _ in range(3600):
+        queued = subprocess.run(["squeue", "-h", "-n", "gesc-chain", "-o", "%i"], env=env, capture_output=True,
+                                text=True).stdout.split()
+        if not queued and os.path.exists(output):
+            break
+        time.sleep(2)
+    whole.wait()
+    took = time.time() - t0
+    text = open(output).read() if os.path.exists(output) else ""
+    links = text.count("chain: link ")
+    timeouts = text.count("ended TIMEOUT")
+    resumed = text.count("resumed from the checkpoint after cycle")
+    done = os.path.exists(os.path.join(chain_dir, "run.json"))
+    if whole.returncode or not os.path.exists(os.path.join(whole_dir, "history.csv")):
+        log("chain: the uninterrupted loading failed (see %s/chain_whole.log)" % local)
+        return False
+    same = done and _same_history(read_rows(os.path.join(chain_dir, "history.csv")),
+                                  read_rows(os.path.join(whole_dir, "history.csv")))
+    ok = done and same and links >= 2 and timeouts == links - 1 and resumed >= 1
+    log("chain: %d jobs, %d of them stopped at their wall time and continued, %d resumed from a checkpoint;"
+        " run %s; history %s the uninterrupted run's (%.0f s; the jobs' output in %s)" % (
+            links, timeouts, resumed, "complete" if done else "NOT complete", "equal to" if same else "NOT equal to",
+            took, output))
+    return ok
+
+
 def _same_history(a, b):
     """The same cycles, and each cycle's peak settlement within the suite's resume tolerance
     (tests/test_dem_smoke.py test_kill_and_resume_matches: a tenth of that cycle's increment plus
@@ -221,10 +275,32 @@ def _same_history(a, b):
     return True
 
 
+def profile_study(tmp, env, local):
+    """The smoke study through profiles/slurm; its Tables 2 and 3 against the local run's."""
+    work = copy_workflow(os.path.join(tmp, "slurm"))
+    code, t_slurm = snakemake(work, slurm_args(), env, "slurm.log")
+    if code:
+        raise SystemExit("test-slurm: the smoke study through SLURM failed (see %s/slurm.log)" % work)
+    jobs = sum(1 for line in open(os.path.join(work, "slurm.log")) if "Submitted job" in line or
+               "submitted" in line.lower() and "slurm" in line.lower())
+    log("smoke study through profiles/slurm: %.0f s (%d submission lines in the log)" % (t_slurm, jobs))
+    ok = True
+    for name in TABLES:
+        same = read_rows(os.path.join(local, "results", "smoke", name)) == \
+            read_rows(os.path.join(work, "results", "smoke", name))
+        log("%s: %s" % (name, "equal to the digit" if same else "DIFFERENT"))
+        ok = ok and same
+    return ok
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="tests/slurm/slurm_check.py", description=__doc__.split("\n")[0])
     ap.add_argument("--keep", action="store_true", help="keep the temporary directory")
     ap.add_argument("--kill-and-resume", action="store_true", help="also cancel a running job and resume it")
+    ap.add_argument("--chain", action="store_true",
+                    help="also run one loading as a chain of one-minute jobs (profiles/slurm/chain_case.sh)")
+    ap.add_argument("--only-chain", action="store_true",
+                    help="the local smoke study and the chain only (not the study through profiles/slurm)")
     a = ap.parse_args(argv)
     tmp = tempfile.mkdtemp(prefix="gesc-slurm-")
     ok = False
@@ -236,22 +312,14 @@ def main(argv=None):
         if code:
             raise SystemExit("test-slurm: the local smoke study failed (see %s/local.log)" % local)
         log("local smoke study: %.0f s" % t_local)
-        work = copy_workflow(os.path.join(tmp, "slurm"))
-        code, t_slurm = snakemake(work, slurm_args(), env, "slurm.log")
-        if code:
-            raise SystemExit("test-slurm: the smoke study through SLURM failed (see %s/slurm.log)" % work)
-        jobs = sum(1 for line in open(os.path.join(work, "slurm.log")) if "Submitted job" in line or
-                   "submitted" in line.lower() and "slurm" in line.lower())
-        log("smoke study through profiles/slurm: %.0f s (%d submission lines in the log)" % (t_slurm, jobs))
         ok = True
-        for name in TABLES:
-            same = read_rows(os.path.join(local, "results", "smoke", name)) == \
-                read_rows(os.path.join(work, "results", "smoke", name))
-            log("%s: %s" % (name, "equal to the digit" if same else "DIFFERENT"))
-            ok = ok and same
+        if not a.only_chain:
+            ok = profile_study(tmp, env, local)
         if a.kill_and_resume:
             again = copy_workflow(os.path.join(tmp, "slurm_kill"))
             ok = kill_and_resume(again, env, local) and ok
+        if a.chain or a.only_chain:
+            ok = chain(local, env) and ok
     finally:
         stop_daemons(tmp)
         if a.keep or not ok:
