@@ -14,7 +14,7 @@ cases: [A, D]
 single_loading_ramp_s: 0.27     # one slow loading to the peak and back (the model's quasi-static ramp)
 rate_band_ramp_s: 0.135         # the control again at half the ramp time: how much the rate moves it
 cycles: 10
-cycle_model_time_s: 0.135       # the default study's model time per cycle at quick
+cycle_model_time_s: 0.135       # the default study's model time per cycle at quick until 2026-12-25 (now its rate band's); kept, so that every level is cycled alike
 cycles_when_control_over_twin: 5
 
 # the sand's contact laws the grounds are made with

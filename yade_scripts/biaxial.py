@@ -82,6 +82,11 @@ def parse(argv):
     ap.add_argument("--friction-deg", type=float, default=None, help="start contact friction angle (deg)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="override a config value (repeatable), e.g. --set calibration.sample_preparation=as_the_ground")
+    ap.add_argument("--compaction-friction-deg", type=float, default=None,
+                    help="the contact friction the sample is compacted with where its preparation compacts with"
+                         " friction (as_the_ground, frictional: default the tests' start friction); e.g. the sand's,"
+                         " to test the aggregate's law on a sample made as the column is (sand discs deposited as"
+                         " the ground, then given the aggregate's law)")
     return ap.parse_args(argv)
 
 
@@ -187,6 +192,14 @@ def main(argv):
     seed = args.seed if args.seed is not None else cfg["seeds"][0]
     t0 = time.time()
     prep = sample_preparation(cfg, args.material, start["friction_deg"])
+    if args.compaction_friction_deg is not None:
+        if prep["compaction_friction_deg"] == 0.0:
+            raise ConfigError(["--compaction-friction-deg: this sample is compacted frictionless"
+                               " (calibration.sample_preparation %s, packing.deposit %s); it applies to a"
+                               " preparation that compacts with friction" % (
+                                   cfg["calibration"].get("sample_preparation", "frictionless"),
+                                   cfg["packing"].get("deposit", "frictionless_first"))])
+        prep["compaction_friction_deg"] = args.compaction_friction_deg
     s = build_sample(cfg, args.material, seed, prep)
     O.saveTmp("sample")
     dem2d.log("biaxial %s: %d discs, %.1f x %.1f mm, area fraction %.3f after the compaction (grown to %.3f with"
