@@ -68,7 +68,7 @@ def default_sentences(scale):
         "The paper's settlements are %s times the elastic twin's, so its ground was far softer than its samples "
         "or far past yield ([regime](docs/regime.md))." % span([round(v) for v in paper_over_twin]),
         "The paper's theory (Eq 1, with m from the control) is within %s %% of the default model's DEM in every "
-        "case ([theory](docs/results.md#theory))." % significant(columns["err_pct"].abs().max(), 2),
+        "case ([theory](docs/results.md#theory))." % significant(columns["err_pct"].abs().max(), 3),
     ]
 
 
