@@ -115,13 +115,14 @@ if BENCH_THREADS_STEPS < 1:
 rule bench_threads:
     input:
         quick=f"{RESULTS}/dem/D/seed1/built.yade.gz",
-        paper=f"{RES}/build_D/built.yade.gz",
+        paper_report=f"{RES}/build_D/built.json",   # (res_build's output; the scene beside it)
         quick_config=lambda w: CASE_CONFIG["D"],
     output:
         report=f"{os.path.dirname(RESULTS)}/bench_threads.json",
         table=f"{os.path.dirname(RESULTS)}/bench_threads.md",
     params:
         work=f"{os.path.dirname(RESULTS)}/bench_threads",
+        paper=f"{RES}/build_D/built.yade.gz",
         threads=" ".join(str(t) for t in BENCH_THREADS),
     log:
         f"{os.path.dirname(RESULTS)}/logs/bench_threads.log",
@@ -131,7 +132,7 @@ rule bench_threads:
         " {YADE} -j$t yade_scripts/bench_threads.py --config {input.quick_config} --from-built {input.quick}"
         " --materials {RESULTS}/materials --steps {BENCH_THREADS_STEPS}"
         " --out {params.work}/quick_j$t.json >> {log} 2>&1 &&"
-        " {YADE} -j$t yade_scripts/bench_threads.py --scale {RES_SCALE} --from-built {input.paper}"
+        " {YADE} -j$t yade_scripts/bench_threads.py --scale {RES_SCALE} --from-built {params.paper}"
         " --materials {RES_MATERIALS}{RES_SETS} --steps {BENCH_THREADS_STEPS}"
         " --out {params.work}/{RES_SCALE}_j$t.json >> {log} 2>&1; done"
         " && {PYTHON} -m validation.bench_threads {params.work}/*.json --out-json {output.report}"
