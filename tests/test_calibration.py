@@ -173,6 +173,7 @@ def smoke_biaxial(tmp_path_factory):
     return out
 
 
+@pytest.mark.dem
 def test_smoke_biaxial_writes_the_calibration_and_its_records(smoke_biaxial):
     cal = json.loads(smoke_biaxial.read_text())
     assert cal["material"] == "sand"
@@ -189,6 +190,7 @@ def test_smoke_biaxial_writes_the_calibration_and_its_records(smoke_biaxial):
     assert sorted(tests["confining_kPa"].unique()) == sorted(cfg["calibration"]["confining_stresses_kPa"])
 
 
+@pytest.mark.dem
 def test_smoke_biaxial_stress_rises_with_strain_and_confinement_holds(smoke_biaxial):
     tests = pd.read_csv(str(smoke_biaxial).replace(".json", "_tests.csv"))
     for sigma, df in tests.groupby("confining_kPa"):
@@ -203,6 +205,7 @@ def test_smoke_biaxial_stress_rises_with_strain_and_confinement_holds(smoke_biax
         assert abs(np.median(lat) - sigma) < 0.05 * sigma
 
 
+@pytest.mark.dem
 def test_a_sand_sample_made_as_a_radius_expansion_ground_is_looser(smoke_biaxial, tmp_path):
     # calibration.sample_preparation: as_the_ground: the sample is grown and compacted with friction
     # to the deposit's fraction, as packing.deposit: radius_expansion makes the ground: it is
@@ -227,6 +230,7 @@ def test_a_sand_sample_made_as_a_radius_expansion_ground_is_looser(smoke_biaxial
         assert state["coordination"] < ref["coordination"] - 0.2, (sigma, state, ref)
 
 
+@pytest.mark.dem
 def test_smoke_biaxial_macro_values_are_physical(smoke_biaxial):
     cal = json.loads(smoke_biaxial.read_text())
     macro = cal["macro"]
@@ -261,6 +265,7 @@ def test_the_oedometer_table_sets_the_measured_modulus_against_the_calibrated_on
         so.stiffness_ratios([sand, agg, so.row(oedometer_record("aggregate", 30.0, 0.0, 20.0, 25.0))])
 
 
+@pytest.mark.dem
 def test_the_sample_in_an_oedometer_is_loaded_without_lateral_strain_and_measured(smoke_biaxial, tmp_path):
     out = tmp_path / "oed.json"
     proc = subprocess.run(["yade", "-n", "-x", "-j1", os.path.join(REPO, "yade_scripts", "oedometer.py"),
@@ -285,6 +290,7 @@ def test_the_sample_in_an_oedometer_is_loaded_without_lateral_strain_and_measure
     assert test["micro"] == cal["micro"]
 
 
+@pytest.mark.dem
 def test_the_oedometer_refuses_a_sample_prepared_above_its_start(smoke_biaxial, tmp_path):
     proc = subprocess.run(["yade", "-n", "-x", "-j1", os.path.join(REPO, "yade_scripts", "oedometer.py"),
                            "--material", "sand", "--scale", "smoke", "--materials", str(smoke_biaxial.parent),

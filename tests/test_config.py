@@ -201,6 +201,7 @@ def bad_config_dry_runs(request, tmp_path_factory):
     return {what: (works[what], res) for what, res in zip(works, results, strict=True)}
 
 
+@pytest.mark.subprocess
 @pytest.mark.parametrize("what,key,value,named", DRY_RUN_BAD, ids=[b[0] for b in DRY_RUN_BAD])
 def test_snakemake_refuses_bad_config_before_any_job(bad_config_dry_runs, what, key, value, named):
     work, res = bad_config_dry_runs[what]

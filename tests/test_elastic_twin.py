@@ -18,7 +18,9 @@ from gesc.units import MM, MPA
 
 COARSE = 5.0 * MM
 # An independent plane-strain Q1 model of exactly this box (converged to 1 % against 5 mm
-# elements): plate settlement under 1500 N on t = 1 m, and n over the bare column widths.
+# elements): plate settlement under 1500 N on t = 1 m, and n over the bare column widths. The
+# numbers came with the twin's first commit (8b0e14a, 2026-12-18); the independent model's script
+# is not in the repository, so they are a fixed reference, not a regenerable one.
 REFERENCE_W_MM = {"A": 0.091, "B": 0.081, "C": 0.079, "D": 0.076, "E": 0.082, "F": 0.079}
 REFERENCE_N_RANGE = (1.89, 2.00)
 

@@ -25,8 +25,9 @@ def cfg():
     return load_config(None)
 
 
-# Captured from the code before the readings existed (commit 089c65d, venv numpy 2), rel 1e-9:
-# the reading `consistent` must give these numbers unchanged.
+# Captured from the code before the readings existed (commit 089c65d, venv numpy 2, rel 1e-9), by
+# this module's `table` fixture (theory/__main__.py's paper_table3 on config.yaml, as `python -m
+# theory paper` runs it) at that commit: the reading `consistent` must give these numbers unchanged.
 BEFORE_M = {"numeric": 289.3060245777317, "closed": 71.91384211785031}
 BEFORE = {
     "B": (4.79869783706e-05, 0.000245307177195, 5.99146695735e-05, 1.55172413793e-05, 6.83553814051e-06, 12.9947015912, 4.10522588696),
@@ -58,6 +59,9 @@ def test_as_printed_reproduces_the_paper_and_beats_the_constant_predictor(table)
     """The as_printed target: rms <= 5 %, max <= 10 %, one m, rms at most half the constant's."""
     rows, summary = table
     rms, mx = summary["rms_err_pct"], summary["max_abs_err_pct"]
+    # the constant predictor (one settlement for every case, the paper's mean) against the paper's
+    # Table 3 (every case 10.86 mm): arithmetic on the paper's five values (theory/README.md), 8.6 % rms,
+    # 14.0 % max
     assert rms["constant"] == pytest.approx(8.6, abs=0.05) and mx["constant"] == pytest.approx(14.0, abs=0.05)
     assert rms["as_printed"] <= 5.0, "as_printed rms %.2f %%" % rms["as_printed"]
     assert mx["as_printed"] <= 10.0, "as_printed max %.2f %%" % mx["as_printed"]
