@@ -65,7 +65,7 @@ rule res_packing:
 
 
 def res_priority(w):
-    """The control and D first: where a session ends first, their pair is the one that is done."""
+    """The control and D first: where the study is stopped early, their pair is the one that is done."""
     return 5 if w.case in ("A", "D") else 0
 
 
